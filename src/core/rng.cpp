@@ -57,7 +57,8 @@ double Rng::uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53
 
 std::uint64_t Rng::below(std::uint64_t n) {
   // Lemire's method without the rejection step is biased by < 2^-64 n; fine for simulation use.
-  const unsigned __int128 m = static_cast<unsigned __int128>(next_u64()) * n;
+  __extension__ using U128 = unsigned __int128;
+  const U128 m = static_cast<U128>(next_u64()) * n;
   return static_cast<std::uint64_t>(m >> 64);
 }
 

@@ -2,6 +2,7 @@
 /// Basic geometric types. World frame: x east, y north, z up, metres. Angles in radians,
 /// counter-clockwise from +x (azimuth), wrapped to (-pi, pi].
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 

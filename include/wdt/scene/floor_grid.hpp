@@ -37,6 +37,11 @@ class FloorGrid {
   bool free(const Vec2& p) const { return free(spec().cell_of(p)); }
   std::size_t free_count() const;
 
+  /// The motion rule shared by the simulator and every planner: a straight move a -> b is
+  /// collision-free when every point sampled along it (every 0.05 m, both ends included) lies in a
+  /// free cell. Free cells already keep the robot's radius from obstacles.
+  bool segment_free(const Vec2& a, const Vec2& b) const;
+
   /// 8-connected flood fill from a cell: true per cell reachable through free cells (diagonal moves
   /// need both side cells free).
   Grid2D<std::uint8_t> reachable_from(GridIndex start) const;

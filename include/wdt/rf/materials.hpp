@@ -1,0 +1,66 @@
+#pragma once
+/// Electromagnetic material model (DESIGN.md 3.2, docs/physics.md): ITU-R P.2040-3 complex
+/// relative permittivity per Material, Fresnel reflection coefficients of a half-space and of a
+/// slab, and the power loss of one specular reflection for a given field polarisation.
+/// All angles in radians, frequencies in Hz, lengths in metres, losses in dB (positive = loss).
+#include <complex>
+
+#include "wdt/geometry/types.hpp"
+#include "wdt/scene/material.hpp"
+
+namespace wdt {
+
+using Complex = std::complex<double>;
+
+/// P.2040 parameters: eps' = a f^b, sigma = c f^d (f in GHz, sigma in S/m).
+struct P2040Params {
+  double a = 1, b = 0, c = 0, d = 0;
+};
+
+/// The table of DESIGN.md 3.2 (ITU-R P.2040-3 Table 3).
+P2040Params p2040_params(Material m);
+
+/// Complex relative permittivity eta = eps' - j 17.98 sigma / f_GHz at frequency_hz.
+Complex relative_permittivity(Material m, double frequency_hz);
+
+/// Fresnel reflection coefficient, TE (E perpendicular to the plane of incidence), of a
+/// half-space of permittivity eta hit from air at incidence angle theta (from the normal):
+/// r_TE = (cos t - sqrt(eta - sin^2 t)) / (cos t + sqrt(eta - sin^2 t)).
+Complex fresnel_te(Complex eta, double theta);
+/// Fresnel reflection coefficient, TM (E in the plane of incidence):
+/// r_TM = (eta cos t - sqrt(eta - sin^2 t)) / (eta cos t + sqrt(eta - sin^2 t)).
+/// Sign convention: the reflected TM basis vector is s x k_reflected (see reflect_field()).
+Complex fresnel_tm(Complex eta, double theta);
+
+/// Reflection coefficient of a slab of thickness_m (air on both sides), given the half-space
+/// coefficient r (TE or TM) of the same polarisation: q = (2 pi d / lambda) sqrt(eta - sin^2 t),
+/// R = r (1 - e^{-j2q}) / (1 - r^2 e^{-j2q}).
+Complex slab_reflection(Complex r, Complex eta, double theta, double thickness_m,
+                        double frequency_hz);
+
+/// |c|^2 in dB (20 log10 |c|); -inf for 0.
+double magnitude_db(Complex c);
+
+/// Complex 3-vector: the transverse electric field of a ray (arbitrary overall scale).
+using Vec3c = Eigen::Matrix<Complex, 3, 1>;
+
+/// Unit field direction of a vertically polarised (z-dipole) antenna radiating along the unit
+/// direction k: the projection of +z on the plane normal to k (theta-hat up to sign). For k
+/// along +-z (no vertical component survives) it returns +x projected, so it never is zero.
+Vec3 vertical_polarisation(const Vec3& k);
+
+/// Specular reflection of a ray's field at a planar interface with unit normal n (either side),
+/// incident unit direction k_in, permittivity eta. The field is decomposed into
+/// TE = E.s s with s = (k_in x n)/|k_in x n| (perpendicular to the plane of incidence) and
+/// TM = E.p_in p_in with p_in = s x k_in; the reflected field is
+/// r_TE (E.s) s + r_TM (E.p_in) p_out with p_out = s x k_out, k_out = k_in - 2 (k_in.n) n.
+/// At normal incidence (k_in x n = 0) s is any unit vector normal to k_in (both give the same
+/// power because r_TM = -r_TE there and p_out = -p_in). Returns the reflected field.
+Vec3c reflect_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& n, Complex eta);
+
+/// Power loss (dB, >= 0) of one reflection of a vertically polarised ray leaving a z-dipole:
+/// -10 log10(|E_out|^2 / |E_in|^2) with E_in = vertical_polarisation(k_in). For a vertical wall
+/// and horizontal incidence this is |r_TE|^2; for the floor it is |r_TM|^2.
+double vertical_reflection_loss_db(const Vec3& k_in, const Vec3& n, Complex eta);
+
+}  // namespace wdt

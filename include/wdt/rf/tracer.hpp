@@ -1,0 +1,117 @@
+#pragma once
+/// The ray tracer (DESIGN.md 3.3, docs/physics.md): LOS, specular reflections up to max_depth
+/// and first-order diffraction at vertical wedge edges (ITU-R P.526 knife-edge loss), on the
+/// scene's triangles through Embree. Candidate interaction sequences come from shooting-and-
+/// bouncing rays (Fibonacci sphere) with reception spheres around each receiver; every candidate
+/// is refined by the image method into an exact path whose segments are all checked for
+/// occlusion. World frame, metres, radians, seconds, dB.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "wdt/geometry/grid2d.hpp"
+#include "wdt/geometry/types.hpp"
+#include "wdt/rf/channel.hpp"
+#include "wdt/rf/radio.hpp"
+#include "wdt/scene/material.hpp"
+#include "wdt/scene/scene.hpp"
+
+namespace wdt {
+
+class ThreadPool;
+class Progress;
+
+/// Deepest reflection order the tracer supports (max_depth is validated against it).
+inline constexpr int kMaxTraceDepth = 6;
+
+/// Tracer settings. Part of the field cache key: change any field and cached fields are stale.
+struct TracerConfig {
+  RadioConfig radio;
+  int max_depth = 3;              ///< maximum number of specular reflections per path (0..6)
+  bool diffraction = true;        ///< first-order diffraction at vertical wedge edges
+  int rays = 100000;              ///< SBR rays on the Fibonacci sphere around the Tx
+  /// Reception-sphere radius = reception_factor * (mean ray spacing, rad) * unfolded distance.
+  /// Generous on purpose: false candidates are rejected by the exact refinement.
+  double reception_factor = 1.0;
+  /// Throws Error naming the field if a value is out of range.
+  void validate() const;
+};
+
+/// A planar reflector: coplanar, edge-connected triangles of one material merged into one face.
+struct PlanarFace {
+  Vec3 normal{0, 0, 1};           ///< unit, outward as the triangles are wound
+  double offset = 0.0;            ///< plane: normal . x = offset
+  Material material = Material::kConcrete;
+  double area = 0.0;              ///< m^2
+};
+
+/// A wedge edge where diffraction is modelled: a vertical edge shared by two non-coplanar faces
+/// meeting at a convex (exterior) wedge.
+struct WedgeEdge {
+  Vec3 a{0, 0, 0}, b{0, 0, 0};    ///< end points, m
+  Vec3 n1{1, 0, 0}, n2{0, 1, 0};  ///< outward unit normals of the two faces
+};
+
+/// One exact propagation path.
+struct TracedPath {
+  int n_interactions = 0;                               ///< 0 = LOS
+  std::array<Vec3, kMaxTraceDepth + 2> points{};       ///< Tx, interaction points..., Rx
+  std::array<Interaction, kMaxTraceDepth> kinds{};     ///< kind of interaction i
+  std::array<std::uint32_t, kMaxTraceDepth> ids{};     ///< face id (reflection) or edge id
+  double length_m = 0.0;          ///< unfolded length
+  double delay_s = 0.0;           ///< length / c
+  double interaction_loss_db = 0.0;  ///< sum of reflection and diffraction losses (>= 0)
+  double snr_db = 0.0;            ///< link budget (RadioConfig) over length_m and the losses
+  double aoa = 0.0;               ///< azimuth from the Rx back along the last segment, rad
+  double aod = 0.0;               ///< azimuth of the first segment leaving the Tx, rad
+};
+
+/// Channel from a set of paths: the max_paths strongest detected (SNR >= detection threshold),
+/// total SNR as the power sum of all detected paths, link state from the fewest interactions
+/// among detected paths (outage: no detected path, reads as kNlos2). Deterministic ordering
+/// (SNR, then length, then interaction ids) so results never depend on input order.
+Channel make_channel(std::vector<TracedPath> paths, const RadioConfig& radio);
+
+/// Counters of Embree queries issued by a tracer (for the benchmark).
+struct TraceCounters {
+  std::uint64_t sbr_rays = 0;     ///< rtcIntersect1 calls while shooting and bouncing
+  std::uint64_t check_rays = 0;   ///< intersect/occlusion calls while refining and checking
+};
+
+/// The tracer over one scene. Preprocesses the mesh (planar faces, wedge edges) once; immutable
+/// afterwards and safe to use from many threads. Keeps a reference to the scene (caller keeps it
+/// alive; Scene copies are cheap and share the BVH).
+class Tracer {
+ public:
+  /// Throws Error if the config is invalid or the scene is empty.
+  Tracer(const Scene& scene, const TracerConfig& config);
+  ~Tracer();
+  Tracer(const Tracer&) = delete;
+  Tracer& operator=(const Tracer&) = delete;
+
+  const TracerConfig& config() const;
+  const std::vector<PlanarFace>& faces() const;
+  /// Face id of every mesh triangle.
+  const std::vector<std::uint32_t>& triangle_faces() const;
+  const std::vector<WedgeEdge>& edges() const;
+
+  /// All exact paths from tx to one receiver point (SBR restricted to that point).
+  std::vector<TracedPath> trace(const Vec3& tx, const Vec3& rx) const;
+
+  /// All exact paths from tx to the centre of every cell of a grid with mask[cell] != 0, at
+  /// height rx_z. result[linear cell] is empty for masked-out cells. Deterministic for any pool
+  /// size. progress (optional) is ticked once per receiver cell.
+  std::vector<std::vector<TracedPath>> trace_grid(const Vec3& tx, const GridSpec& grid,
+                                                  double rx_z,
+                                                  const std::vector<std::uint8_t>& mask,
+                                                  ThreadPool& pool, Progress* progress = nullptr,
+                                                  TraceCounters* counters = nullptr) const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wdt
