@@ -1,0 +1,294 @@
+#include "wdt/mapping/occupancy_map.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "wdt/core/error.hpp"
+
+namespace wdt {
+
+namespace {
+
+constexpr unsigned kTreeDepth = 16;       // OctoMap's fixed depth
+constexpr std::uint32_t kKeyCentre = 32768;  // key of the voxel just above coordinate 0
+
+std::uint64_t pack_key(const octomap::OcTreeKey& k) {
+  return (static_cast<std::uint64_t>(k[0]) << 32) | (static_cast<std::uint64_t>(k[1]) << 16) |
+         static_cast<std::uint64_t>(k[2]);
+}
+
+}  // namespace
+
+struct OccupancyMap::Impl {
+  explicit Impl(double res) : tree(res) {}
+
+  octomap::OcTree tree;
+  octomap::KeyRay ray;
+  // The tree works in a "tree frame": odometry x, y minus the map origin, z minus the bottom of
+  // the height band, so voxel boundaries line up with map cells and the band is key layers
+  // [0, ratio). The offsets are latched per episode.
+  Vec2 origin{0.0, 0.0};
+  double z0 = std::numeric_limits<double>::quiet_NaN();
+  double sensor_height = std::numeric_limits<double>::quiet_NaN();
+  int ratio = 1;          // map cell / voxel
+  int fast_depth = -1;    // octree depth whose nodes are exactly one map cell (ratio = 2^k)
+
+  // One-scan de-duplication: open-addressing set of packed keys, cleared by a generation stamp.
+  std::vector<std::uint64_t> slot_key;
+  std::vector<std::uint32_t> slot_stamp;
+  std::vector<std::uint32_t> slot_entry;
+  std::uint32_t gen = 0;
+  std::vector<octomap::OcTreeKey> entry_key;
+  std::vector<std::uint8_t> entry_occ;
+
+  void begin_scan(std::size_t expected) {
+    std::size_t cap = slot_key.size();
+    if (cap < 2 * expected || cap == 0) {
+      cap = 1024;
+      while (cap < 2 * expected) cap *= 2;
+      slot_key.assign(cap, 0);
+      slot_stamp.assign(cap, 0);
+      slot_entry.assign(cap, 0);
+      gen = 0;
+    }
+    if (++gen == 0) {  // stamp wrapped: clear for real
+      std::fill(slot_stamp.begin(), slot_stamp.end(), 0u);
+      gen = 1;
+    }
+    entry_key.clear();
+    entry_occ.clear();
+  }
+
+  void add(const octomap::OcTreeKey& k, bool occupied) {
+    const std::uint64_t packed = pack_key(k);
+    const std::size_t mask = slot_key.size() - 1;
+    std::size_t i = static_cast<std::size_t>((packed * 0x9E3779B97F4A7C15ull) >> 40) & mask;
+    for (;;) {
+      if (slot_stamp[i] != gen) {
+        if (entry_key.size() * 2 >= slot_key.size()) {
+          grow();
+          add(k, occupied);
+          return;
+        }
+        slot_stamp[i] = gen;
+        slot_key[i] = packed;
+        slot_entry[i] = static_cast<std::uint32_t>(entry_key.size());
+        entry_key.push_back(k);
+        entry_occ.push_back(occupied ? 1 : 0);
+        return;
+      }
+      if (slot_key[i] == packed) {
+        if (occupied) entry_occ[slot_entry[i]] = 1;  // occupied wins within a scan
+        return;
+      }
+      i = (i + 1) & mask;
+    }
+  }
+
+  void grow() {
+    std::vector<octomap::OcTreeKey> keys = std::move(entry_key);
+    std::vector<std::uint8_t> occ = std::move(entry_occ);
+    slot_key.assign(slot_key.size() * 2, 0);
+    slot_stamp.assign(slot_key.size(), 0);
+    slot_entry.assign(slot_key.size(), 0);
+    gen = 1;
+    entry_key.clear();
+    entry_occ.clear();
+    for (std::size_t j = 0; j < keys.size(); ++j) add(keys[j], occ[j] != 0);
+  }
+
+  // Max log-odds over the known leaves below node; false if none.
+  bool max_leaf(const octomap::OcTreeNode* node, float& best) const {
+    if (!tree.nodeHasChildren(node)) {
+      best = std::max(best, node->getLogOdds());
+      return true;
+    }
+    bool any = false;
+    for (unsigned c = 0; c < 8; ++c) {
+      if (tree.nodeChildExists(node, c)) any |= max_leaf(tree.getNodeChild(node, c), best);
+    }
+    return any;
+  }
+};
+
+OccupancyMap::OccupancyMap(const OccupancyMapOptions& options) : options_(options) {
+  require(options.resolution > 0.0 && std::isfinite(options.resolution), "", "mapping.resolution",
+          "must be > 0");
+  require(options.map_size > 0, "", "mapping.map_size", "must be > 0");
+  require(options.map_cell > 0.0, "", "mapping.map_cell", "must be > 0");
+  const double ratio = options.map_cell / options.resolution;
+  require(std::abs(ratio - std::round(ratio)) < 1e-6 && std::round(ratio) >= 1.0, "",
+          "mapping.resolution", "map_cell / resolution must be a positive integer");
+  impl_ = std::make_unique<Impl>(options.resolution);
+  impl_->ratio = static_cast<int>(std::lround(ratio));
+  for (int k = 0; k <= 4; ++k) {
+    if (impl_->ratio == (1 << k)) impl_->fast_depth = static_cast<int>(kTreeDepth) - k;
+  }
+  auto& t = impl_->tree;
+  t.setProbHit(options.prob_hit);
+  t.setProbMiss(options.prob_miss);
+  t.setClampingThresMin(options.clamp_min);
+  t.setClampingThresMax(options.clamp_max);
+  spec_.cell = options.map_cell;
+  spec_.width = options.map_size;
+  spec_.height = options.map_size;
+  touched_stamp_.assign(spec_.size(), 0);
+  reset(Pose2{});
+}
+
+OccupancyMap::~OccupancyMap() = default;
+OccupancyMap::OccupancyMap(OccupancyMap&&) noexcept = default;
+OccupancyMap& OccupancyMap::operator=(OccupancyMap&&) noexcept = default;
+
+void OccupancyMap::reset(const Pose2& start) {
+  const double half = (spec_.width / 2 + 0.5) * spec_.cell;
+  reset_origin(Vec2(start.x - half, start.y - half));
+}
+
+void OccupancyMap::reset_origin(const Vec2& origin) {
+  impl_->tree.clear();
+  impl_->origin = origin;
+  impl_->z0 = std::numeric_limits<double>::quiet_NaN();
+  impl_->sensor_height = std::numeric_limits<double>::quiet_NaN();
+  spec_.origin = origin;
+  touched_.clear();
+}
+
+void OccupancyMap::insert_scan(const Pose2& pose, const DepthScan& scan, double sensor_height) {
+  require(scan.ranges.size() == scan.angles.size() && scan.hit.size() == scan.angles.size(), "",
+          "DepthScan", "angles, ranges and hit must have the same length");
+  require(scan.max_range > 0.0, "", "DepthScan.max_range", "must be > 0");
+  Impl& m = *impl_;
+  if (std::isnan(m.sensor_height)) {
+    m.sensor_height = sensor_height;
+    m.z0 = sensor_height - 0.5 * options_.map_cell;
+  } else {
+    require(std::abs(sensor_height - m.sensor_height) < 1e-3, "", "insert_scan.sensor_height",
+            "changed within an episode (the projection band is latched by the first scan)");
+  }
+  const double res = options_.resolution;
+  const auto cells_per_beam = static_cast<std::size_t>(scan.max_range / res * 1.5) + 2;
+  m.begin_scan(std::min<std::size_t>(scan.size() * cells_per_beam, 1u << 20));
+
+  const octomap::point3d origin(static_cast<float>(pose.x - m.origin.x()),
+                                static_cast<float>(pose.y - m.origin.y()),
+                                static_cast<float>(sensor_height - m.z0));
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    const double a = pose.phi + scan.angles[i];
+    const double r = std::clamp(scan.hit[i] ? scan.ranges[i] : scan.max_range, 0.0, scan.max_range);
+    const octomap::point3d end(origin.x() + static_cast<float>(r * std::cos(a)),
+                               origin.y() + static_cast<float>(r * std::sin(a)), origin.z());
+    // computeRayKeys lists the voxels from the origin's up to, excluding, the end voxel.
+    if (m.tree.computeRayKeys(origin, end, m.ray)) {
+      for (const auto& k : m.ray) m.add(k, false);
+    }
+    if (scan.hit[i]) {
+      octomap::OcTreeKey k;
+      if (m.tree.coordToKeyChecked(end, k)) m.add(k, true);
+    }
+  }
+
+  // Touched map cells: the cell holding each updated voxel's centre, if inside the map.
+  touched_.clear();
+  if (++stamp_ == 0) {
+    std::fill(touched_stamp_.begin(), touched_stamp_.end(), 0u);
+    stamp_ = 1;
+  }
+  const int n = m.ratio;
+  for (std::size_t j = 0; j < m.entry_key.size(); ++j) {
+    const octomap::OcTreeKey& k = m.entry_key[j];
+    m.tree.updateNode(k, m.entry_occ[j] != 0, /*lazy_eval=*/true);
+    const int vz = static_cast<int>(k[2]) - static_cast<int>(kKeyCentre);
+    if (vz < 0 || vz >= n) continue;  // outside the height band
+    const int vx = static_cast<int>(k[0]) - static_cast<int>(kKeyCentre);
+    const int vy = static_cast<int>(k[1]) - static_cast<int>(kKeyCentre);
+    // floor division: voxel v covers [v res, (v+1) res); its centre lies in cell floor(v / n).
+    const int ix = vx >= 0 ? vx / n : -((-vx + n - 1) / n);
+    const int iy = vy >= 0 ? vy / n : -((-vy + n - 1) / n);
+    if (ix < 0 || iy < 0 || ix >= spec_.width || iy >= spec_.height) continue;
+    const auto lin = static_cast<std::uint32_t>(iy * spec_.width + ix);
+    if (touched_stamp_[lin] != stamp_) {
+      touched_stamp_[lin] = stamp_;
+      touched_.push_back(lin);
+    }
+  }
+}
+
+void OccupancyMap::project_cell(std::uint32_t linear, float* out) const {
+  const Impl& m = *impl_;
+  const std::size_t mm = spec_.size();
+  const int ix = static_cast<int>(linear % static_cast<std::uint32_t>(spec_.width));
+  const int iy = static_cast<int>(linear / static_cast<std::uint32_t>(spec_.width));
+  const int n = m.ratio;
+  float best = -std::numeric_limits<float>::infinity();
+  bool known = false;
+  if (!std::isnan(m.z0)) {
+    const auto kx = static_cast<std::uint32_t>(static_cast<int>(kKeyCentre) + ix * n);
+    const auto ky = static_cast<std::uint32_t>(static_cast<int>(kKeyCentre) + iy * n);
+    if (m.fast_depth >= 0) {
+      // One octree node covers exactly this cell's column inside the band.
+      const octomap::OcTreeKey key(static_cast<octomap::key_type>(kx),
+                                   static_cast<octomap::key_type>(ky),
+                                   static_cast<octomap::key_type>(kKeyCentre));
+      const octomap::OcTreeNode* node = m.tree.search(key, static_cast<unsigned>(m.fast_depth));
+      if (node != nullptr) known = m.max_leaf(node, best);
+    } else {
+      for (int dz = 0; dz < n; ++dz) {
+        for (int dy = 0; dy < n; ++dy) {
+          for (int dx = 0; dx < n; ++dx) {
+            const octomap::OcTreeKey key(static_cast<octomap::key_type>(kx + static_cast<std::uint32_t>(dx)),
+                                         static_cast<octomap::key_type>(ky + static_cast<std::uint32_t>(dy)),
+                                         static_cast<octomap::key_type>(kKeyCentre + static_cast<std::uint32_t>(dz)));
+            const octomap::OcTreeNode* node = m.tree.search(key);
+            if (node != nullptr) {
+              known = true;
+              best = std::max(best, node->getLogOdds());
+            }
+          }
+        }
+      }
+    }
+  }
+  out[linear] = known ? static_cast<float>(octomap::probability(best)) : 0.0f;
+  out[mm + linear] = known ? 1.0f : 0.0f;
+}
+
+void OccupancyMap::project(float* out) const {
+  const auto mm = static_cast<std::uint32_t>(spec_.size());
+  for (std::uint32_t i = 0; i < mm; ++i) project_cell(i, out);
+}
+
+void OccupancyMap::project(Grid2D<float>& obstacle, Grid2D<float>& explored) const {
+  std::vector<float> buf(2 * spec_.size());
+  project(buf.data());
+  obstacle = Grid2D<float>(spec_);
+  explored = Grid2D<float>(spec_);
+  std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(spec_.size()),
+            obstacle.data().begin());
+  std::copy(buf.begin() + static_cast<std::ptrdiff_t>(spec_.size()), buf.end(),
+            explored.data().begin());
+}
+
+void OccupancyMap::project_incremental(float* out) const {
+  for (const std::uint32_t lin : touched_) project_cell(lin, out);
+}
+
+double OccupancyMap::voxel_probability(const Vec3& p) const {
+  const Impl& m = *impl_;
+  if (std::isnan(m.z0)) return -1.0;
+  octomap::OcTreeKey k;
+  const octomap::point3d q(static_cast<float>(p.x() - m.origin.x()),
+                           static_cast<float>(p.y() - m.origin.y()),
+                           static_cast<float>(p.z() - m.z0));
+  if (!m.tree.coordToKeyChecked(q, k)) return -1.0;
+  const octomap::OcTreeNode* node = m.tree.search(k);
+  return node != nullptr ? octomap::probability(node->getLogOdds()) : -1.0;
+}
+
+std::size_t OccupancyMap::leaf_count() const { return impl_->tree.getNumLeafNodes(); }
+
+}  // namespace wdt
