@@ -14,7 +14,7 @@ wdt_add_module(nn DEPS wdt::core Eigen3::Eigen)
 wdt_add_module(sim DEPS wdt::rf wdt::mapping wdt::planning PRIVATE_DEPS embree wdt::opencv)
 wdt_add_module(policy DEPS wdt::sim wdt::nn)
 wdt_add_module(eval DEPS wdt::policy PRIVATE_DEPS wdt::opencv)
-wdt_add_module(telemetry DEPS wdt::eval PRIVATE_DEPS PkgConfig::LCM)
+wdt_add_module(telemetry DEPS wdt::geometry PRIVATE_DEPS PkgConfig::LCM)
 
 add_subdirectory(apps)
 if(WDT_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)

@@ -1,0 +1,60 @@
+#pragma once
+/// What the benchmark runner records: one EpisodeRecord per (method, map, target, seed), optional
+/// per-step states for telemetry, and run progress. Plain data, shared by eval (metrics, reports)
+/// and telemetry (LCM). Poses are world frame (m, rad); the estimate is in the odometry frame
+/// anchored at the true start pose, so both are directly comparable.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "wdt/geometry/types.hpp"
+
+namespace wdt {
+
+/// Identifies one episode. Seeds are 0-based.
+struct EpisodeKey {
+  std::string method;   ///< navigator name: "oracle", "wan", "vslam", "pirl", ...
+  std::string map;      ///< map name, "P"
+  int target_id = 0;    ///< 1..10
+  int seed = 0;         ///< repeat index
+  bool operator==(const EpisodeKey&) const = default;
+};
+
+/// Outcome of one episode.
+struct EpisodeRecord {
+  EpisodeKey key;
+  int category = 0;          ///< 0 LOS, 1 1-NLOS, 2 2+-NLOS (the target's category from the map file)
+  bool success = false;      ///< reached within 0.5 m before the horizon
+  int actions = 0;           ///< primitive actions taken (F, L and R all count)
+  int fewest_actions = 0;    ///< fewest primitive actions possible from the start (NPL denominator)
+  int collisions = 0;        ///< forward moves blocked
+  double final_distance = 0; ///< m, true pose to target at the end
+  double wall_seconds = 0;   ///< time the episode took to simulate
+  std::vector<Pose2> true_path;       ///< true poses, one per primitive action (+ start)
+  std::vector<Pose2> estimated_path;  ///< odometry estimates, same length
+};
+
+/// One primitive step, for live telemetry.
+struct StepState {
+  EpisodeKey key;
+  int step = 0;                       ///< primitive action index within the episode
+  Pose2 true_pose;                    ///< after the action
+  Pose2 estimated_pose;               ///< after the action
+  int action = 0;                     ///< 0 F, 1 L, 2 R
+  std::array<float, 15> wireless{};   ///< 5 SNR dB, 5 AoA (rad, robot frame), 5 AoD (rad, world)
+  int n_paths = 0;                    ///< valid paths among the 5
+  int link_state = 2;                 ///< true link state at the true pose (0, 1, 2)
+  bool outage = false;
+};
+
+/// Progress of a whole run.
+struct RunProgress {
+  std::int64_t done = 0;      ///< episodes finished
+  std::int64_t total = 0;     ///< episodes planned
+  double elapsed_s = 0;
+  double rate_per_s = 0;      ///< episodes per second so far
+  double eta_s = 0;           ///< estimated seconds left
+};
+
+}  // namespace wdt
