@@ -1,0 +1,675 @@
+#include "wdt/rf/tracer.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+
+#include "scene/embree_access.hpp"
+#include "wdt/core/error.hpp"
+#include "wdt/core/progress.hpp"
+#include "wdt/core/thread_pool.hpp"
+#include "wdt/rf/materials.hpp"
+
+namespace wdt {
+
+void TracerConfig::validate() const {
+  radio.validate();
+  require(max_depth >= 0 && max_depth <= kMaxTraceDepth, "", "tracer.max_depth",
+          "must be in 0.." + std::to_string(kMaxTraceDepth));
+  require(rays >= 16 && rays <= 100000000, "", "tracer.rays", "must be in 16..1e8");
+  require(reception_factor > 0.0 && reception_factor <= 10.0, "", "tracer.reception_factor",
+          "must be in (0, 10]");
+}
+
+namespace {
+
+constexpr double kSegEps = 1e-4;      // m: start/end shrink of occlusion segments
+constexpr double kHitTol = 1e-3;      // m: a refined point must be hit within this distance
+constexpr double kEdgePush = 1e-3;    // m: diffraction point pushed off the wedge into the air
+constexpr std::uint32_t kNoFace = 0xFFFFFFFFu;
+
+struct RawHit {
+  bool hit = false;
+  double t = 0.0;
+  std::uint32_t prim = 0;
+};
+
+inline RawHit raw_intersect(RTCScene scene, const Vec3& o, const Vec3& d, double tnear,
+                            double tfar) {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh;
+  rh.ray.org_x = static_cast<float>(o.x());
+  rh.ray.org_y = static_cast<float>(o.y());
+  rh.ray.org_z = static_cast<float>(o.z());
+  rh.ray.dir_x = static_cast<float>(d.x());
+  rh.ray.dir_y = static_cast<float>(d.y());
+  rh.ray.dir_z = static_cast<float>(d.z());
+  rh.ray.tnear = static_cast<float>(tnear);
+  rh.ray.tfar = static_cast<float>(tfar);
+  rh.ray.time = 0.0f;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene, &ctx, &rh);
+  RawHit out;
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return out;
+  out.hit = true;
+  out.t = rh.ray.tfar;
+  out.prim = rh.hit.primID;
+  return out;
+}
+
+inline bool raw_occluded(RTCScene scene, const Vec3& o, const Vec3& d, double tnear, double tfar) {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRay ray;
+  ray.org_x = static_cast<float>(o.x());
+  ray.org_y = static_cast<float>(o.y());
+  ray.org_z = static_cast<float>(o.z());
+  ray.dir_x = static_cast<float>(d.x());
+  ray.dir_y = static_cast<float>(d.y());
+  ray.dir_z = static_cast<float>(d.z());
+  ray.tnear = static_cast<float>(tnear);
+  ray.tfar = static_cast<float>(tfar);
+  ray.time = 0.0f;
+  ray.mask = 0xFFFFFFFFu;
+  ray.id = 0;
+  ray.flags = 0;
+  rtcOccluded1(scene, &ctx, &ray);
+  return ray.tfar < 0.0f;
+}
+
+/// Candidate interaction sequence: up to kMaxTraceDepth face ids, packed 21 bits each (id + 1,
+/// 0 = none) into two words; ordered so that sorting groups equal sequences.
+struct SeqKey {
+  std::uint64_t lo = 0, hi = 0;
+  bool operator==(const SeqKey&) const = default;
+  bool operator<(const SeqKey& o) const { return std::tie(hi, lo) < std::tie(o.hi, o.lo); }
+  void set(int i, std::uint32_t face) {
+    const std::uint64_t v = static_cast<std::uint64_t>(face) + 1u;
+    if (i < 3) lo |= v << (21 * i);
+    else hi |= v << (21 * (i - 3));
+  }
+  std::uint32_t get(int i) const {
+    const std::uint64_t w = i < 3 ? lo >> (21 * i) : hi >> (21 * (i - 3));
+    return static_cast<std::uint32_t>(w & 0x1FFFFFu) - 1u;  // kNoFace when empty
+  }
+  int size() const {
+    int n = 0;
+    while (n < kMaxTraceDepth && get(n) != kNoFace) ++n;
+    return n;
+  }
+};
+
+struct Deposit {
+  std::uint32_t cell;
+  SeqKey key;
+};
+
+}  // namespace
+
+struct Tracer::Impl {
+  Scene scene;
+  RTCScene rtc = nullptr;
+  TracerConfig config;
+  std::vector<PlanarFace> faces;
+  std::vector<std::uint32_t> tri_face;
+  std::vector<WedgeEdge> edges;
+  std::array<Complex, kMaterialCount> eta{};
+
+  void build_faces();
+  void build_edges();
+
+  std::uint32_t face_of(std::uint32_t prim) const { return tri_face[prim]; }
+  bool blocked(const Vec3& a, const Vec3& b) const {
+    const Vec3 d = b - a;
+    const double len = d.norm();
+    if (len <= 2 * kSegEps) return false;
+    return raw_occluded(rtc, a, d / len, kSegEps, len - kSegEps);
+  }
+
+  void shoot(const Vec3& tx, const GridSpec& grid, double rx_z, const std::vector<std::uint8_t>& mask,
+             int ray_begin, int ray_end, std::vector<Deposit>& out, std::uint64_t& rays) const;
+  void deposit_segment(const Vec3& o, const Vec3& u, double len, double d0, double alpha,
+                       const GridSpec& grid, double rx_z, const std::vector<std::uint8_t>& mask,
+                       SeqKey key, std::vector<Deposit>& out) const;
+  bool refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path,
+              std::uint64_t& checks) const;
+  bool diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_id, TracedPath& path,
+                std::uint64_t& checks) const;
+  std::vector<std::uint32_t> visible_edges(const Vec3& tx, double rx_z, std::uint64_t& checks) const;
+  void finish(TracedPath& p) const;
+  void trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys, std::size_t n_keys,
+                  const std::vector<std::uint32_t>& vis_edges, std::vector<TracedPath>& out,
+                  std::uint64_t& checks) const;
+};
+
+// ---- preprocessing ---------------------------------------------------------------------------
+
+namespace {
+struct UnionFind {
+  std::vector<std::uint32_t> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return;
+    if (a < b) parent[b] = a;  // smallest index is the root: ids independent of edge order
+    else parent[a] = b;
+  }
+};
+
+struct EdgeKeyHash {
+  std::size_t operator()(std::uint64_t k) const { return std::hash<std::uint64_t>()(k * 0x9E3779B97F4A7C15ull); }
+};
+
+/// Welds vertices closer than 1e-5 m (meshes often duplicate corners per face or per box).
+struct WeldKeyHash {
+  std::size_t operator()(const std::array<std::int64_t, 3>& k) const {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (const std::int64_t v : k) h = (h ^ static_cast<std::uint64_t>(v)) * 0x100000001B3ull;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+std::vector<std::uint32_t> weld_vertices(const TriangleMesh& mesh) {
+  std::unordered_map<std::array<std::int64_t, 3>, std::uint32_t, WeldKeyHash> ids;
+  std::vector<std::uint32_t> out(mesh.vertices.size());
+  ids.reserve(mesh.vertices.size() * 2);
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const auto& v = mesh.vertices[i];
+    auto q = [](float c) { return static_cast<std::int64_t>(std::llround(static_cast<double>(c) * 1e5)); };
+    auto [it, inserted] = ids.emplace(std::array<std::int64_t, 3>{q(v.x()), q(v.y()), q(v.z())},
+                                      static_cast<std::uint32_t>(i));
+    out[i] = it->second;
+  }
+  return out;
+}
+}  // namespace
+
+void Tracer::Impl::build_faces() {
+  const TriangleMesh& mesh = scene.mesh();
+  const auto& normals = detail::triangle_normals(scene);
+  const std::size_t nt = mesh.triangles.size();
+  const std::vector<std::uint32_t> weld = weld_vertices(mesh);
+  auto vid = [&](std::size_t t, int k) { return weld[static_cast<std::size_t>(mesh.triangles[t][k])]; };
+  auto vpos = [&](std::size_t t, int k) {
+    return Vec3(mesh.vertices[static_cast<std::size_t>(mesh.triangles[t][k])].cast<double>());
+  };
+
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>, EdgeKeyHash> edge_tris;
+  edge_tris.reserve(nt * 3);
+  for (std::size_t t = 0; t < nt; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = vid(t, k), b = vid(t, (k + 1) % 3);
+      if (a == b) continue;
+      if (a > b) std::swap(a, b);
+      edge_tris[(static_cast<std::uint64_t>(a) << 32) | b].push_back(static_cast<std::uint32_t>(t));
+    }
+  }
+  UnionFind uf(nt);
+  for (const auto& [key, tris] : edge_tris) {
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+      for (std::size_t j = i + 1; j < tris.size(); ++j) {
+        const std::uint32_t t1 = tris[i], t2 = tris[j];
+        if (mesh.materials[t1] != mesh.materials[t2]) continue;
+        if (normals[t1].dot(normals[t2]) < 1.0 - 1e-6) continue;
+        bool coplanar = true;
+        for (int k = 0; k < 3; ++k)
+          coplanar = coplanar && std::abs(normals[t1].dot(vpos(t2, k) - vpos(t1, 0))) < 1e-5;
+        if (coplanar) uf.unite(t1, t2);
+      }
+    }
+  }
+  // Face ids in order of each group's smallest triangle index.
+  tri_face.assign(nt, kNoFace);
+  std::vector<std::uint32_t> root_face(nt, kNoFace);
+  std::vector<Vec3> nsum;
+  std::vector<Vec3> csum;
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::uint32_t r = uf.find(static_cast<std::uint32_t>(t));
+    if (root_face[r] == kNoFace) {
+      root_face[r] = static_cast<std::uint32_t>(faces.size());
+      faces.push_back(PlanarFace{});
+      faces.back().material = mesh.materials[t];
+      nsum.emplace_back(Vec3::Zero());
+      csum.emplace_back(Vec3::Zero());
+    }
+    const std::uint32_t f = root_face[r];
+    tri_face[t] = f;
+    const Vec3 a = vpos(t, 0), b = vpos(t, 1), c = vpos(t, 2);
+    const Vec3 cr = (b - a).cross(c - a);
+    const double area = 0.5 * cr.norm();
+    faces[f].area += area;
+    nsum[f] += area * normals[t];
+    csum[f] += area * (a + b + c) / 3.0;
+  }
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const double area = faces[f].area;
+    faces[f].normal = nsum[f].norm() > 0 ? Vec3(nsum[f].normalized()) : Vec3(0, 0, 1);
+    const Vec3 centroid = area > 0 ? Vec3(csum[f] / area) : Vec3::Zero();
+    faces[f].offset = faces[f].normal.dot(centroid);
+  }
+
+  // Wedge edges: vertical, exactly two triangles of different faces, convex.
+  std::vector<std::pair<std::uint64_t, WedgeEdge>> found;
+  for (const auto& [key, tris] : edge_tris) {
+    if (tris.size() != 2) continue;
+    const std::uint32_t t1 = tris[0], t2 = tris[1];
+    if (tri_face[t1] == tri_face[t2]) continue;
+    const auto a_id = static_cast<std::uint32_t>(key >> 32), b_id = static_cast<std::uint32_t>(key & 0xFFFFFFFFu);
+    const Vec3 a = mesh.vertices[a_id].cast<double>(), b = mesh.vertices[b_id].cast<double>();
+    const Vec3 d = b - a;
+    if (d.norm() < 1e-3 || std::abs(d.z()) < 0.99 * d.norm()) continue;
+    const Vec3& n1 = normals[t1];
+    const Vec3& n2 = normals[t2];
+    if (n1.dot(n2) > 1.0 - 1e-6) continue;  // coplanar (different material): no wedge
+    // Convex: the other triangle's vertices lie behind the first triangle's plane.
+    double behind = 0.0;
+    for (int k = 0; k < 3; ++k) behind = std::min(behind, n1.dot(vpos(t2, k) - a));
+    if (behind > -1e-6) continue;
+    WedgeEdge e;
+    e.a = a.z() <= b.z() ? a : b;
+    e.b = a.z() <= b.z() ? b : a;
+    e.n1 = n1;
+    e.n2 = n2;
+    found.emplace_back(key, e);
+  }
+  // Deterministic order (hash-map iteration order is not).
+  std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (auto& [key, e] : found) edges.push_back(e);
+}
+
+Tracer::Tracer(const Scene& scene, const TracerConfig& config) : impl_(std::make_unique<Impl>()) {
+  config.validate();
+  if (!scene.valid()) throw Error("tracer: the scene is empty");
+  impl_->scene = scene;
+  impl_->rtc = detail::embree_scene(scene);
+  impl_->config = config;
+  for (int m = 0; m < kMaterialCount; ++m)
+    impl_->eta[static_cast<std::size_t>(m)] =
+        relative_permittivity(static_cast<Material>(m), config.radio.frequency_hz);
+  impl_->build_faces();
+  if (impl_->faces.size() >= 0x1FFFFFu) throw Error("tracer: more than 2^21 planar faces");
+}
+
+Tracer::~Tracer() = default;
+const TracerConfig& Tracer::config() const { return impl_->config; }
+const std::vector<PlanarFace>& Tracer::faces() const { return impl_->faces; }
+const std::vector<std::uint32_t>& Tracer::triangle_faces() const { return impl_->tri_face; }
+const std::vector<WedgeEdge>& Tracer::edges() const { return impl_->edges; }
+
+// ---- shooting and bouncing -------------------------------------------------------------------
+
+void Tracer::Impl::deposit_segment(const Vec3& o, const Vec3& u, double len, double d0,
+                                   double alpha, const GridSpec& grid, double rx_z,
+                                   const std::vector<std::uint8_t>& mask, SeqKey key,
+                                   std::vector<Deposit>& out) const {
+  const double k = config.reception_factor * alpha;
+  const double r_max = k * (d0 + len);
+  // Part of the segment within r_max of the receiver plane.
+  double s0 = 0.0, s1 = len;
+  if (std::abs(u.z()) > 1e-12) {
+    double a = (rx_z - r_max - o.z()) / u.z(), b = (rx_z + r_max - o.z()) / u.z();
+    if (a > b) std::swap(a, b);
+    s0 = std::max(s0, a);
+    s1 = std::min(s1, b);
+  } else if (std::abs(o.z() - rx_z) > r_max) {
+    return;
+  }
+  if (s0 > s1) return;
+  const double ay = o.y() + s0 * u.y(), by = o.y() + s1 * u.y();
+  const double inv = 1.0 / grid.cell;
+  const int iy0 = std::max(0, static_cast<int>(std::floor((std::min(ay, by) - r_max - grid.origin.y()) * inv - 0.5)));
+  const int iy1 = std::min(grid.height - 1, static_cast<int>(std::ceil((std::max(ay, by) + r_max - grid.origin.y()) * inv - 0.5)));
+  for (int iy = iy0; iy <= iy1; ++iy) {
+    const double cy = grid.origin.y() + (iy + 0.5) * grid.cell;
+    // s-range of the sub-segment whose y is within r_max of this row.
+    double t0 = s0, t1 = s1;
+    if (std::abs(u.y()) > 1e-12) {
+      double a = (cy - r_max - o.y()) / u.y(), b = (cy + r_max - o.y()) / u.y();
+      if (a > b) std::swap(a, b);
+      t0 = std::max(t0, a);
+      t1 = std::min(t1, b);
+      if (t0 > t1) continue;
+    } else if (std::abs(o.y() - cy) > r_max) {
+      continue;
+    }
+    const double x0 = std::min(o.x() + t0 * u.x(), o.x() + t1 * u.x()) - r_max;
+    const double x1 = std::max(o.x() + t0 * u.x(), o.x() + t1 * u.x()) + r_max;
+    const int ix0 = std::max(0, static_cast<int>(std::floor((x0 - grid.origin.x()) * inv - 0.5)));
+    const int ix1 = std::min(grid.width - 1, static_cast<int>(std::ceil((x1 - grid.origin.x()) * inv - 0.5)));
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const std::size_t lin = static_cast<std::size_t>(iy) * static_cast<std::size_t>(grid.width) + static_cast<std::size_t>(ix);
+      if (mask[lin] == 0) continue;
+      const Vec3 c(grid.origin.x() + (ix + 0.5) * grid.cell, cy, rx_z);
+      const double s = std::clamp((c - o).dot(u), 0.0, len);
+      const double dist2 = (o + s * u - c).squaredNorm();
+      const double r = k * (d0 + s);
+      if (dist2 <= r * r) out.push_back(Deposit{static_cast<std::uint32_t>(lin), key});
+    }
+  }
+}
+
+void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
+                         const std::vector<std::uint8_t>& mask, int ray_begin, int ray_end,
+                         std::vector<Deposit>& out, std::uint64_t& rays) const {
+  const int n = config.rays;
+  const double alpha = std::sqrt(4.0 * kPi / n);  // mean angular spacing of the rays, rad
+  const double golden = kPi * (3.0 - std::sqrt(5.0));
+  const Aabb3& box = scene.bounds();
+  const double far = 2.0 * (box.hi - box.lo).norm() + 1.0;
+  for (int i = ray_begin; i < ray_end; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / n;
+    const double rxy = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const double phi = golden * i;
+    Vec3 d(rxy * std::cos(phi), rxy * std::sin(phi), z);
+    Vec3 o = tx;
+    double travelled = 0.0;
+    SeqKey key;
+    for (int depth = 0; depth <= config.max_depth; ++depth) {
+      const RawHit h = raw_intersect(rtc, o, d, depth == 0 ? 0.0 : kSegEps, far);
+      ++rays;
+      const double len = h.hit ? h.t : far;
+      if (depth > 0) deposit_segment(o, d, len, travelled, alpha, grid, rx_z, mask, key, out);
+      if (!h.hit || depth == config.max_depth) break;
+      const std::uint32_t f = face_of(h.prim);
+      const Vec3& nrm = faces[f].normal;
+      o = o + len * d;
+      travelled += len;
+      d = d - 2.0 * d.dot(nrm) * nrm;
+      key.set(depth, f);
+    }
+  }
+}
+
+// ---- exact paths -----------------------------------------------------------------------------
+
+void Tracer::Impl::finish(TracedPath& p) const {
+  const int n = p.n_interactions;
+  double len = 0.0;
+  for (int i = 0; i <= n; ++i) len += (p.points[static_cast<std::size_t>(i + 1)] - p.points[static_cast<std::size_t>(i)]).norm();
+  p.length_m = len;
+  p.delay_s = len / kSpeedOfLight;
+  p.snr_db = path_snr_db(config.radio, len, p.interaction_loss_db);
+  p.aod = azimuth(Vec3(p.points[1] - p.points[0]));
+  p.aoa = azimuth(Vec3(p.points[static_cast<std::size_t>(n)] - p.points[static_cast<std::size_t>(n + 1)]));
+}
+
+bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path,
+                          std::uint64_t& checks) const {
+  const int n = key.size();
+  std::array<Vec3, kMaxTraceDepth + 1> img;
+  img[0] = tx;
+  for (int j = 0; j < n; ++j) {
+    const std::uint32_t f = key.get(j);
+    if (j > 0 && f == key.get(j - 1)) return false;  // the same plane twice in a row
+    const PlanarFace& pf = faces[f];
+    const Vec3& p = img[static_cast<std::size_t>(j)];
+    img[static_cast<std::size_t>(j + 1)] = p - 2.0 * (pf.normal.dot(p) - pf.offset) * pf.normal;
+  }
+  path.n_interactions = n;
+  path.points[0] = tx;
+  path.points[static_cast<std::size_t>(n + 1)] = rx;
+  Vec3 target = rx;
+  for (int j = n; j >= 1; --j) {
+    const PlanarFace& pf = faces[key.get(j - 1)];
+    const Vec3& im = img[static_cast<std::size_t>(j)];
+    const double da = pf.normal.dot(target) - pf.offset;
+    const double db = pf.normal.dot(im) - pf.offset;
+    if (da * db >= 0.0 || std::abs(da - db) < 1e-12) return false;  // not on opposite sides
+    const double t = da / (da - db);
+    target = target + t * (im - target);
+    path.points[static_cast<std::size_t>(j)] = target;
+    path.kinds[static_cast<std::size_t>(j - 1)] = Interaction::kReflection;
+    path.ids[static_cast<std::size_t>(j - 1)] = key.get(j - 1);
+  }
+  // Every segment: the next face is the first thing hit (exactly at the refined point), and the
+  // last segment reaches the receiver unobstructed.
+  for (int i = 0; i < n; ++i) {
+    const Vec3& a = path.points[static_cast<std::size_t>(i)];
+    const Vec3& b = path.points[static_cast<std::size_t>(i + 1)];
+    const Vec3 d = b - a;
+    const double len = d.norm();
+    if (len < 1e-6) return false;
+    ++checks;
+    const RawHit h = raw_intersect(rtc, a, d / len, i == 0 ? 0.0 : kSegEps, len + kHitTol);
+    if (!h.hit || face_of(h.prim) != key.get(i) || h.t < len - kHitTol - 1e-5 * len) return false;
+  }
+  ++checks;
+  if (blocked(path.points[static_cast<std::size_t>(n)], rx)) return false;
+  // Polarisation-tracked reflection loss (vertical dipole at the Tx, DESIGN.md 3.2).
+  Vec3 k_in = (path.points[1] - tx).normalized();
+  Vec3c e = vertical_polarisation(k_in).cast<Complex>();
+  for (int i = 0; i < n; ++i) {
+    const PlanarFace& pf = faces[key.get(i)];
+    e = reflect_field(e, k_in, pf.normal, eta[static_cast<std::size_t>(pf.material)]);
+    k_in = (path.points[static_cast<std::size_t>(i + 2)] - path.points[static_cast<std::size_t>(i + 1)]).normalized();
+  }
+  const double power = e.squaredNorm();
+  if (!(power > 0.0)) return false;
+  path.interaction_loss_db = -10.0 * std::log10(power);
+  finish(path);
+  return true;
+}
+
+bool Tracer::Impl::diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_id, TracedPath& path,
+                            std::uint64_t& checks) const {
+  const WedgeEdge& e = edges[edge_id];
+  const Vec3 axis = e.b - e.a;
+  const double elen = axis.norm();
+  const Vec3 u = axis / elen;
+  const double ta = (tx - e.a).dot(u), tb = (rx - e.a).dot(u);
+  const double ra = (tx - e.a - ta * u).norm(), rb = (rx - e.a - tb * u).norm();
+  if (ra + rb < 1e-9 || ra < 1e-6 || rb < 1e-6) return false;
+  // Keller's law: equal angles with the edge <=> the unfolded straight line.
+  const double t = ta + (tb - ta) * ra / (ra + rb);
+  if (t < 1e-3 || t > elen - 1e-3) return false;
+  const Vec3 q = e.a + t * u;
+  // Geometric shadow of this wedge: the direct line passes through its interior.
+  const Vec3 dl = rx - tx;
+  const double s = std::clamp((q - tx).dot(dl) / dl.squaredNorm(), 0.0, 1.0);
+  const Vec3 v = tx + s * dl - q;
+  if (!(e.n1.dot(v) < 0.0 && e.n2.dot(v) < 0.0)) return false;  // lit side: no extra path
+  const double h = v.norm();
+  const Vec3 q_air = q + kEdgePush * (e.n1 + e.n2).normalized();
+  checks += 1;
+  if (blocked(tx, q_air)) return false;
+  checks += 1;
+  if (blocked(q_air, rx)) return false;
+  const double d1 = (q - tx).norm(), d2 = (rx - q).norm();
+  const double nu = fresnel_kirchhoff_nu(h, d1, d2, config.radio.wavelength_m());
+  path.n_interactions = 1;
+  path.points[0] = tx;
+  path.points[1] = q;
+  path.points[2] = rx;
+  path.kinds[0] = Interaction::kDiffraction;
+  path.ids[0] = edge_id;
+  path.interaction_loss_db = knife_edge_loss_db(nu);
+  finish(path);
+  return true;
+}
+
+std::vector<std::uint32_t> Tracer::Impl::visible_edges(const Vec3& tx, double rx_z,
+                                                        std::uint64_t& checks) const {
+  std::vector<std::uint32_t> out;
+  if (!config.diffraction) return out;
+  const double zlo = std::min(tx.z(), rx_z), zhi = std::max(tx.z(), rx_z);
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const WedgeEdge& e = edges[i];
+    if (e.b.z() < zlo || e.a.z() > zhi) continue;  // Keller points lie between the two heights
+    const Vec3 push = kEdgePush * (e.n1 + e.n2).normalized();
+    bool vis = false;
+    for (int k = 0; k <= 4 && !vis; ++k) {
+      const double z = std::clamp(zlo + (zhi - zlo) * k / 4.0, e.a.z() + 1e-3, e.b.z() - 1e-3);
+      const Vec3 q(e.a.x(), e.a.y(), z);
+      ++checks;
+      vis = !blocked(tx, q + push);
+    }
+    if (vis) out.push_back(static_cast<std::uint32_t>(i));
+  }
+  return out;
+}
+
+void Tracer::Impl::trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys, std::size_t n_keys,
+                              const std::vector<std::uint32_t>& vis_edges,
+                              std::vector<TracedPath>& out, std::uint64_t& checks) const {
+  TracedPath p;
+  ++checks;
+  if (!blocked(tx, rx)) {
+    p.n_interactions = 0;
+    p.points[0] = tx;
+    p.points[1] = rx;
+    p.interaction_loss_db = 0.0;
+    finish(p);
+    out.push_back(p);
+  }
+  for (std::size_t i = 0; i < n_keys; ++i) {
+    if (i > 0 && keys[i] == keys[i - 1]) continue;
+    TracedPath r;
+    if (refine(tx, rx, keys[i], r, checks)) out.push_back(r);
+  }
+  for (const std::uint32_t e : vis_edges) {
+    TracedPath d;
+    if (diffract(tx, rx, e, d, checks)) out.push_back(d);
+  }
+}
+
+std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const GridSpec& grid,
+                                                        double rx_z,
+                                                        const std::vector<std::uint8_t>& mask,
+                                                        ThreadPool& pool, Progress* progress,
+                                                        TraceCounters* counters) const {
+  const Impl& im = *impl_;
+  if (mask.size() != grid.size()) throw Error("trace_grid: mask size does not match the grid");
+  if (!tx.allFinite()) throw Error("trace_grid: transmitter position is not finite");
+  std::vector<std::vector<TracedPath>> result(grid.size());
+
+  // 1. Shoot and bounce, in fixed chunks of rays (results independent of the thread count).
+  std::vector<std::vector<Deposit>> chunks;
+  std::vector<std::uint64_t> sbr_counts;
+  if (im.config.max_depth > 0) {
+    constexpr int kChunk = 512;
+    const int n_chunks = (im.config.rays + kChunk - 1) / kChunk;
+    chunks.resize(static_cast<std::size_t>(n_chunks));
+    sbr_counts.assign(static_cast<std::size_t>(n_chunks), 0);
+    pool.parallel_for(static_cast<std::size_t>(n_chunks), [&](std::size_t c) {
+      const int b = static_cast<int>(c) * kChunk;
+      im.shoot(tx, grid, rx_z, mask, b, std::min(im.config.rays, b + kChunk), chunks[c], sbr_counts[c]);
+    });
+  }
+  // 2. Bucket candidates per cell (counting sort, chunk order), sorted and unique per cell later.
+  std::vector<std::size_t> offset(grid.size() + 1, 0);
+  for (const auto& ch : chunks)
+    for (const Deposit& d : ch) ++offset[d.cell + 1];
+  for (std::size_t i = 1; i < offset.size(); ++i) offset[i] += offset[i - 1];
+  const std::size_t n_keys = offset[grid.size()];
+  std::vector<SeqKey> keys(n_keys);
+  {
+    std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
+    for (const auto& ch : chunks)
+      for (const Deposit& d : ch) keys[fill[d.cell]++] = d.key;
+  }
+  chunks.clear();
+  chunks.shrink_to_fit();
+
+  // 3. Refine per receiver cell.
+  std::uint64_t vis_edge_checks = 0;
+  const std::vector<std::uint32_t> vis = im.visible_edges(tx, rx_z, vis_edge_checks);
+  std::vector<std::size_t> cells;
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    if (mask[i] != 0) cells.push_back(i);
+  std::vector<std::uint64_t> checks(cells.size(), 0);
+  pool.parallel_for(cells.size(), [&](std::size_t j) {
+    const std::size_t lin = cells[j];
+    const Vec2 c = grid.center(grid.unlinear(lin));
+    SeqKey* kb = keys.data() + offset[lin];
+    SeqKey* ke = keys.data() + offset[lin + 1];
+    std::sort(kb, ke);
+    im.trace_cell(tx, Vec3(c.x(), c.y(), rx_z), kb, static_cast<std::size_t>(ke - kb), vis,
+                  result[lin], checks[j]);
+    if (progress != nullptr) progress->tick();
+  }, 16);
+  if (counters != nullptr) {
+    counters->sbr_rays += std::accumulate(sbr_counts.begin(), sbr_counts.end(), std::uint64_t{0});
+    counters->check_rays += std::accumulate(checks.begin(), checks.end(), std::uint64_t{0}) +
+                            static_cast<std::uint64_t>(vis_edge_checks);
+  }
+  return result;
+}
+
+std::vector<TracedPath> Tracer::trace(const Vec3& tx, const Vec3& rx) const {
+  GridSpec g;
+  g.cell = 1.0;
+  g.origin = Vec2(rx.x() - 0.5, rx.y() - 0.5);
+  g.width = 1;
+  g.height = 1;
+  ThreadPool pool(1);
+  auto r = trace_grid(tx, g, rx.z(), std::vector<std::uint8_t>(1, 1), pool);
+  return std::move(r[0]);
+}
+
+// ---- channel ---------------------------------------------------------------------------------
+
+Channel make_channel(std::vector<TracedPath> paths, const RadioConfig& radio) {
+  auto key_less = [](const TracedPath& a, const TracedPath& b) {
+    if (a.snr_db != b.snr_db) return a.snr_db > b.snr_db;
+    if (a.length_m != b.length_m) return a.length_m < b.length_m;
+    if (a.n_interactions != b.n_interactions) return a.n_interactions < b.n_interactions;
+    for (int i = 0; i < a.n_interactions; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (a.kinds[k] != b.kinds[k]) return a.kinds[k] < b.kinds[k];
+      if (a.ids[k] != b.ids[k]) return a.ids[k] < b.ids[k];
+    }
+    return false;
+  };
+  std::sort(paths.begin(), paths.end(), key_less);
+  Channel ch;
+  double power = 0.0;
+  int fewest = 1000;
+  int detected = 0;
+  for (const TracedPath& p : paths) {
+    if (!(p.snr_db >= radio.detection_snr_db)) continue;
+    power += std::pow(10.0, p.snr_db / 10.0);
+    fewest = std::min(fewest, p.n_interactions);
+    if (detected < radio.max_paths && detected < kMaxPaths) {
+      Path& q = ch.paths[static_cast<std::size_t>(detected)];
+      q.snr_db = static_cast<float>(p.snr_db);
+      q.aoa = static_cast<float>(p.aoa);
+      q.aod = static_cast<float>(p.aod);
+      q.delay_s = static_cast<float>(p.delay_s);
+      q.length_m = static_cast<float>(p.length_m);
+      q.interactions = static_cast<std::uint8_t>(p.n_interactions);
+      std::uint8_t kinds = 0;
+      for (int i = 0; i < p.n_interactions && i < 8; ++i)
+        if (p.kinds[static_cast<std::size_t>(i)] == Interaction::kDiffraction)
+          kinds = static_cast<std::uint8_t>(kinds | (1u << i));
+      q.kinds = kinds;
+    }
+    ++detected;
+  }
+  ch.n_paths = static_cast<std::uint8_t>(std::min({detected, radio.max_paths, kMaxPaths}));
+  ch.outage = detected == 0;
+  if (ch.outage) {
+    ch.link_state = LinkState::kNlos2;
+    ch.total_snr_db = -100.0f;
+  } else {
+    ch.total_snr_db = static_cast<float>(10.0 * std::log10(power));
+    ch.link_state = fewest == 0 ? LinkState::kLos : fewest == 1 ? LinkState::kNlos1 : LinkState::kNlos2;
+  }
+  return ch;
+}
+
+}  // namespace wdt
