@@ -1,0 +1,265 @@
+// Tracer checks against closed forms: image method, Fresnel loss, knife-edge loss, link state.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "wdt/rf/materials.hpp"
+#include "wdt/rf/tracer.hpp"
+
+namespace wdt {
+namespace {
+
+constexpr double kF = 28e9;
+
+Scene make_scene(const std::vector<std::pair<Vec3, Vec3>>& boxes, Material m) {
+  TriangleMesh mesh;
+  for (const auto& [lo, hi] : boxes) mesh.add_box(lo, hi, m);
+  return Scene(std::move(mesh));
+}
+
+std::uint32_t face_at(const Scene& scene, const Tracer& tracer, const Vec3& from, const Vec3& dir) {
+  const RayHit h = scene.intersect(from, dir.normalized());
+  EXPECT_TRUE(h.hit);
+  return tracer.triangle_faces()[h.triangle];
+}
+
+const TracedPath* find_path(const std::vector<TracedPath>& paths,
+                            std::initializer_list<std::uint32_t> faces) {
+  for (const TracedPath& p : paths) {
+    if (p.n_interactions != static_cast<int>(faces.size())) continue;
+    bool same = true;
+    int i = 0;
+    for (const std::uint32_t f : faces) {
+      same = same && p.kinds[static_cast<std::size_t>(i)] == Interaction::kReflection &&
+             p.ids[static_cast<std::size_t>(i)] == f;
+      ++i;
+    }
+    if (same) return &p;
+  }
+  return nullptr;
+}
+
+double expected_vertical_loss(const Vec3& k, const Vec3& n, Complex eta) {
+  // Independent restatement: power split of the vertical E-field into TE (along k x n) and TM.
+  const Vec3 e = (Vec3::UnitZ() - k.z() * k).normalized();
+  const double fs = std::pow(e.dot(k.cross(n).normalized()), 2.0);
+  const double th = std::acos(std::abs(k.dot(n)));
+  return -10.0 * std::log10(fs * std::norm(fresnel_te(eta, th)) +
+                            (1.0 - fs) * std::norm(fresnel_tm(eta, th)));
+}
+
+TEST(Tracer, FacesMergeCoplanarTriangles) {
+  const Scene scene = make_scene({{Vec3(5, -10, 0), Vec3(5.2, 10, 3)}}, Material::kConcrete);
+  const Tracer tracer(scene, TracerConfig{});
+  EXPECT_EQ(tracer.faces().size(), 6u);  // a box: 12 triangles, 6 planar faces
+  // A box has 4 vertical edges, all convex wedges.
+  EXPECT_EQ(tracer.edges().size(), 4u);
+  for (const PlanarFace& f : tracer.faces()) EXPECT_NEAR(f.normal.norm(), 1.0, 1e-12);
+}
+
+TEST(Tracer, LosMatchesFriis) {
+  const Scene scene = make_scene({{Vec3(50, 50, 0), Vec3(51, 51, 3)}}, Material::kConcrete);
+  const Tracer tracer(scene, TracerConfig{});
+  const Vec3 tx(0, 0, 1.5), rx(3, 4, 1.0);
+  const auto paths = tracer.trace(tx, rx);
+  ASSERT_EQ(paths.size(), 1u);
+  const TracedPath& p = paths[0];
+  EXPECT_EQ(p.n_interactions, 0);
+  const double d = (rx - tx).norm();
+  EXPECT_NEAR(p.length_m, d, 1e-12);
+  EXPECT_NEAR(p.delay_s, d / kSpeedOfLight, 1e-18);
+  EXPECT_NEAR(p.snr_db, path_snr_db(RadioConfig{}, d, 0.0), 1e-9);
+  EXPECT_NEAR(p.aod, std::atan2(4.0, 3.0), 1e-12);
+  EXPECT_NEAR(p.aoa, std::atan2(-4.0, -3.0), 1e-12);
+}
+
+class OneWall : public ::testing::TestWithParam<double> {};
+
+TEST_P(OneWall, ReflectionEqualsImageMethodAndFresnel) {
+  const Scene scene = make_scene({{Vec3(5, -10, 0), Vec3(5.2, 10, 3)}}, Material::kConcrete);
+  const Tracer tracer(scene, TracerConfig{});
+  const Vec3 tx(0, 0, 1.5), rx(1, 3, GetParam());
+  const auto paths = tracer.trace(tx, rx);
+  const std::uint32_t wall = face_at(scene, tracer, tx, Vec3(1, 0, 0));
+  const TracedPath* p = find_path(paths, {wall});
+  ASSERT_NE(p, nullptr);
+  // Image of the Tx in the plane x = 5, and the point where rx -> image crosses it.
+  const Vec3 image(10, 0, 1.5);
+  const double len = (image - rx).norm();
+  const double s = (5.0 - rx.x()) / (image.x() - rx.x());
+  const Vec3 q = rx + s * (image - rx);
+  EXPECT_NEAR(p->length_m, len, 1e-6);
+  EXPECT_NEAR(p->delay_s, len / kSpeedOfLight, 1e-15);
+  EXPECT_NEAR((p->points[1] - q).norm(), 0.0, 1e-6);
+  EXPECT_NEAR(p->aoa, std::atan2(q.y() - rx.y(), q.x() - rx.x()), 1e-6);
+  EXPECT_NEAR(p->aod, std::atan2(q.y() - tx.y(), q.x() - tx.x()), 1e-6);
+  const Complex eta = relative_permittivity(Material::kConcrete, kF);
+  const Vec3 k = (q - tx).normalized();
+  const double loss = expected_vertical_loss(k, Vec3(-1, 0, 0), eta);
+  EXPECT_NEAR(p->interaction_loss_db, loss, 1e-6);
+  if (GetParam() == tx.z()) {
+    // Horizontal incidence on a vertical wall: vertical polarisation is pure TE.
+    const double theta = std::acos(std::abs(k.x()));
+    EXPECT_NEAR(p->interaction_loss_db, -20.0 * std::log10(std::abs(fresnel_te(eta, theta))), 1e-6);
+  }
+  EXPECT_NEAR(p->snr_db, path_snr_db(RadioConfig{}, len, loss), 1e-6);
+  // Exactly one LOS and one reflection: nothing else exists with a single wall and no floor.
+  EXPECT_EQ(paths.size(), 2u);
+}
+INSTANTIATE_TEST_SUITE_P(RxHeights, OneWall, ::testing::Values(1.0, 1.5));
+
+TEST(Tracer, CornerDoubleReflection) {
+  const Scene scene = make_scene({{Vec3(5, -1, 0), Vec3(5.2, 5.2, 3)},    // wall A: x = 5
+                                  {Vec3(-10, 5, 0), Vec3(5, 5.2, 3)}},   // wall B: y = 5
+                                 Material::kConcrete);
+  const Tracer tracer(scene, TracerConfig{});
+  const Vec3 tx(0, 0, 1.5), rx(2, 1, 1.5);
+  const auto paths = tracer.trace(tx, rx);
+  const std::uint32_t a = face_at(scene, tracer, tx, Vec3(1, 0, 0));
+  const std::uint32_t b = face_at(scene, tracer, tx, Vec3(0, 1, 0));
+  ASSERT_NE(a, b);
+  // The double image is (10, 10) for either order (a right-angle corner). Order A then B would
+  // put its second point at rx + 4/9 (image - rx) = (5.56, 5), beyond wall B's end (x <= 5): it
+  // must not exist. Order B then A hits A at (5, 4.375) and B at (4.44, 5).
+  const Vec3 image(10, 10, 1.5);
+  EXPECT_EQ(find_path(paths, {a, b}), nullptr);
+  for (const auto& order : {std::pair{b, a}}) {
+    const TracedPath* p = find_path(paths, {order.first, order.second});
+    ASSERT_NE(p, nullptr);
+    EXPECT_NEAR(p->length_m, (image - rx).norm(), 1e-6);
+    // Last reflection point: where rx -> image crosses the last wall.
+    const bool last_is_b = order.second == b;
+    const double s = last_is_b ? (5.0 - rx.y()) / (image.y() - rx.y())
+                               : (5.0 - rx.x()) / (image.x() - rx.x());
+    const Vec3 q2 = rx + s * (image - rx);
+    EXPECT_NEAR((p->points[2] - q2).norm(), 0.0, 1e-6);
+    EXPECT_NEAR(p->aoa, std::atan2(q2.y() - rx.y(), q2.x() - rx.x()), 1e-6);
+    // Both interactions are TE (horizontal paths, vertical walls).
+    const Complex eta = relative_permittivity(Material::kConcrete, kF);
+    const Vec3 k1 = (p->points[1] - tx).normalized();
+    const Vec3 k2 = (p->points[2] - p->points[1]).normalized();
+    // First hit on B (normal along y), second on A (normal along x).
+    const double l1 = -20.0 * std::log10(std::abs(fresnel_te(eta, std::acos(std::abs(k1.y())))));
+    const double l2 = -20.0 * std::log10(std::abs(fresnel_te(eta, std::acos(std::abs(k2.x())))));
+    EXPECT_NEAR((p->points[1] - Vec3(5.0 - 5.0 / 9.0, 5, 1.5)).norm(), 0.0, 1e-6);
+    EXPECT_NEAR(p->interaction_loss_db, l1 + l2, 1e-6);
+  }
+}
+
+TEST(Tracer, OccluderRemovesLos) {
+  const Vec3 tx(0, 0, 1.5), rx(6, 0, 1.0);
+  const Scene open = make_scene({{Vec3(3, 20, 0), Vec3(3.2, 21, 3)}}, Material::kConcrete);
+  const Scene blocked = make_scene({{Vec3(3, -1, 0), Vec3(3.2, 1, 3)}}, Material::kConcrete);
+  const auto with_los = Tracer(open, TracerConfig{}).trace(tx, rx);
+  const auto without = Tracer(blocked, TracerConfig{}).trace(tx, rx);
+  auto has_los = [](const std::vector<TracedPath>& ps) {
+    for (const auto& p : ps)
+      if (p.n_interactions == 0) return true;
+    return false;
+  };
+  EXPECT_TRUE(has_los(with_los));
+  EXPECT_FALSE(has_los(without));
+  // Around a 2 m wide, 3 m high block with no other surfaces: the only paths are edge
+  // diffractions (one per vertical edge the rays can wrap around).
+  for (const auto& p : without) EXPECT_EQ(p.kinds[0], Interaction::kDiffraction);
+}
+
+TEST(Tracer, WedgeDiffractionInShadow) {
+  // A half-wall ending at x = 0 (edge along z at (0, 0)); metal so that nothing depends on
+  // the material. Tx below the wall, Rx beyond its end but in its geometric shadow.
+  const Scene scene = make_scene({{Vec3(-10, 0, 0), Vec3(0, 0.1, 3)}}, Material::kMetal);
+  TracerConfig cfg;
+  const Tracer tracer(scene, cfg);
+  const Vec3 tx(-1, -3, 1.5), rx(0.3, 3, 1.5);
+  ASSERT_TRUE(scene.segment_blocked(tx, rx));
+  const auto paths = tracer.trace(tx, rx);
+  const TracedPath* d = nullptr;
+  for (const auto& p : paths)
+    if (p.n_interactions == 1 && p.kinds[0] == Interaction::kDiffraction) d = &p;
+  ASSERT_NE(d, nullptr);
+  const Vec3 edge(0, 0, 1.5);
+  EXPECT_NEAR((d->points[1] - edge).norm(), 0.0, 1e-9);
+  const double d1 = (edge - tx).norm(), d2 = (rx - edge).norm();
+  EXPECT_NEAR(d->length_m, d1 + d2, 1e-9);
+  // Clearance of the edge over the direct line (2D, both at 1.5 m).
+  const Vec3 dir = (rx - tx).normalized();
+  const double h = ((edge - tx) - (edge - tx).dot(dir) * dir).norm();
+  const double lambda = kSpeedOfLight / kF;
+  const double nu = h * std::sqrt(2.0 * (d1 + d2) / (lambda * d1 * d2));
+  const double j = 6.9 + 20.0 * std::log10(std::sqrt((nu - 0.1) * (nu - 0.1) + 1.0) + nu - 0.1);
+  EXPECT_GT(nu, 0.0);
+  EXPECT_NEAR(d->interaction_loss_db, j, 1e-6);
+  EXPECT_NEAR(d->snr_db, path_snr_db(cfg.radio, d1 + d2, j), 1e-6);
+  EXPECT_NEAR(d->aoa, std::atan2(-3.0, -0.3), 1e-9);
+  EXPECT_NEAR(d->aod, std::atan2(3.0, 1.0), 1e-9);
+  for (const auto& p : paths) EXPECT_NE(p.n_interactions, 0);
+  // On the lit side (LOS present) the model adds no diffracted path.
+  const auto lit = tracer.trace(tx, Vec3(1.5, 3, 1.5));
+  for (const auto& p : lit) EXPECT_NE(p.kinds[0], Interaction::kDiffraction);
+  // Switched off: no diffraction at all.
+  cfg.diffraction = false;
+  const auto off = Tracer(scene, cfg).trace(tx, rx);
+  for (const auto& p : off) EXPECT_NE(p.kinds[0], Interaction::kDiffraction);
+}
+
+TracedPath fake(int n, double snr) {
+  TracedPath p;
+  p.n_interactions = n;
+  p.snr_db = snr;
+  p.length_m = 10.0 + n;
+  return p;
+}
+
+TEST(Channel, LinkStateAndTopN) {
+  RadioConfig r;
+  // LOS detected -> 0 even if weaker than a reflection.
+  Channel c = make_channel({fake(1, 30), fake(0, 10), fake(2, 20)}, r);
+  EXPECT_EQ(c.link_state, LinkState::kLos);
+  EXPECT_FALSE(c.outage);
+  EXPECT_EQ(c.n_paths, 3);
+  EXPECT_FLOAT_EQ(c.paths[0].snr_db, 30.0f);  // strongest first
+  EXPECT_FLOAT_EQ(c.paths[2].snr_db, 10.0f);
+  // LOS below the detection threshold does not count: fewest detected is 1.
+  c = make_channel({fake(0, -3), fake(1, 5), fake(3, 25)}, r);
+  EXPECT_EQ(c.link_state, LinkState::kNlos1);
+  EXPECT_EQ(c.n_paths, 2);
+  EXPECT_NEAR(c.total_snr_db, 10.0 * std::log10(std::pow(10.0, 0.5) + std::pow(10.0, 2.5)), 1e-4);
+  c = make_channel({fake(2, 5), fake(3, 25)}, r);
+  EXPECT_EQ(c.link_state, LinkState::kNlos2);
+  EXPECT_FALSE(c.outage);
+  c = make_channel({fake(0, -1), fake(1, -20)}, r);
+  EXPECT_TRUE(c.outage);
+  EXPECT_EQ(c.link_state, LinkState::kNlos2);
+  EXPECT_EQ(c.n_paths, 0);
+  // Top 5 of 8, total over all 8.
+  std::vector<TracedPath> many;
+  double sum = 0;
+  for (int i = 0; i < 8; ++i) {
+    many.push_back(fake(2, 10.0 + i));
+    sum += std::pow(10.0, (10.0 + i) / 10.0);
+  }
+  c = make_channel(many, r);
+  EXPECT_EQ(c.n_paths, kMaxPaths);
+  EXPECT_FLOAT_EQ(c.paths[0].snr_db, 17.0f);
+  EXPECT_FLOAT_EQ(c.paths[4].snr_db, 13.0f);
+  EXPECT_NEAR(c.total_snr_db, 10.0 * std::log10(sum), 1e-4);
+  r.detection_snr_db = 15.0;
+  c = make_channel(many, r);
+  EXPECT_EQ(c.n_paths, 3);
+}
+
+TEST(Tracer, LinkStateOnHandMadeScenes) {
+  // Tx and Rx behind a free-standing block, with a wall on one side: 1-NLOS via the wall.
+  const Scene scene = make_scene({{Vec3(3, -1, 0), Vec3(3.2, 1, 3)},      // blocker
+                                  {Vec3(-5, 4, 0), Vec3(15, 4.2, 3)}},    // wall y = 4
+                                 Material::kConcrete);
+  TracerConfig cfg;
+  cfg.diffraction = false;
+  const Tracer tracer(scene, cfg);
+  const Vec3 tx(0, 0, 1.5);
+  EXPECT_EQ(make_channel(tracer.trace(tx, Vec3(6, 0, 1.0)), cfg.radio).link_state, LinkState::kNlos1);
+  EXPECT_EQ(make_channel(tracer.trace(tx, Vec3(0, 3, 1.0)), cfg.radio).link_state, LinkState::kLos);
+}
+
+}  // namespace
+}  // namespace wdt
