@@ -1,0 +1,219 @@
+// Wireless field: determinism across thread counts, cache round trip and rejection, ascent and
+// statistics on hand-made fields.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "rf/rf_scenes.hpp"
+#include "wdt/core/file_io.hpp"
+#include "wdt/core/thread_pool.hpp"
+#include "wdt/rf/field_builder.hpp"
+
+namespace wdt {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Fixture {
+  Scene scene;
+  FloorGrid grid;
+  Vec3 tx{1.0, 1.0, 1.5};
+  double rx_z = 1.0;
+};
+
+const Fixture& fixture() {
+  static const Fixture f = [] {
+    Fixture x;
+    x.scene = Scene(test::make_rooms(test::RoomsSpec{}));
+    x.grid = FloorGrid::build(x.scene, FloorGridOptions{});
+    return x;
+  }();
+  return f;
+}
+
+TracerConfig small_config() {
+  TracerConfig c;
+  c.rays = 20000;
+  return c;
+}
+
+// Bitwise comparison of everything a field stores (NaN ascent entries compare by bits).
+bool same_bits(const WirelessField& a, const WirelessField& b) {
+  if (!(a.spec() == b.spec()) || a.tx() != b.tx() || a.traced() != b.traced()) return false;
+  if (a.ascent().size() != b.ascent().size() || a.channels().size() != b.channels().size()) return false;
+  if (std::memcmp(a.ascent().data(), b.ascent().data(), a.ascent().size() * sizeof(float)) != 0) return false;
+  for (std::size_t i = 0; i < a.channels().size(); ++i) {
+    const Channel& x = a.channels()[i];
+    const Channel& y = b.channels()[i];
+    if (x.n_paths != y.n_paths || x.link_state != y.link_state || x.outage != y.outage ||
+        std::memcmp(&x.total_snr_db, &y.total_snr_db, sizeof(float)) != 0)
+      return false;
+    for (int k = 0; k < x.n_paths; ++k) {
+      const Path& p = x.paths[static_cast<std::size_t>(k)];
+      const Path& q = y.paths[static_cast<std::size_t>(k)];
+      if (std::memcmp(&p, &q, sizeof(Path)) != 0) return false;
+    }
+  }
+  return true;
+}
+
+TEST(Field, SameBitsForOneAndTwoThreads) {
+  const Fixture& f = fixture();
+  ASSERT_GT(f.grid.free_count(), 100u);
+  ThreadPool one(1), two(2);
+  const WirelessField a = trace_field(f.scene, f.grid, f.tx, f.rx_z, small_config(), one);
+  const WirelessField b = trace_field(f.scene, f.grid, f.tx, f.rx_z, small_config(), two);
+  EXPECT_TRUE(same_bits(a, b));
+  // Every free cell traced, nothing else.
+  std::size_t traced = 0;
+  for (std::size_t i = 0; i < a.traced().size(); ++i) {
+    traced += a.traced()[i];
+    EXPECT_EQ(a.traced()[i] != 0, f.grid.cells().data()[i] == CellState::kFree);
+  }
+  EXPECT_EQ(traced, f.grid.free_count());
+  // Sanity of the physics on this two-room floor: the Tx room is LOS, the other room is not.
+  const FieldStats st = field_stats(a);
+  EXPECT_GT(st.los, 0u);
+  EXPECT_GT(st.nlos1 + st.nlos2, 0u);
+  const Channel& near = a.at(a.spec().cell_of(Vec2(2.0, 2.0)));
+  EXPECT_EQ(near.link_state, LinkState::kLos);
+  EXPECT_GT(near.total_snr_db, 40.0f);
+  EXPECT_EQ(a.at(a.spec().cell_of(Vec2(7.0, 1.0))).link_state == LinkState::kLos, false);
+}
+
+TEST(Field, CacheRoundTripAndRejection) {
+  const Fixture& f = fixture();
+  ThreadPool pool(2);
+  const TracerConfig cfg = small_config();
+  const WirelessField a = trace_field(f.scene, f.grid, f.tx, f.rx_z, cfg, pool);
+  const std::uint64_t key = field_cache_key(f.scene, f.grid, f.tx, f.rx_z, cfg);
+  const fs::path dir = fs::path(WDT_BINARY_DIR) / "tests" / "rf_cache_test";
+  fs::remove_all(dir);
+  const fs::path file = field_cache_path(dir, key);
+  save_field(file, a, key);
+  std::string why;
+  auto back = load_field(file, key, &why);
+  ASSERT_TRUE(back.has_value()) << why;
+  EXPECT_TRUE(same_bits(a, *back));
+  // Stale: any setting, the Tx or the scene changes the key, and a file of another key is refused.
+  TracerConfig other = cfg;
+  other.max_depth = 2;
+  EXPECT_NE(field_cache_key(f.scene, f.grid, f.tx, f.rx_z, other), key);
+  EXPECT_NE(field_cache_key(f.scene, f.grid, f.tx + Vec3(0.01, 0, 0), f.rx_z, cfg), key);
+  other = cfg;
+  other.radio.array_gain_db = 19.0;
+  EXPECT_NE(field_cache_key(f.scene, f.grid, f.tx, f.rx_z, other), key);
+  test::RoomsSpec rs;
+  rs.furniture = false;
+  const Scene other_scene(test::make_rooms(rs));
+  EXPECT_NE(field_cache_key(other_scene, f.grid, f.tx, f.rx_z, cfg), key);
+  EXPECT_FALSE(load_field(file, key ^ 1u, &why).has_value());
+  EXPECT_NE(why.find("stale"), std::string::npos);
+  // Corrupt: flip one byte in the middle -> checksum mismatch.
+  std::string bytes = read_file(file);
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x40);
+  write_file_atomic(file, bytes);
+  EXPECT_FALSE(load_field(file, key, &why).has_value());
+  EXPECT_NE(why.find("checksum"), std::string::npos);
+  // Truncated.
+  bytes = read_file(file);
+  write_file_atomic(file, bytes.substr(0, bytes.size() / 3));
+  EXPECT_FALSE(load_field(file, key, &why).has_value());
+  EXPECT_FALSE(load_field(dir / "missing.wdtf", key).has_value());
+}
+
+TEST(Field, LoadOrTraceUsesTheCache) {
+  const Fixture& f = fixture();
+  FloorPlan plan;
+  plan.scene = f.scene;
+  plan.grid = f.grid;
+  plan.spec.tx_height = 1.5;
+  plan.spec.rx_height = 1.0;
+  ThreadPool pool(2);
+  const fs::path dir = fs::path(WDT_BINARY_DIR) / "tests" / "rf_cache_test2";
+  fs::remove_all(dir);
+  bool from_cache = true;
+  const WirelessField a = load_or_trace_field(plan, Vec2(1, 1), small_config(), dir, pool, nullptr, &from_cache);
+  EXPECT_FALSE(from_cache);
+  const WirelessField b = load_or_trace_field(plan, Vec2(1, 1), small_config(), dir, pool, nullptr, &from_cache);
+  EXPECT_TRUE(from_cache);
+  EXPECT_TRUE(same_bits(a, b));
+  // Corrupt the cached file: detected, retraced, rewritten.
+  const fs::path file = field_cache_path(dir, field_cache_key(plan.scene, plan.grid, Vec3(1, 1, 1.5), 1.0, small_config()));
+  ASSERT_TRUE(fs::exists(file));
+  std::string bytes = read_file(file);
+  bytes[100] = static_cast<char>(bytes[100] ^ 1);
+  write_file_atomic(file, bytes);
+  const WirelessField c = load_or_trace_field(plan, Vec2(1, 1), small_config(), dir, pool, nullptr, &from_cache);
+  EXPECT_FALSE(from_cache);
+  EXPECT_TRUE(same_bits(a, c));
+  EXPECT_TRUE(load_field(file, field_cache_key(plan.scene, plan.grid, Vec3(1, 1, 1.5), 1.0, small_config())).has_value());
+}
+
+WirelessField hand_field(int w, int h) {
+  WirelessField f;
+  GridSpec s;
+  s.width = w;
+  s.height = h;
+  s.cell = 0.25;
+  f.set_spec(s);
+  f.traced().assign(s.size(), 1);
+  f.channels().assign(s.size(), Channel{});
+  f.ascent().assign(s.size(), 0.0f);
+  return f;
+}
+
+void set(WirelessField& f, int ix, int iy, float snr, LinkState ls) {
+  Channel& c = f.channels()[f.spec().linear({ix, iy})];
+  c.total_snr_db = snr;
+  c.link_state = ls;
+  c.outage = false;
+  c.n_paths = 1;
+}
+
+TEST(Field, SnrAscent) {
+  WirelessField f = hand_field(3, 3);
+  for (int iy = 0; iy < 3; ++iy)
+    for (int ix = 0; ix < 3; ++ix) set(f, ix, iy, 10.0f, LinkState::kNlos2);
+  set(f, 0, 2, 14.0f, LinkState::kNlos2);   // NW of the centre: +4
+  set(f, 2, 1, 13.0f, LinkState::kNlos2);   // E: +3
+  compute_snr_ascent(f);
+  EXPECT_NEAR(f.snr_ascent({1, 1}), 3.0 * kPi / 4.0, 1e-6);
+  EXPECT_NEAR(f.snr_ascent({1, 2}), kPi, 1e-6);         // from (1,2) the W neighbour (0,2)
+  EXPECT_NEAR(f.snr_ascent({2, 2}), -kPi / 2.0, 1e-6);  // (2,1) is S of (2,2) and +3 > 0
+  EXPECT_TRUE(std::isnan(f.snr_ascent({0, 2})));        // the maximum has no stronger neighbour
+  // Untraced neighbours are ignored.
+  f.traced()[f.spec().linear({0, 2})] = 0;
+  compute_snr_ascent(f);
+  EXPECT_NEAR(f.snr_ascent({1, 1}), 0.0, 1e-6);
+}
+
+TEST(Field, Statistics) {
+  // One row: LOS LOS N1 N1 N2 N2, then an outage cell.
+  WirelessField f = hand_field(7, 1);
+  set(f, 0, 0, 50.0f, LinkState::kLos);
+  set(f, 1, 0, 48.0f, LinkState::kLos);
+  set(f, 2, 0, 40.0f, LinkState::kNlos1);
+  set(f, 3, 0, 36.0f, LinkState::kNlos1);
+  set(f, 4, 0, 20.0f, LinkState::kNlos2);
+  set(f, 5, 0, 10.0f, LinkState::kNlos2);
+  const FieldStats st = field_stats(f);  // cell 6 stays a default (outage) channel
+  EXPECT_EQ(st.cells, 7u);
+  EXPECT_EQ(st.los, 2u);
+  EXPECT_EQ(st.nlos1, 2u);
+  EXPECT_EQ(st.nlos2, 2u);
+  EXPECT_EQ(st.outage, 1u);
+  // Nearest 2+-NLOS for both 1-NLOS cells is cell 4: ((40 - 20) + (36 - 20)) / 2 = 18.
+  EXPECT_NEAR(st.mean_drop_nlos1_to_nlos2_db, 18.0, 1e-9);
+  // LOS/1-NLOS pairs: (0,1) 2 dB, (1,2) 8 dB, (2,3) 4 dB -> 1 of 3 within 3 dB.
+  EXPECT_EQ(st.adjacent_pairs, 3u);
+  EXPECT_NEAR(st.adjacent_within_3db, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(st.mean_total_snr_db, (50 + 48 + 40 + 36 + 20 + 10) / 6.0, 1e-9);
+  EXPECT_NEAR(st.max_total_snr_db, 50.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace wdt
