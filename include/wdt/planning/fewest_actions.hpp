@@ -1,0 +1,73 @@
+#pragma once
+/// Fewest primitive actions from a start pose to the goal disk on the true floor grid: the
+/// denominator of NPL (DESIGN.md 6). The exact definition and its approximation are in
+/// docs/planning.md "Fewest actions".
+#include <cstdint>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "wdt/planning/actions.hpp"
+#include "wdt/scene/floor_grid.hpp"
+
+namespace wdt {
+
+struct FewestActionsOptions {
+  double goal_radius = 0.5;        ///< m; success = position within this of the target
+  /// m; states whose positions share a square of this size (and a heading) are merged: the
+  /// search's one approximation. 0.05 m gave the same counts as 0.03 and 0.02 m on the test
+  /// floors at 1/6 of the time (docs/planning.md).
+  double position_quantum = 0.05;
+  std::size_t max_states = 30'000'000;  ///< safety bound on stored states (about 32 B each)
+};
+
+/// A shortest action sequence. Every forward in it satisfies grid.segment_free(from, to) and its
+/// last pose (or the start, for count 0) lies within goal_radius of the target.
+struct FewestActionsResult {
+  int count = 0;                 ///< number of primitive actions, turns included
+  std::vector<Action> actions;   ///< count actions, in order
+  std::size_t states = 0;        ///< states stored by the search (for reports)
+};
+
+/// Fewest F/L/R actions from start to any pose within goal_radius of target (world frame, m),
+/// with exact kinematics (apply_action) and grid.segment_free as the motion rule. A* over
+/// (position quantised to position_quantum, heading index 0..35) with unit costs and the
+/// admissible heuristic ceil((|p - target| - goal_radius) / 0.25). nullopt when no pose within
+/// goal_radius of the target is reachable. Throws Error if the search exceeds max_states or the
+/// options are invalid. Thread-safe (no shared state).
+std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const Pose2& start,
+                                                  const Vec2& target,
+                                                  const FewestActionsOptions& options = {});
+
+/// Replays actions from start on the grid: true iff every forward is segment_free and the final
+/// position is within goal_radius of target. Used to validate cached results and in tests.
+bool replay_reaches(const FloorGrid& grid, const Pose2& start, const Vec2& target,
+                    const std::vector<Action>& actions, double goal_radius);
+
+/// Cache key: xxHash64 of the grid (spec, options, cells), start, target and the options.
+std::uint64_t fewest_actions_key(const FloorGrid& grid, const Pose2& start, const Vec2& target,
+                                 const FewestActionsOptions& options);
+
+/// Memoises fewest_actions in memory and, when given a folder, on disk (one small text file per
+/// key, written atomically; a file that does not parse, names another key or whose actions do not
+/// replay to the goal is ignored and rewritten). Thread-safe.
+class FewestActionsCache {
+ public:
+  /// dir empty: memory only. The folder is created on first write.
+  explicit FewestActionsCache(std::filesystem::path dir = {});
+  std::optional<FewestActionsResult> get(const FloorGrid& grid, const Pose2& start,
+                                         const Vec2& target,
+                                         const FewestActionsOptions& options = {});
+  std::size_t hits() const;       ///< answers from memory or disk
+  std::size_t computed() const;   ///< answers that ran the search
+
+ private:
+  std::filesystem::path dir_;
+  mutable std::mutex mutex_;
+  std::unordered_map<std::uint64_t, std::optional<FewestActionsResult>> memory_;
+  std::size_t hits_ = 0, computed_ = 0;
+};
+
+}  // namespace wdt
