@@ -30,6 +30,7 @@ if(WDT_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
+add_subdirectory(lcmtypes)
 add_subdirectory(src)
 if(WDT_BUILD_TESTS)
   add_subdirectory(tests)
