@@ -20,6 +20,12 @@ function(wdt_add_module name)
   if(NOT sources)
     return()  # module not written yet
   endif()
+  foreach(dep ${ARG_DEPS} ${ARG_PRIVATE_DEPS})
+    if(dep MATCHES "^wdt::" AND NOT TARGET ${dep})
+      message(STATUS "wdt: module ${name} skipped: ${dep} is not built yet")
+      return()
+    endif()
+  endforeach()
   add_library(wdt_${name} STATIC ${sources})
   add_library(wdt::${name} ALIAS wdt_${name})
   target_include_directories(wdt_${name}
