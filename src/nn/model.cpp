@@ -37,6 +37,7 @@ namespace {
 // No single value or tensor may exceed this many floats (64 MiB): hostile manifests must not be
 // able to request absurd workspaces.
 constexpr std::int64_t kMaxElements = std::int64_t{1} << 24;
+constexpr std::int64_t kMaxTotalElements = std::int64_t{1} << 26;  // all values together, per agent
 constexpr std::size_t kMaxItems = 4096;  // ops, values, tensors
 
 std::string shape_str(const std::vector<int>& s) {
@@ -109,6 +110,8 @@ class ModelLoader {
     NnValue v;
     v.name = name;
     v.size = numel(shape);
+    total_elements_ += v.size;
+    if (total_elements_ > kMaxTotalElements) fail(where, "the graph's values need more than 2^26 floats per agent");
     v.shape = std::move(shape);
     m_.values_.push_back(std::move(v));
     const int idx = static_cast<int>(m_.values_.size()) - 1;
@@ -404,6 +407,7 @@ class ModelLoader {
   std::map<std::string, int> value_index_;
   std::map<std::string, int> tensor_index_;
   std::vector<bool> used_;
+  std::int64_t total_elements_ = 0;
 };
 }  // namespace detail
 
