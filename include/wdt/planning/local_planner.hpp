@@ -1,0 +1,79 @@
+#pragma once
+/// The shared local planner: A* on the robot's own map from the estimated pose to a subgoal, turned
+/// into one primitive action per call (docs/planning.md "Local planner").
+#include <cstdint>
+#include <vector>
+
+#include "wdt/planning/actions.hpp"
+#include "wdt/planning/map_view.hpp"
+
+namespace wdt {
+
+struct LocalPlannerOptions {
+  double obstacle_threshold = 0.5;   ///< explored cells with obstacle prob > this are obstacles
+  double inflation_radius = 0.15;    ///< m; cells whose centre is within this of an obstacle cell
+                                     ///< (as a square) are blocked too (the robot radius)
+  bool unknown_traversable = true;   ///< plan through unexplored cells ...
+  double unknown_cost = 2.0;         ///< ... at this cost multiplier per metre
+  double goal_tolerance = 0.25;      ///< m; "reached" when the position is this close
+  double lookahead = 1.0;            ///< m; farthest path point steered at (line of sight)
+  int max_collisions = 6;            ///< collisions per subgoal before "blocked"
+};
+
+enum class PlannerStatus : std::uint8_t {
+  kAct = 0,      ///< take `action`
+  kReached = 1,  ///< within goal_tolerance of the subgoal
+  kBlocked = 2,  ///< no path on the map, or too many collisions for this subgoal
+};
+
+struct PlannerDecision {
+  PlannerStatus status = PlannerStatus::kBlocked;
+  Action action = Action::kForward;  ///< meaningful when status == kAct
+  double path_length = 0.0;          ///< m, of the A* path (0 unless kAct)
+};
+
+/// One per robot (holds the collision overlay of the episode); not thread-safe, cheap to copy.
+class LocalPlanner {
+ public:
+  explicit LocalPlanner(const LocalPlannerOptions& options = {});
+  /// New episode: forgets the collision overlay and counters.
+  void reset();
+
+  /// Plans from the estimated pose to the subgoal (both odometry frame, m) on the map and returns
+  /// the next action: turn toward the next waypoint while the heading error exceeds half a turn
+  /// step (5 deg), else forward. Re-plans on every call (see docs for the cost).
+  PlannerDecision next_action(const Pose2& pose, const MapView& map, const Vec2& subgoal);
+
+  /// The robot's forward from `pose` failed (collision flag): marks the first map cell ahead of
+  /// it as an obstacle in the planner's overlay (kept until reset()) and counts the failure;
+  /// the next next_action() turns rather than drives into it. Uses the spec of the last
+  /// next_action() call; ignored before the first.
+  void report_collision(const Pose2& pose);
+
+  /// Cells of the last A* path, start first.
+  const std::vector<GridIndex>& path() const { return path_; }
+  const LocalPlannerOptions& options() const { return options_; }
+
+ private:
+  bool blocked(const MapView& map, int ix, int iy) const;
+  bool hard_obstacle(const MapView& map, int ix, int iy) const;
+  bool plan(const MapView& map, GridIndex start, GridIndex goal);
+  bool line_free(const MapView& map, const Vec2& a, const Vec2& b, GridIndex start) const;
+
+  LocalPlannerOptions options_;
+  GridSpec spec_;
+  std::vector<std::uint8_t> overlay_;
+  std::vector<std::pair<int, int>> inflate_offsets_;
+  int collisions_ = 0;
+  bool collision_pending_ = false;
+  bool have_subgoal_ = false;
+  Vec2 last_subgoal_{0.0, 0.0};
+  std::vector<GridIndex> path_;
+  // A* scratch, reused between calls.
+  std::vector<float> g_;
+  std::vector<std::int32_t> parent_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t gen_ = 0;
+};
+
+}  // namespace wdt

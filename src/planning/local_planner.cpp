@@ -1,0 +1,188 @@
+#include "wdt/planning/local_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "planning/map_cost.hpp"
+
+namespace wdt {
+
+namespace {
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+}  // namespace
+
+LocalPlanner::LocalPlanner(const LocalPlannerOptions& options) : options_(options) {}
+
+void LocalPlanner::reset() {
+  std::fill(overlay_.begin(), overlay_.end(), std::uint8_t{0});
+  collisions_ = 0;
+  collision_pending_ = false;
+  have_subgoal_ = false;
+  path_.clear();
+}
+
+bool LocalPlanner::hard_obstacle(const MapView& map, int ix, int iy) const {
+  return overlay_[static_cast<std::size_t>(iy * spec_.width + ix)] != 0 ||
+         detail::map_obstacle(map, ix, iy, options_.obstacle_threshold);
+}
+
+bool LocalPlanner::blocked(const MapView& map, int ix, int iy) const {
+  for (const auto& [dx, dy] : inflate_offsets_) {
+    const int x = ix + dx, y = iy + dy;
+    if (x < 0 || y < 0 || x >= spec_.width || y >= spec_.height) continue;
+    if (hard_obstacle(map, x, y)) return true;
+  }
+  if (!options_.unknown_traversable &&
+      !map.is_explored(static_cast<std::size_t>(iy * spec_.width + ix)))
+    return true;
+  return false;
+}
+
+bool LocalPlanner::plan(const MapView& map, GridIndex start, GridIndex goal) {
+  const std::size_t n = spec_.size();
+  if (g_.size() != n) {
+    g_.assign(n, 0.0f);
+    parent_.assign(n, -1);
+    stamp_.assign(n, 0);
+    gen_ = 0;
+  }
+  if (++gen_ == 0) {
+    std::fill(stamp_.begin(), stamp_.end(), 0u);
+    gen_ = 1;
+  }
+  // Cell traversability, computed lazily once per call: stamp_ holds 2*gen_ + {0 free, 1 blocked}
+  // is avoided for simplicity; a separate memo keeps the A* loop tight.
+  std::vector<std::int8_t> memo(n, -1);
+  const auto si = spec_.linear(start), gi = spec_.linear(goal);
+  auto passable = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= spec_.width || y >= spec_.height) return false;
+    const std::size_t i = static_cast<std::size_t>(y * spec_.width + x);
+    if (i == si) return true;
+    if (i == gi) return !hard_obstacle(map, x, y);
+    if (memo[i] < 0) memo[i] = blocked(map, x, y) ? 0 : 1;
+    return memo[i] == 1;
+  };
+  auto h = [&](int x, int y) {
+    const double dx = std::abs(x - goal.ix), dy = std::abs(y - goal.iy);
+    return static_cast<float>(std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
+  };
+  using Entry = std::pair<float, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  g_[si] = 0.0f;
+  parent_[si] = -1;
+  stamp_[si] = gen_;
+  open.push({h(start.ix, start.iy), static_cast<std::uint32_t>(si)});
+  const float unknown = static_cast<float>(options_.unknown_cost);
+  while (!open.empty()) {
+    const auto [f, cur] = open.top();
+    open.pop();
+    const GridIndex c = spec_.unlinear(cur);
+    if (f > g_[cur] + h(c.ix, c.iy) + 1e-4f) continue;  // stale
+    if (cur == gi) {
+      path_.clear();
+      for (std::int32_t k = static_cast<std::int32_t>(gi); k >= 0; k = parent_[static_cast<std::size_t>(k)])
+        path_.push_back(spec_.unlinear(static_cast<std::size_t>(k)));
+      std::reverse(path_.begin(), path_.end());
+      return true;
+    }
+    for (int d = 0; d < 8; ++d) {
+      const int x = c.ix + kDx[d], y = c.iy + kDy[d];
+      if (!passable(x, y)) continue;
+      if (d >= 4 && (!passable(c.ix + kDx[d], c.iy) || !passable(c.ix, c.iy + kDy[d]))) continue;
+      const std::size_t ni = static_cast<std::size_t>(y * spec_.width + x);
+      const float step = d >= 4 ? 1.41421356f : 1.0f;
+      const float g = g_[cur] + step * (map.is_explored(ni) ? 1.0f : unknown);
+      if (stamp_[ni] == gen_ && g_[ni] <= g) continue;
+      stamp_[ni] = gen_;
+      g_[ni] = g;
+      parent_[ni] = static_cast<std::int32_t>(cur);
+      open.push({g + h(x, y), static_cast<std::uint32_t>(ni)});
+    }
+  }
+  path_.clear();
+  return false;
+}
+
+bool LocalPlanner::line_free(const MapView& map, const Vec2& a, const Vec2& b, GridIndex start) const {
+  const double len = (b - a).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.25 * spec_.cell))));
+  for (int i = 1; i <= steps; ++i) {
+    const GridIndex c = spec_.cell_of(a + (b - a) * (static_cast<double>(i) / steps));
+    if (!spec_.contains(c)) return false;
+    if (c == start) continue;
+    if (blocked(map, c.ix, c.iy)) return false;
+  }
+  return true;
+}
+
+PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map, const Vec2& subgoal) {
+  if (!(map.spec == spec_)) {
+    spec_ = map.spec;
+    overlay_.assign(spec_.size(), 0);
+    inflate_offsets_ = detail::inflation_offsets(options_.inflation_radius, spec_.cell);
+    g_.clear();
+  }
+  if (!have_subgoal_ || (subgoal - last_subgoal_).norm() > options_.goal_tolerance) {
+    collisions_ = 0;  // a new subgoal gets a fresh collision budget
+    have_subgoal_ = true;
+    last_subgoal_ = subgoal;
+  }
+  PlannerDecision out;
+  const Vec2 pos = pose.position();
+  if ((subgoal - pos).norm() <= options_.goal_tolerance) {
+    out.status = PlannerStatus::kReached;
+    return out;
+  }
+  out.status = PlannerStatus::kBlocked;
+  if (collisions_ >= options_.max_collisions) return out;
+  const GridIndex start = spec_.cell_of(pos), goal = spec_.cell_of(subgoal);
+  if (!spec_.contains(start) || !spec_.contains(goal) || hard_obstacle(map, goal.ix, goal.iy)) return out;
+  if (!plan(map, start, goal)) return out;
+
+  // Path length and the waypoint: the farthest path point within the lookahead that the robot
+  // sees along free cells (the subgoal itself for the last cell).
+  double length = 0.0;
+  for (std::size_t i = 1; i < path_.size(); ++i)
+    length += spec_.cell * std::hypot(path_[i].ix - path_[i - 1].ix, path_[i].iy - path_[i - 1].iy);
+  Vec2 wp = subgoal;
+  if (path_.size() > 1) {
+    for (std::size_t i = path_.size() - 1; i >= 1; --i) {
+      const Vec2 pt = i + 1 == path_.size() ? subgoal : spec_.center(path_[i]);
+      if (i > 1 && ((pt - pos).norm() > options_.lookahead || !line_free(map, pos, pt, start))) continue;
+      wp = pt;
+      break;
+    }
+  }
+  const double err = angle_diff(azimuth(Vec2(wp - pos)), pose.phi);
+  out.status = PlannerStatus::kAct;
+  out.path_length = length;
+  if (std::abs(err) > 0.5 * kTurnStep) {
+    out.action = err > 0.0 ? Action::kLeft : Action::kRight;
+  } else if (collision_pending_) {
+    // The same forward just failed: turn instead, toward the waypoint's side.
+    out.action = err >= 0.0 ? Action::kLeft : Action::kRight;
+  } else {
+    out.action = Action::kForward;
+  }
+  collision_pending_ = false;
+  return out;
+}
+
+void LocalPlanner::report_collision(const Pose2& pose) {
+  if (spec_.size() == 0) return;
+  const Vec2 pos = pose.position();
+  const Vec2 dir(std::cos(pose.phi), std::sin(pose.phi));
+  const GridIndex own = spec_.cell_of(pos);
+  for (double s = 0.05; s <= 0.375 + 1e-9; s += 0.05) {
+    const GridIndex c = spec_.cell_of(Vec2(pos + s * dir));
+    if (c == own) continue;
+    if (spec_.contains(c)) overlay_[spec_.linear(c)] = 1;
+    break;
+  }
+  ++collisions_;
+  collision_pending_ = true;
+}
+
+}  // namespace wdt
