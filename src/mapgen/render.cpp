@@ -1,0 +1,106 @@
+// Top-down picture of a generated map (OpenCV stays in this file).
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "wdt/core/error.hpp"
+#include "wdt/mapgen/map_writer.hpp"
+
+namespace wdt {
+namespace {
+
+constexpr int kPxPerM = 40;
+constexpr int kMargin = 40;   // px around the building
+constexpr int kTitle = 34;    // px band for the title
+constexpr int kLegend = 30;   // px band for the legend
+
+cv::Scalar colour(Material m) {  // BGR
+  switch (m) {
+    case Material::kConcrete: return {110, 110, 110};
+    case Material::kBrick: return {50, 70, 170};
+    case Material::kPlasterboard: return {150, 175, 190};
+    case Material::kWood: return {60, 115, 160};
+    case Material::kGlass: return {235, 190, 60};
+    case Material::kCeilingBoard: return {230, 230, 230};
+    case Material::kMetal: return {90, 60, 40};
+  }
+  return {0, 0, 0};
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> map_to_png(const GeneratedMap& map) {
+  const int w_px = map.width * kPxPerM / 1000 + 2 * kMargin;
+  const int h_px = map.depth * kPxPerM / 1000 + 2 * kMargin;
+  cv::Mat img(kTitle + h_px + kLegend, w_px, CV_8UC3, cv::Scalar(250, 250, 250));
+  // World mm -> pixel (north up).
+  auto px = [&](int x_mm, int y_mm) {
+    return cv::Point(kMargin + static_cast<int>(std::lround(x_mm * kPxPerM / 1000.0)),
+                     kTitle + h_px - kMargin - static_cast<int>(std::lround(y_mm * kPxPerM / 1000.0)));
+  };
+  auto fill = [&](int x0, int y0, int x1, int y1, const cv::Scalar& c) {
+    cv::rectangle(img, cv::Rect(px(x0, y1), px(x1, y0)), c, cv::FILLED);
+  };
+  for (const MapRect& b : map.footprint) fill(b.x0, b.y0, b.x1, b.y1, {215, 232, 240});
+  for (const MapRoom& r : map.rooms)
+    if (r.circulation) fill(r.rect.x0, r.rect.y0, r.rect.x1, r.rect.y1, {200, 222, 232});
+  // 1 m grid, faint.
+  for (int x = 0; x <= map.width; x += 1000) cv::line(img, px(x, 0), px(x, map.depth), {225, 225, 225}, 1);
+  for (int y = 0; y <= map.depth; y += 1000) cv::line(img, px(0, y), px(map.width, y), {225, 225, 225}, 1);
+  // Walls, then window glass over them, then furniture. Lintels are skipped so doors show as gaps.
+  for (const MapBox& b : map.boxes)
+    if (b.kind == BoxKind::kWall) fill(b.lo[0], b.lo[1], b.hi[0], b.hi[1], colour(b.material));
+  for (const MapBox& b : map.boxes)
+    if (b.kind == BoxKind::kWindowGlass) fill(b.lo[0], b.lo[1], b.hi[0], b.hi[1], colour(Material::kGlass));
+  for (const MapBox& b : map.boxes) {
+    if (b.kind != BoxKind::kFurniture) continue;
+    fill(b.lo[0], b.lo[1], b.hi[0], b.hi[1], colour(b.material));
+    cv::rectangle(img, cv::Rect(px(b.lo[0], b.hi[1]), px(b.hi[0], b.lo[1])), {30, 30, 30}, 1);
+  }
+  // Start: a red arrow along the heading.
+  const int sx = static_cast<int>(std::lround(map.start.x * 1000)), sy = static_cast<int>(std::lround(map.start.y * 1000));
+  const int ex = sx + static_cast<int>(std::lround(900 * std::cos(map.start.phi)));
+  const int ey = sy + static_cast<int>(std::lround(900 * std::sin(map.start.phi)));
+  cv::circle(img, px(sx, sy), 6, {30, 30, 220}, cv::FILLED, cv::LINE_AA);
+  cv::arrowedLine(img, px(sx, sy), px(ex, ey), {30, 30, 220}, 3, cv::LINE_AA, 0, 0.4);
+  // Candidate targets: numbered discs.
+  for (std::size_t i = 0; i < map.targets.size(); ++i) {
+    const cv::Point c = px(static_cast<int>(std::lround(map.targets[i].x() * 1000)),
+                           static_cast<int>(std::lround(map.targets[i].y() * 1000)));
+    cv::circle(img, c, 11, {150, 60, 20}, cv::FILLED, cv::LINE_AA);
+    const std::string label = std::to_string(i + 1);
+    int base = 0;
+    const cv::Size ts = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &base);
+    cv::putText(img, label, c + cv::Point(-ts.width / 2, ts.height / 2), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                {255, 255, 255}, 1, cv::LINE_AA);
+  }
+  char title[200];
+  std::snprintf(title, sizeof title, "%s  %s  %s  seed %llu  %.1f x %.1f m", map.name.c_str(),
+                map.split.empty() ? "custom" : map.split.c_str(), std::string(topology_name(map.topology)).c_str(),
+                static_cast<unsigned long long>(map.seed), map.width / 1000.0, map.depth / 1000.0);
+  cv::putText(img, title, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {20, 20, 20}, 1, cv::LINE_AA);
+  // Legend.
+  int lx = 10;
+  const int ly = kTitle + h_px + 8;
+  for (int i = 0; i < kMaterialCount; ++i) {
+    const auto m = static_cast<Material>(i);
+    if (m == Material::kCeilingBoard) continue;
+    cv::rectangle(img, cv::Rect(lx, ly, 14, 14), colour(m), cv::FILLED);
+    const std::string name(material_name(m));
+    cv::putText(img, name, {lx + 18, ly + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.42, {20, 20, 20}, 1, cv::LINE_AA);
+    lx += 26 + 8 * static_cast<int>(name.size());
+  }
+  cv::putText(img, "arrow: start   discs: candidate targets   grid: 1 m", {lx + 10, ly + 12},
+              cv::FONT_HERSHEY_SIMPLEX, 0.42, {20, 20, 20}, 1, cv::LINE_AA);
+  std::vector<std::uint8_t> png;
+  if (!cv::imencode(".png", img, png, {cv::IMWRITE_PNG_COMPRESSION, 9}))
+    throw Error("map " + map.name + ": PNG encoding failed");
+  return png;
+}
+
+}  // namespace wdt
