@@ -1,0 +1,116 @@
+// wdt_trace: trace the wireless field of a map for one or all targets, print its statistics and
+// write PNG views (SNR heat map, link state, AoA arrows) like the paper's Fig. 2.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "wdt/core/error.hpp"
+#include "wdt/core/progress.hpp"
+#include "wdt/core/thread_pool.hpp"
+#include "wdt/rf/field_builder.hpp"
+#include "wdt/rf/field_images.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int run(int argc, char** argv) {
+  CLI::App app{"Trace the wireless field of a map (DESIGN.md 3.3-3.4) and write PNG views."};
+  std::string map;
+  std::string maps_dir = "maps";
+  int target = 0;
+  bool all = false;
+  std::string out = "trace_out";
+  std::string cache;
+  std::size_t threads = 0;
+  wdt::TracerConfig cfg;
+  bool no_diffraction = false;
+  app.add_option("map", map, "map name (A..U) or path to a map .yaml")->required();
+  app.add_option("--maps-dir", maps_dir, "folder of map files")->capture_default_str();
+  app.add_option("--target", target, "target id (1-based; default 1)");
+  app.add_flag("--all", all, "trace every target of the map");
+  app.add_option("--out", out, "output folder for PNGs")->capture_default_str();
+  app.add_option("--cache", cache, "field cache folder (default: <out>/cache; 'none' disables)");
+  app.add_option("--threads", threads, "worker threads (0 = all cores)")->capture_default_str();
+  app.add_option("--depth", cfg.max_depth, "maximum reflections per path")->capture_default_str();
+  app.add_option("--rays", cfg.rays, "SBR rays from the Tx")->capture_default_str();
+  app.add_flag("--no-diffraction", no_diffraction, "leave out wedge diffraction");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  cfg.diffraction = !no_diffraction;
+  cfg.validate();
+  if (all && target != 0) throw wdt::Error("--target and --all exclude each other");
+
+  const fs::path file = wdt::resolve_map(map, maps_dir);
+  const wdt::FloorPlan plan = wdt::load_floor_plan(file, wdt::LoadOptions{false});
+  std::vector<wdt::Target> todo;
+  if (all) {
+    todo = plan.spec.targets;
+  } else {
+    const int id = target == 0 ? 1 : target;
+    for (const auto& t : plan.spec.targets)
+      if (t.id == id) todo.push_back(t);
+    if (todo.empty())
+      throw wdt::Error(file.string(), "targets", "no target with id " + std::to_string(id));
+  }
+  if (todo.empty()) throw wdt::Error(file.string(), "targets", "the map has no targets");
+  const fs::path cache_dir = cache == "none" ? fs::path() : cache.empty() ? fs::path(out) / "cache" : fs::path(cache);
+
+  wdt::ThreadPool pool(threads);
+  std::printf("map %s: %zu free cells, %zu triangles, %zu threads\n", plan.spec.name.c_str(),
+              plan.grid.free_count(), plan.scene.mesh().triangle_count(), pool.size());
+  for (const wdt::Target& t : todo) {
+    const auto t0 = std::chrono::steady_clock::now();
+    bool from_cache = false;
+    wdt::Progress progress(plan.spec.name + std::to_string(t.id), plan.grid.free_count(), "cells");
+    const wdt::WirelessField field = wdt::load_or_trace_field(plan, t.position, cfg, cache_dir, pool,
+                                                              &progress, &from_cache);
+    progress.finish();
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const wdt::FieldStats st = wdt::field_stats(field);
+    std::printf("%s%d at (%.2f, %.2f) [%s]: %s in %.3f s\n", plan.spec.name.c_str(), t.id,
+                t.position.x(), t.position.y(), std::string(wdt::category_name(t.category)).c_str(),
+                from_cache ? "cached" : "traced", secs);
+    std::printf("  cells %zu: LOS %zu, 1-NLOS %zu, 2+-NLOS %zu, outage %zu\n", st.cells, st.los,
+                st.nlos1, st.nlos2, st.outage);
+    std::printf("  total SNR mean %.1f dB, max %.1f dB\n", st.mean_total_snr_db, st.max_total_snr_db);
+    std::printf("  mean SNR drop 1-NLOS -> nearest 2+-NLOS: %.1f dB (paper: 25.2 dB)\n",
+                st.mean_drop_nlos1_to_nlos2_db);
+    std::printf("  adjacent LOS/1-NLOS pairs within 3 dB: %.1f %% of %zu\n",
+                100.0 * st.adjacent_within_3db, st.adjacent_pairs);
+    // Link state at the start pose, as the target categories are defined.
+    const wdt::GridIndex s = field.spec().cell_of(plan.spec.start.position());
+    if (field.has(s)) {
+      const wdt::Channel& c = field.at(s);
+      std::printf("  at the start: link state %d%s, total SNR %.1f dB\n", static_cast<int>(c.link_state),
+                  c.outage ? " (outage)" : "", c.total_snr_db);
+    }
+    const fs::path prefix = fs::path(out) / (plan.spec.name + std::to_string(t.id));
+    wdt::write_field_images(field, plan.grid, prefix);
+    std::printf("  wrote %s_{snr,link,aoa}.png\n", prefix.string().c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const wdt::Error& e) {
+    std::fprintf(stderr, "wdt_trace: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wdt_trace: error: %s\n", e.what());
+    return 2;
+  }
+}
