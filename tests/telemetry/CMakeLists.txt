@@ -1,0 +1,14 @@
+# (a) memq:// in process, (b) file:// log, rate limiter, options: unit tests.
+wdt_add_test(telemetry_publisher_test SOURCES publisher_test.cpp
+  DEPS wdt::telemetry wdt_lcmtypes_cpp PkgConfig::LCM CLI11::CLI11 LABEL unit)
+
+# (c) udpm with ttl=0 inside the test's own network namespace (root only; skipped otherwise).
+add_executable(telemetry_udpm_publisher udpm_publisher.cpp)
+target_link_libraries(telemetry_udpm_publisher PRIVATE wdt::telemetry)
+target_include_directories(telemetry_udpm_publisher PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+wdt_set_warnings(telemetry_udpm_publisher)
+add_test(NAME telemetry_udpm_netns
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/udpm_netns_test.sh
+          $<TARGET_FILE:wdt_lcm_echo> $<TARGET_FILE:telemetry_udpm_publisher>)
+set_tests_properties(telemetry_udpm_netns PROPERTIES
+  LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
