@@ -1,0 +1,126 @@
+// rf micro-benchmarks, one run: raw Embree rtcIntersect1 rays/s on a scene, the tracer's
+// rays/s (Embree queries issued while tracing a full field / wall time of that field), and the
+// time per full field (depth 3 + diffraction, 100k SBR rays). The scene is maps/P.yaml when
+// present (WDT_RF_BENCH_MAP overrides), else a generated 4 x 4 room box floor (24 x 24 m).
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include "rf/rf_scenes.hpp"
+#include "scene/embree_access.hpp"
+#include "wdt/core/rng.hpp"
+#include "wdt/core/thread_pool.hpp"
+#include "wdt/rf/field_builder.hpp"
+
+namespace {
+
+struct BenchScene {
+  wdt::Scene scene;
+  wdt::FloorGrid grid;
+  wdt::Vec3 tx;
+  double rx_z = 1.0;
+  std::string name;
+};
+
+const BenchScene& bench_scene() {
+  static const BenchScene s = [] {
+    BenchScene b;
+    namespace fs = std::filesystem;
+    const char* env = std::getenv("WDT_RF_BENCH_MAP");
+    const fs::path map = env != nullptr ? fs::path(env) : fs::path(WDT_SOURCE_DIR) / "maps" / "P.yaml";
+    if (fs::exists(map)) {
+      wdt::FloorPlan plan = wdt::load_floor_plan(map, wdt::LoadOptions{false});
+      b.scene = plan.scene;
+      b.grid = plan.grid;
+      const wdt::Vec2 t = plan.spec.targets.empty() ? plan.spec.start.position() : plan.spec.targets[0].position;
+      b.tx = wdt::tx_position(plan, t);
+      b.rx_z = wdt::rx_height_z(plan);
+      b.name = map.string();
+    } else {
+      wdt::test::RoomsSpec rs;
+      rs.rooms_x = 4;
+      rs.rooms_y = 4;
+      rs.room = 6.0;
+      b.scene = wdt::Scene(wdt::test::make_rooms(rs));
+      b.grid = wdt::FloorGrid::build(b.scene, wdt::FloorGridOptions{});
+      b.tx = wdt::Vec3(9.0, 9.0, 1.5);
+      b.name = "generated 4x4 rooms";
+    }
+    return b;
+  }();
+  return s;
+}
+
+// Raw Embree: incoherent rays from random free-cell points at 1.0-1.5 m in random directions,
+// one thread (report per-core rate), the same query the tracer issues.
+void BM_RawIntersect1(benchmark::State& state) {
+  const BenchScene& b = bench_scene();
+  RTCScene rtc = wdt::detail::embree_scene(b.scene);
+  wdt::Rng rng(wdt::derive_seed({"rf_bench", "raw"}));
+  std::vector<std::pair<wdt::Vec3, wdt::Vec3>> rays(1 << 16);
+  std::vector<wdt::GridIndex> free;
+  for (std::size_t i = 0; i < b.grid.spec().size(); ++i)
+    if (b.grid.cells().data()[i] == wdt::CellState::kFree) free.push_back(b.grid.spec().unlinear(i));
+  for (auto& [o, d] : rays) {
+    const wdt::Vec2 c = b.grid.spec().center(free[rng.below(free.size())]);
+    o = wdt::Vec3(c.x(), c.y(), rng.uniform(1.0, 1.5));
+    const double z = rng.uniform(-1.0, 1.0), phi = rng.uniform(0.0, 2.0 * wdt::kPi);
+    const double r = std::sqrt(1.0 - z * z);
+    d = wdt::Vec3(r * std::cos(phi), r * std::sin(phi), z);
+  }
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) {
+    const auto& [o, d] = rays[i++ & (rays.size() - 1)];
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh{};
+    rh.ray.org_x = static_cast<float>(o.x());
+    rh.ray.org_y = static_cast<float>(o.y());
+    rh.ray.org_z = static_cast<float>(o.z());
+    rh.ray.dir_x = static_cast<float>(d.x());
+    rh.ray.dir_y = static_cast<float>(d.y());
+    rh.ray.dir_z = static_cast<float>(d.z());
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = 1e30f;
+    rh.ray.mask = 0xFFFFFFFFu;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(rtc, &ctx, &rh);
+    hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID ? 1 : 0;
+  }
+  benchmark::DoNotOptimize(hits);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.SetLabel(b.name);
+}
+BENCHMARK(BM_RawIntersect1);
+
+// A full field: depth 3 + diffraction, default settings, on `threads` threads. Reports the
+// tracer's Embree queries per second (rays_per_s, all threads; rays_per_s_per_thread) and the
+// time per field.
+void BM_FullField(benchmark::State& state) {
+  const BenchScene& b = bench_scene();
+  const auto threads = static_cast<std::size_t>(state.range(0));
+  wdt::ThreadPool pool(threads);
+  const wdt::Tracer tracer(b.scene, wdt::TracerConfig{});
+  wdt::TraceCounters counters;
+  std::size_t fields = 0;
+  for (auto _ : state) {
+    wdt::WirelessField f = wdt::trace_field(tracer, b.grid, b.tx, b.rx_z, pool, nullptr, &counters);
+    benchmark::DoNotOptimize(f.channels().data());
+    ++fields;
+  }
+  const double rays = static_cast<double>(counters.sbr_rays + counters.check_rays);
+  state.counters["rays_per_s"] = benchmark::Counter(rays, benchmark::Counter::kIsRate);
+  state.counters["rays_per_s_per_thread"] =
+      benchmark::Counter(rays / static_cast<double>(threads), benchmark::Counter::kIsRate);
+  state.counters["rays_per_field"] = rays / static_cast<double>(fields);
+  state.counters["sbr_share"] = static_cast<double>(counters.sbr_rays) / rays;
+  state.counters["cells"] = static_cast<double>(b.grid.free_count());
+  state.SetLabel(b.name);
+}
+BENCHMARK(BM_FullField)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
