@@ -1,0 +1,111 @@
+"""The trainer's view of the C++ vector environment (wdt._native, src/python/sim.cpp): tasks
+built from map files and their traced (cached) wireless fields, observations copied out as the
+policy's groups, decision steps by relative heading. Everything physical lives in C++; this file
+only wires it up."""
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+
+from wdt_train.curriculum import TaskRef
+
+_TARGET_RE = re.compile(r"^\s*-\s*\{\s*id:\s*(\d+)(.*)\}\s*$")
+_CATEGORY_RE = re.compile(r"category:\s*([A-Za-z0-9_]+)")
+
+
+def native():
+    """The native module, or ImportError with the way to get it."""
+    try:
+        from wdt import _native
+    except ImportError as exc:  # pragma: no cover - depends on the build
+        raise ImportError(
+            f"wdt._native is not importable ({exc}): build the target wdt_python and put "
+            "build/<preset>/python on PYTHONPATH") from exc
+    return _native
+
+
+def read_target_ids(map_file: Path) -> list[int]:
+    """Target ids of a map file in file order (targets are written one per line in flow style by
+    wdt_mapgen / map_spec_to_yaml)."""
+    return [int(m.group(1)) for m in (_TARGET_RE.match(l) for l in Path(map_file).read_text().splitlines()) if m]
+
+
+def read_target_categories(map_file: Path) -> dict[int, str]:
+    """Target id -> category name as the map file states it ("los", "nlos1", "nlos2",
+    "candidate"; "candidate" where absent)."""
+    out = {}
+    for line in Path(map_file).read_text().splitlines():
+        m = _TARGET_RE.match(line)
+        if m:
+            c = _CATEGORY_RE.search(m.group(2))
+            out[int(m.group(1))] = c.group(1) if c else "candidate"
+    return out
+
+
+@lru_cache(maxsize=None)
+def load_plan(map_file: str):
+    """A floor plan, loaded once per process (immutable, shared by every env of it)."""
+    return native().load_floor_plan(map_file)
+
+
+@lru_cache(maxsize=None)
+def load_field(map_file: str, target_id: int, field_cache: str):
+    """The wireless field of a map's target Tx, from the on-disk cache or traced into it."""
+    n = native()
+    plan = load_plan(map_file)
+    return n.load_or_trace_field(plan, target_index(plan, target_id), field_cache)
+
+
+def target_index(plan, target_id: int) -> int:
+    ids = [t.id for t in plan.spec.targets]
+    if target_id not in ids:
+        raise ValueError(f"{plan.spec.file}: targets: no target with id {target_id}")
+    return ids.index(target_id)
+
+
+def make_task(ref: TaskRef, field_cache: str):
+    n = native()
+    plan = load_plan(str(ref.map_file))
+    return n.Task(plan, load_field(str(ref.map_file), ref.target_id, field_cache), target_index(plan, ref.target_id))
+
+
+class TaskEnv:
+    """N envs over the given tasks (episodes draw their task as VecEnv does). obs() returns copies
+    of the observation groups; step(headings) runs one decision step and returns copies of
+    (reward ingredients [N, 11], done [N] bool, success of the finished episode [N] bool)."""
+
+    def __init__(self, tasks: Sequence[TaskRef], num_envs: int, seed: int, threads: int = 1,
+                 field_cache: str = "build/field_cache", config=None):
+        n = native()
+        self.refs = list(tasks)
+        self.num_envs = int(num_envs)
+        Path(field_cache).mkdir(parents=True, exist_ok=True)
+        cfg = config if config is not None else n.SimConfig()
+        self.env = n.VecEnv([make_task(r, field_cache) for r in self.refs], self.num_envs, cfg,
+                            int(seed) & 0xFFFFFFFFFFFFFFFF, int(threads))
+        self._cats = [read_target_categories(r.map_file).get(r.target_id, "candidate") for r in self.refs]
+
+    def category(self, k: int) -> str:
+        """Category name of task k as its map file states it."""
+        return self._cats[k]
+
+    def obs(self) -> dict[str, np.ndarray]:
+        e = self.env
+        return {
+            "wireless": np.array(e.wireless, np.float32, copy=True).reshape(self.num_envs, 15),
+            "mask": np.array(e.mask, np.float32, copy=True).reshape(self.num_envs, 5),
+            "total_snr": np.array(e.total_snr, np.float32, copy=True).reshape(self.num_envs, 1),
+            "pose": np.array(e.pose, np.float32, copy=True).reshape(self.num_envs, 3),
+            "prev": np.array(e.prev, np.float32, copy=True).reshape(self.num_envs, 2),
+        }
+
+    def step(self, headings: np.ndarray):
+        e = self.env
+        e.step_heading(np.ascontiguousarray(headings, np.float32))
+        return (np.array(e.reward, np.float32, copy=True),
+                np.array(e.done, bool, copy=True),
+                np.array(e.episode_success, bool, copy=True))
