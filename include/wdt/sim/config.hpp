@@ -1,0 +1,65 @@
+#pragma once
+/// Simulator settings (DESIGN.md 3.5, 3.6): plain structs with the documented defaults. Units:
+/// metres, radians, dB. Every sigma may be zero (noise off).
+#include "wdt/geometry/types.hpp"
+#include "wdt/mapping/occupancy_map.hpp"
+
+namespace wdt {
+
+/// Gaussian errors of one primitive action, as standard deviations. A forward action moves
+/// (forward_step + e_f) along the heading and e_l to its left, then turns by e_h; a turn rotates
+/// by (+-turn_step + e_h) and does not translate.
+struct MotionNoise {
+  double forward = 0.025;          ///< m, on the forward distance
+  double lateral = 0.015;          ///< m, sideways drift of a forward move (left positive)
+  double heading = deg2rad(1.5);   ///< rad, on the heading change of every action
+};
+
+/// Noise of the wireless measurement (the field's channel at the robot's true cell).
+struct WirelessNoise {
+  double snr_db = 1.0;             ///< dB, on every path SNR and on the total SNR
+  double angle_los = deg2rad(2.0); ///< rad, on AoA and AoD of a LOS path
+  double angle_nlos = deg2rad(4.0);///< rad, on AoA and AoD of an NLOS path
+};
+
+/// Horizontal depth fan (DESIGN.md 3.5): beams evenly spread over the field of view, both edges
+/// included, leaving the robot at height `height` above the floor.
+struct DepthConfig {
+  int beams = 64;
+  double fov = deg2rad(90.0);      ///< rad
+  double max_range = 3.2;          ///< m
+  double height = 0.5;             ///< m above the floor
+};
+
+/// Pinhole RGB camera rendered by Embree primary rays, looking along the robot's true heading,
+/// optical axis horizontal.
+struct CameraConfig {
+  int width = 96;                  ///< pixels
+  int height = 72;                 ///< pixels
+  double hfov = deg2rad(79.0);     ///< rad, horizontal field of view
+  double mount_height = 0.8;       ///< m above the floor
+  double max_range = 30.0;         ///< m; nothing beyond is drawn
+  double marker_radius = 0.15;     ///< m, radius of the target's magenta cylinder (floor to Tx)
+  int min_blob_pixels = 3;         ///< smallest detection, pixels
+};
+
+/// Everything one world needs besides its task.
+struct SimConfig {
+  double forward_step = 0.25;      ///< m per forward action
+  double turn_step = deg2rad(10.0);///< rad per turn (kLeft = +turn_step, counter-clockwise)
+  MotionNoise actuation;           ///< what the robot really does
+  MotionNoise odometry;            ///< noise of the robot's own motion estimate (independent)
+  WirelessNoise wireless;
+  DepthConfig depth;
+  CameraConfig camera;
+  bool mapping = false;            ///< build the OctoMap map from the depth fan every step
+  OccupancyMapOptions map;         ///< map options (M, d, voxel size)
+  double success_radius = 0.5;     ///< m, true position to target
+  int horizon = 1000;              ///< primitive actions per episode
+  double subgoal_distance = 1.0;   ///< m, decision step: subgoal distance along the heading
+  int decision_max_primitives = 12;///< decision step: primitive actions at most
+  /// Throws Error naming the field if a value is out of range (negative sigma, no beams, ...).
+  void validate() const;
+};
+
+}  // namespace wdt

@@ -1,0 +1,86 @@
+#pragma once
+/// N worlds stepped together on a thread pool (DESIGN.md 2, "batched rollout" as MuJoCo's).
+/// Every output lives in preallocated float32/uint8/int32 arrays owned by the environment, so the
+/// bindings hand them to numpy without copying. Results are bit-identical for any thread count:
+/// world i only reads its own inputs and writes its own rows.
+///
+/// Auto-reset (same step): when env i finishes an episode in step(), its done flag is set, its
+/// reward row and episode stats describe the finished episode, and its observation rows already
+/// show the first state of the next episode. Episode e of env i uses task
+/// tasks[Rng(derive_seed({seed, i, e, "task"})).below(tasks.size())] with episode seed
+/// derive_seed({seed, i, e, "episode"}) (the Task's own seed field is ignored).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "wdt/core/thread_pool.hpp"
+#include "wdt/sim/world.hpp"
+
+namespace wdt {
+
+/// Observation layout (row i of each array belongs to env i).
+struct VecEnvLayout {
+  static constexpr int kWireless = kWirelessFeatures;  ///< [N, 15] (see WirelessObservation)
+  static constexpr int kMask = kMaxPaths;              ///< [N, 5]
+  static constexpr int kPose = 3;                      ///< [N, 3] estimated_pose_from_start (x, y, phi)
+  static constexpr int kPrev = 2;                      ///< [N, 2] last action (-1 none, 0 F, 1 L, 2 R), last heading (rad)
+};
+
+class VecEnv {
+ public:
+  /// tasks: the list episodes are drawn from (plan/field/target; seed ignored), at least one.
+  /// threads: pool size (1 = inline). Throws Error on a bad config or task.
+  VecEnv(std::vector<Task> tasks, int num_envs, const SimConfig& config, std::uint64_t seed,
+         std::size_t threads = 1);
+  ~VecEnv();
+  VecEnv(const VecEnv&) = delete;
+  VecEnv& operator=(const VecEnv&) = delete;
+
+  /// Restarts every env at episode counter 0 (same seed: same episodes).
+  void reset();
+  /// One primitive action per env: actions[i] in {0 F, 1 L, 2 R}. Throws Error for another value.
+  void step(const std::int32_t* actions);
+  /// One decision step per env: headings[i] relative to the estimated heading, rad.
+  void step_heading(const float* headings);
+
+  int num_envs() const { return n_; }
+  int map_size() const;                        ///< M (0 if mapping is off)
+  const SimConfig& config() const { return config_; }
+  const std::vector<Task>& tasks() const { return tasks_; }
+
+  // Arrays, row-major, valid for the environment's lifetime (contents change on reset/step).
+  float* wireless() { return wireless_.data(); }          ///< [N, 15]
+  float* mask() { return mask_.data(); }                  ///< [N, 5]
+  float* total_snr() { return total_snr_.data(); }        ///< [N] dB
+  float* pose() { return pose_.data(); }                  ///< [N, 3]
+  float* prev() { return prev_.data(); }                  ///< [N, 2]
+  float* map() { return map_.data(); }                    ///< [N, 2, M, M], empty if mapping off
+  float* reward() { return reward_.data(); }              ///< [N, kRewardColumns] of the last step
+  std::uint8_t* done() { return done_.data(); }           ///< [N] episode ended in the last step
+  std::uint8_t* truncated() { return truncated_.data(); } ///< [N] ended by the horizon
+  std::int32_t* episode_steps() { return ep_steps_.data(); }    ///< [N] primitives of the finished episode (valid where done)
+  std::uint8_t* episode_success() { return ep_success_.data(); }///< [N] success of the finished episode (valid where done)
+  std::int32_t* task_index() { return task_index_.data(); }     ///< [N] index into tasks of the current episode
+  std::int32_t* episode_index() { return episode_.data(); }     ///< [N] episode counter of the current episode
+
+  /// The world of env i (for rendering, trajectories, tests).
+  const World& world(int i) const { return *worlds_[static_cast<std::size_t>(i)]; }
+
+ private:
+  void start_episode(int i);
+  void write_obs(int i);
+  void finish(int i, const StepResult& r);
+
+  std::vector<Task> tasks_;
+  std::vector<std::shared_ptr<const TaskGeometry>> geometry_;
+  int n_;
+  SimConfig config_;
+  std::uint64_t seed_;
+  std::unique_ptr<ThreadPool> pool_;
+  std::vector<std::unique_ptr<World>> worlds_;
+  std::vector<float> wireless_, mask_, total_snr_, pose_, prev_, map_, reward_;
+  std::vector<std::uint8_t> done_, truncated_, ep_success_;
+  std::vector<std::int32_t> ep_steps_, task_index_, episode_;
+};
+
+}  // namespace wdt

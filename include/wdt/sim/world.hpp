@@ -1,0 +1,135 @@
+#pragma once
+/// One episode of the robot in the twin (DESIGN.md 3.5): true pose, noisy actuation, odometry,
+/// sensors, success and horizon, and the per-step reward ingredients. Mutable; one per thread.
+/// Frames: the true pose is in the world frame; the odometry frame is the world frame as the robot
+/// believes it (its estimate starts at the task's known start pose and then drifts).
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "wdt/core/rng.hpp"
+#include "wdt/mapping/depth_scan.hpp"
+#include "wdt/mapping/occupancy_map.hpp"
+#include "wdt/planning/actions.hpp"
+#include "wdt/sim/config.hpp"
+#include "wdt/sim/sensors.hpp"
+#include "wdt/sim/task.hpp"
+
+namespace wdt {
+
+/// Reward ingredients of one step, column order of the [N, K] array (kRewardColumns = K).
+/// "Before" is the state the step started from (time t), "after" the state it ended in (t+1).
+enum RewardColumn : int {
+  kRewDistEuclid = 0,   ///< m, |p_t - target| - |p_{t+1} - target| (true positions; > 0 = closer)
+  kRewDistGeodesic,     ///< m, geodesic(t) - geodesic(t+1) (0 if either is inf)
+  kRewLinkIncrease,     ///< max(0, l_{t+1} - l_t), true link states (outage reads 2)
+  kRewAoaError,         ///< rad^2, wrap(Omega_hat - Omega_rx_1,t)^2; 0 where the mask is 0
+  kRewAoaMask,          ///< 1 if l_t != 2 and not outage at t
+  kRewAscentError,      ///< rad^2, wrap(Omega_hat - nu_t)^2; 0 where the mask is 0
+  kRewAscentMask,       ///< 1 if nu_t is not NaN (a stronger neighbour exists) at t
+  kRewSuccess,          ///< 1 if the step ended within success_radius of the target
+  kRewCollision,        ///< 1 if any forward move of the step was blocked
+  kRewPrimitives,       ///< primitive actions taken in the step (1, or 0..k for a decision)
+  kRewLinkState,        ///< l_{t+1}
+  kRewardColumns
+};
+
+/// Angles above are world azimuths from the noise-free twin at the true cell at t: Omega_rx_1,t is
+/// the strongest path's AoA, nu_t the field's snr_ascent. Omega_hat (world) is, for a decision
+/// step, true heading at t + the chosen relative heading; for F the heading moved along (true
+/// heading at t); for L / R the commanded heading after the turn (true heading at t +- turn).
+using RewardIngredients = std::array<float, kRewardColumns>;
+
+/// Result of one primitive or decision step.
+struct StepResult {
+  RewardIngredients reward{};
+  bool success = false;     ///< terminated: within success_radius
+  bool truncated = false;   ///< horizon reached without success
+  bool done() const { return success || truncated; }
+};
+
+class World {
+ public:
+  /// Validates the config (throws Error).
+  explicit World(const SimConfig& config = {});
+
+  /// Starts an episode: pose at the plan's start, streams seeded from the task, map emptied,
+  /// wireless observed. geometry may be null (computed here, once per call). Throws Error on a
+  /// bad task.
+  void reset(const Task& task, std::shared_ptr<const TaskGeometry> geometry = nullptr);
+
+  /// One primitive action with actuation noise, collision, odometry, mapping (if on), success and
+  /// horizon checks; the wireless observation is refreshed. Asserts !done().
+  StepResult step(Action action);
+  /// Decision step: a heading relative to the robot's estimated heading (rad, CCW positive). A
+  /// subgoal subgoal_distance ahead along it (odometry frame) is walked to by the local planner
+  /// (turn toward it within turn_step/2, then forward; on the robot's map when mapping is on)
+  /// until within forward_step/2 of it, blocked, success, horizon or decision_max_primitives.
+  StepResult step_heading(double relative_heading);
+
+  // --- state ---------------------------------------------------------------------------------
+  const Task& task() const { return task_; }
+  const SimConfig& config() const { return config_; }
+  const Pose2& true_pose() const { return true_pose_; }
+  /// The robot's own pose estimate, odometry frame.
+  const Pose2& estimated_pose() const { return est_pose_; }
+  /// Estimated pose relative to the start, in the start pose's frame (x ahead, y left, phi wrapped).
+  Pose2 estimated_pose_from_start() const;
+  int steps() const { return steps_; }            ///< primitive actions taken this episode
+  bool success() const { return success_; }
+  bool done() const { return success_ || steps_ >= config_.horizon; }
+  bool collided() const { return collided_; }     ///< the last primitive forward was blocked
+  const WirelessObservation& wireless() const { return wireless_; }
+  /// True link state at the true cell (0, 1, 2; outage or untraced reads 2).
+  int link_state() const;
+  /// Last primitive action (-1 before the first) and the last decision heading (rad, 0 if none).
+  int last_action() const { return last_action_; }
+  double last_heading() const { return last_heading_; }
+  /// True and estimated positions after every primitive action, the start included.
+  const std::vector<Pose2>& true_trajectory() const { return true_traj_; }
+  const std::vector<Pose2>& estimated_trajectory() const { return est_traj_; }
+  /// Keep the trajectories (default off: the vector environment does not need them).
+  void set_record_trajectory(bool on) { record_ = on; }
+
+  // --- map (mapping on) ---------------------------------------------------------------------
+  /// The OctoMap map (null if mapping is off).
+  const OccupancyMap* occupancy_map() const { return map_.get(); }
+  /// The projected 2 x M x M map (layout of OccupancyMap::project), kept up to date every step.
+  /// By default the world owns it; set_map_buffer points it at caller memory (2 M M floats that
+  /// outlive the world's use of them); the next reset() clears it.
+  const float* map_data() const { return map_out_; }
+  void set_map_buffer(float* buffer);
+  /// The last depth fan (mapping on).
+  const DepthScan& depth_scan() const { return scan_; }
+
+  // --- camera (on request) ------------------------------------------------------------------
+  /// Renders the camera at the true pose (with the target marker) into image.
+  void render(CameraImage& image) const;
+  /// Renders and detects the target (bearing relative to the true heading).
+  std::optional<TargetDetection> detect(CameraImage& image) const;
+
+ private:
+  StepResult primitive(Action action);
+  void sense();
+  void observe_map();
+  double euclid_to_target(const Vec2& p) const;
+
+  SimConfig config_;
+  Task task_;
+  std::shared_ptr<const TaskGeometry> geometry_;
+  Rng act_rng_, odo_rng_, wireless_rng_;
+  Pose2 true_pose_, est_pose_;
+  int steps_ = 0;
+  bool success_ = false, collided_ = false, record_ = false;
+  int last_action_ = -1;
+  double last_heading_ = 0.0;
+  WirelessObservation wireless_;
+  std::vector<Pose2> true_traj_, est_traj_;
+  std::unique_ptr<OccupancyMap> map_;
+  std::vector<float> own_map_;
+  float* map_out_ = nullptr;
+  DepthScan scan_;
+};
+
+}  // namespace wdt

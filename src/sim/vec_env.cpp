@@ -1,0 +1,124 @@
+#include "wdt/sim/vec_env.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "wdt/core/error.hpp"
+
+namespace wdt {
+
+VecEnv::VecEnv(std::vector<Task> tasks, int num_envs, const SimConfig& config, std::uint64_t seed,
+               std::size_t threads)
+    : tasks_(std::move(tasks)), n_(num_envs), config_(config), seed_(seed) {
+  require(!tasks_.empty(), "", "vec_env.tasks", "no tasks given");
+  require(num_envs >= 1, "", "vec_env.num_envs", "must be >= 1");
+  config_.validate();
+  // Geodesic fields once per (plan, target), shared by every episode of it.
+  std::map<std::pair<const FloorPlan*, int>, std::shared_ptr<const TaskGeometry>> cache;
+  for (Task& t : tasks_) {
+    t.validate();
+    auto& g = cache[{t.plan.get(), t.target_index}];
+    if (!g) g = make_task_geometry(*t.plan, t.target_index);
+    geometry_.push_back(g);
+  }
+  pool_ = std::make_unique<ThreadPool>(threads == 0 ? 1 : threads);
+  const auto n = static_cast<std::size_t>(n_);
+  wireless_.assign(n * VecEnvLayout::kWireless, 0.0f);
+  mask_.assign(n * VecEnvLayout::kMask, 0.0f);
+  total_snr_.assign(n, 0.0f);
+  pose_.assign(n * VecEnvLayout::kPose, 0.0f);
+  prev_.assign(n * VecEnvLayout::kPrev, 0.0f);
+  const auto m = static_cast<std::size_t>(map_size());
+  map_.assign(n * 2 * m * m, 0.0f);
+  reward_.assign(n * kRewardColumns, 0.0f);
+  done_.assign(n, 0);
+  truncated_.assign(n, 0);
+  ep_success_.assign(n, 0);
+  ep_steps_.assign(n, 0);
+  task_index_.assign(n, 0);
+  episode_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    worlds_.push_back(std::make_unique<World>(config_));
+    if (config_.mapping) worlds_.back()->set_map_buffer(map_.data() + i * 2 * m * m);
+  }
+  reset();
+}
+
+VecEnv::~VecEnv() = default;
+
+int VecEnv::map_size() const { return config_.mapping ? config_.map.map_size : 0; }
+
+void VecEnv::start_episode(int i) {
+  const auto k = static_cast<std::size_t>(i);
+  const std::int64_t e = episode_[k];
+  Rng pick(derive_seed({seed_, i, e, "task"}));
+  const auto ti = static_cast<std::size_t>(pick.below(tasks_.size()));
+  Task t = tasks_[ti];
+  t.seed = derive_seed({seed_, i, e, "episode"});
+  task_index_[k] = static_cast<std::int32_t>(ti);
+  worlds_[k]->reset(t, geometry_[ti]);
+}
+
+void VecEnv::write_obs(int i) {
+  const auto k = static_cast<std::size_t>(i);
+  const World& w = *worlds_[k];
+  const WirelessObservation& o = w.wireless();
+  std::copy(o.features.begin(), o.features.end(), wireless_.begin() + static_cast<long>(k * VecEnvLayout::kWireless));
+  std::copy(o.mask.begin(), o.mask.end(), mask_.begin() + static_cast<long>(k * VecEnvLayout::kMask));
+  total_snr_[k] = o.total_snr_db;
+  const Pose2 p = w.estimated_pose_from_start();
+  float* pose = &pose_[k * VecEnvLayout::kPose];
+  pose[0] = static_cast<float>(p.x);
+  pose[1] = static_cast<float>(p.y);
+  pose[2] = static_cast<float>(p.phi);
+  prev_[k * VecEnvLayout::kPrev] = static_cast<float>(w.last_action());
+  prev_[k * VecEnvLayout::kPrev + 1] = static_cast<float>(w.last_heading());
+}
+
+void VecEnv::reset() {
+  std::fill(episode_.begin(), episode_.end(), 0);
+  std::fill(done_.begin(), done_.end(), 0);
+  std::fill(truncated_.begin(), truncated_.end(), 0);
+  std::fill(reward_.begin(), reward_.end(), 0.0f);
+  pool_->parallel_for(static_cast<std::size_t>(n_), [this](std::size_t i) {
+    start_episode(static_cast<int>(i));
+    write_obs(static_cast<int>(i));
+  });
+}
+
+void VecEnv::finish(int i, const StepResult& r) {
+  const auto k = static_cast<std::size_t>(i);
+  std::copy(r.reward.begin(), r.reward.end(), reward_.begin() + static_cast<long>(k * kRewardColumns));
+  done_[k] = r.done() ? 1 : 0;
+  truncated_[k] = r.truncated ? 1 : 0;
+  if (r.done()) {
+    ep_steps_[k] = worlds_[k]->steps();
+    ep_success_[k] = r.success ? 1 : 0;
+    ++episode_[k];
+    start_episode(i);
+  }
+  write_obs(i);
+}
+
+void VecEnv::step(const std::int32_t* actions) {
+  for (int i = 0; i < n_; ++i)
+    require(actions[i] >= 0 && actions[i] <= 2, "", "vec_env.step",
+            "action " + std::to_string(actions[i]) + " of env " + std::to_string(i) +
+                " is not 0 (F), 1 (L) or 2 (R)");
+  pool_->parallel_for(static_cast<std::size_t>(n_), [this, actions](std::size_t i) {
+    const StepResult r = worlds_[i]->step(static_cast<Action>(actions[i]));
+    finish(static_cast<int>(i), r);
+  }, 8);
+}
+
+void VecEnv::step_heading(const float* headings) {
+  for (int i = 0; i < n_; ++i)
+    require(std::isfinite(headings[i]), "", "vec_env.step_heading",
+            "heading of env " + std::to_string(i) + " is not finite");
+  pool_->parallel_for(static_cast<std::size_t>(n_), [this, headings](std::size_t i) {
+    const StepResult r = worlds_[i]->step_heading(static_cast<double>(headings[i]));
+    finish(static_cast<int>(i), r);
+  });
+}
+
+}  // namespace wdt
