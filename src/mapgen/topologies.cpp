@@ -128,7 +128,7 @@ void fill_bsp(Layout& l, Rng& rng, const MapRect& r) {
 
 Layout layout_corridor(Rng& rng) {
   Layout l;
-  const int W = pick(rng, 20000, 26000), H = pick(rng, 16000, 21000);
+  const int W = pick(rng, 20000, 26000), H = pick(rng, 18000, 22000);
   const int cw = pick(rng, 1800, 2400);
   const int yc = pick(rng, H / 2 - 2500, H / 2 + 1000);
   l.blocks.push_back({0, 0, W, H});
@@ -137,7 +137,7 @@ Layout layout_corridor(Rng& rng) {
     // A lobby hall at the west end, as tall as the building or with rooms above and below.
     const int lw = pick(rng, 5000, 7000);
     xs = lw;
-    if (H <= 18000) {
+    if (H <= 19000) {
       add_circ(l, {0, 0, lw, H}, RoomUse::kHall);
     } else {
       const int y0 = pick(rng, 4000, yc - 1000), y1 = pick(rng, yc + cw + 1000, H - 4000);
@@ -158,8 +158,8 @@ Layout layout_offices(Rng& rng) {
   Layout l;
   const int W = pick(rng, 20000, 26000);
   const int cw = pick(rng, 1800, 2200);
-  const int d1 = pick(rng, 4000, 5500), d3 = pick(rng, 4000, 5500), dm = pick(rng, 6000, 9000);
-  const int H = d1 + cw + dm + cw + d3;  // 17.6 .. 24.4 m
+  const int d1 = pick(rng, 4000, 5500), d3 = pick(rng, 4000, 5500), dm = pick(rng, 6500, 9000);
+  const int H = d1 + cw + dm + cw + d3;  // 18.1 .. 24.4 m
   l.blocks.push_back({0, 0, W, H});
   const int c1 = d1, c2 = d1 + cw + dm;
   add_circ(l, {0, c1, W, c1 + cw}, RoomUse::kCorridor);

@@ -1,0 +1,33 @@
+# WDT map file (docs/formats.md).
+wdt_map: 1
+name: F
+split: train
+topology: offices
+generator_seed: 106
+mesh: F.obj
+units: m
+up_axis: z
+materials:
+  brick: brick
+  ceiling_board: ceiling_board
+  concrete: concrete
+  glass: glass
+  metal: metal
+  plasterboard: plasterboard
+  wood: wood
+material_rules: {floor: concrete, ceiling: ceiling_board, wall: plasterboard}
+floor_z: 0.000
+grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0.050}
+radio: {tx_height: 1.500, rx_height: 1.000}
+start: {x: 15.375, y: 6.125, heading_deg: 180.000}
+targets:
+  - {id: 1, x: 7.375, y: 19.875, category: candidate}
+  - {id: 2, x: 20.375, y: 16.375, category: candidate}
+  - {id: 3, x: 1.625, y: 10.625, category: candidate}
+  - {id: 4, x: 21.375, y: 1.875, category: candidate}
+  - {id: 5, x: 5.875, y: 2.625, category: candidate}
+  - {id: 6, x: 11.125, y: 13.125, category: candidate}
+  - {id: 7, x: 15.375, y: 1.125, category: candidate}
+  - {id: 8, x: 9.875, y: 6.375, category: candidate}
+  - {id: 9, x: 15.375, y: 19.375, category: candidate}
+  - {id: 10, x: 3.875, y: 16.125, category: candidate}

@@ -1,0 +1,33 @@
+# WDT map file (docs/formats.md).
+wdt_map: 1
+name: Q
+split: test
+topology: u_shape
+generator_seed: 202
+mesh: Q.obj
+units: m
+up_axis: z
+materials:
+  brick: brick
+  ceiling_board: ceiling_board
+  concrete: concrete
+  glass: glass
+  metal: metal
+  plasterboard: plasterboard
+  wood: wood
+material_rules: {floor: concrete, ceiling: ceiling_board, wall: plasterboard}
+floor_z: 0.000
+grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0.050}
+radio: {tx_height: 1.500, rx_height: 1.000}
+start: {x: 7.875, y: 18.875, heading_deg: 180.000}
+targets:
+  - {id: 1, x: 8.625, y: 0.875, category: candidate}
+  - {id: 2, x: 20.625, y: 23.625, category: candidate}
+  - {id: 3, x: 14.875, y: 11.125, category: candidate}
+  - {id: 4, x: 1.125, y: 6.125, category: candidate}
+  - {id: 5, x: 17.625, y: 2.125, category: candidate}
+  - {id: 6, x: 21.375, y: 15.375, category: candidate}
+  - {id: 7, x: 15.375, y: 18.375, category: candidate}
+  - {id: 8, x: 2.375, y: 21.125, category: candidate}
+  - {id: 9, x: 15.375, y: 24.375, category: candidate}
+  - {id: 10, x: 20.125, y: 10.375, category: candidate}

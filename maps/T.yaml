@@ -1,0 +1,33 @@
+# WDT map file (docs/formats.md).
+wdt_map: 1
+name: T
+split: test
+topology: u_shape
+generator_seed: 205
+mesh: T.obj
+units: m
+up_axis: z
+materials:
+  brick: brick
+  ceiling_board: ceiling_board
+  concrete: concrete
+  glass: glass
+  metal: metal
+  plasterboard: plasterboard
+  wood: wood
+material_rules: {floor: concrete, ceiling: ceiling_board, wall: plasterboard}
+floor_z: 0.000
+grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0.050}
+radio: {tx_height: 1.500, rx_height: 1.000}
+start: {x: 6.875, y: 11.375, heading_deg: 90.000}
+targets:
+  - {id: 1, x: 19.375, y: 3.125, category: candidate}
+  - {id: 2, x: 17.125, y: 19.625, category: candidate}
+  - {id: 3, x: 22.875, y: 12.875, category: candidate}
+  - {id: 4, x: 5.375, y: 2.375, category: candidate}
+  - {id: 5, x: 12.875, y: 7.125, category: candidate}
+  - {id: 6, x: 3.625, y: 19.375, category: candidate}
+  - {id: 7, x: 16.875, y: 12.625, category: candidate}
+  - {id: 8, x: 2.875, y: 7.375, category: candidate}
+  - {id: 9, x: 21.125, y: 7.375, category: candidate}
+  - {id: 10, x: 14.125, y: 2.125, category: candidate}
