@@ -107,6 +107,37 @@ TEST(MapgenStructure, SizesDoorsWallsAndMaterials) {
   }
 }
 
+/// Two boxes whose side faces (normal along x or y) lie in one plane, face the same way and
+/// overlap with positive area: the ray tracer would see two surfaces at one place.
+int coplanar_side_overlaps(const GeneratedMap& m) {
+  int bad = 0;
+  for (std::size_t i = 0; i < m.boxes.size(); ++i) {
+    for (std::size_t j = i + 1; j < m.boxes.size(); ++j) {
+      const MapBox& a = m.boxes[i];
+      const MapBox& b = m.boxes[j];
+      for (int k = 0; k < 2; ++k) {
+        const int u = 1 - k;  // the other horizontal axis
+        const bool overlap = std::max(a.lo[u], b.lo[u]) < std::min(a.hi[u], b.hi[u]) &&
+                             std::max(a.lo[2], b.lo[2]) < std::min(a.hi[2], b.hi[2]);
+        if (overlap && (a.lo[k] == b.lo[k] || a.hi[k] == b.hi[k])) ++bad;
+      }
+    }
+  }
+  return bad;
+}
+
+TEST(MapgenStructure, NoCoplanarOverlappingWallFaces) {
+  GeneratedMap probe;  // an L corner done wrong: both walls run over the corner square
+  probe.boxes.push_back({{-150, -150, 0}, {5000, 150, 3000}, Material::kConcrete, BoxKind::kWall});
+  probe.boxes.push_back({{-150, -150, 0}, {150, 5000, 3000}, Material::kConcrete, BoxKind::kWall});
+  EXPECT_EQ(coplanar_side_overlaps(probe), 2);
+  for (Topology t : all_topologies()) {
+    for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+      EXPECT_EQ(coplanar_side_overlaps(generate_map(seed, t)), 0) << topology_name(t) << " seed " << seed;
+    }
+  }
+}
+
 TEST(MapgenTopology, TestLayoutsAreNotRectangularOrRegular) {
   // l_shape / u_shape footprints are several blocks; the training layouts are one rectangle.
   for (std::uint64_t seed : {1u, 2u, 3u}) {
