@@ -27,7 +27,6 @@ struct OccupancyMap::Impl {
   explicit Impl(double res) : tree(res) {}
 
   octomap::OcTree tree;
-  octomap::KeyRay ray;
   // The tree works in a "tree frame": odometry x, y minus the map origin, z minus the bottom of
   // the height band, so voxel boundaries line up with map cells and the band is key layers
   // [0, ratio). The offsets are latched per episode.
@@ -36,6 +35,34 @@ struct OccupancyMap::Impl {
   double sensor_height = std::numeric_limits<double>::quiet_NaN();
   int ratio = 1;          // map cell / voxel
   int fast_depth = -1;    // octree depth whose nodes are exactly one map cell (ratio = 2^k)
+
+  // Dense handles to the leaves of the sensor's voxel layer inside the map area (vw x vw voxels).
+  // Updates are lazy (OctoMap never prunes or frees a node then), so a leaf pointer stays valid
+  // until the tree is cleared; updating through it skips the 16-level descent from the root.
+  int vw = 0;
+  int sensor_kz = -1;
+  std::vector<octomap::OcTreeNode*> leaf;
+  std::vector<std::uint32_t> vstamp;
+  std::vector<std::uint8_t> vocc;
+  std::vector<std::uint32_t> dense_entries;
+  std::uint32_t vgen = 0;
+
+  void add_any(const octomap::OcTreeKey& k, bool occupied) {
+    const int vx = static_cast<int>(k[0]) - static_cast<int>(kKeyCentre);
+    const int vy = static_cast<int>(k[1]) - static_cast<int>(kKeyCentre);
+    if (static_cast<int>(k[2]) == sensor_kz && vx >= 0 && vy >= 0 && vx < vw && vy < vw) {
+      const auto i = static_cast<std::uint32_t>(vy * vw + vx);
+      if (vstamp[i] != vgen) {
+        vstamp[i] = vgen;
+        vocc[i] = occupied ? 1 : 0;
+        dense_entries.push_back(i);
+      } else if (occupied) {
+        vocc[i] = 1;  // occupied wins within a scan
+      }
+      return;
+    }
+    add(k, occupied);
+  }
 
   // One-scan de-duplication: open-addressing set of packed keys, cleared by a generation stamp.
   std::vector<std::uint64_t> slot_key;
@@ -137,6 +164,11 @@ OccupancyMap::OccupancyMap(const OccupancyMapOptions& options) : options_(option
   spec_.width = options.map_size;
   spec_.height = options.map_size;
   touched_stamp_.assign(spec_.size(), 0);
+  impl_->vw = options.map_size * impl_->ratio;
+  const auto nv = static_cast<std::size_t>(impl_->vw) * static_cast<std::size_t>(impl_->vw);
+  impl_->leaf.assign(nv, nullptr);
+  impl_->vstamp.assign(nv, 0);
+  impl_->vocc.assign(nv, 0);
   reset(Pose2{});
 }
 
@@ -151,6 +183,8 @@ void OccupancyMap::reset(const Pose2& start) {
 
 void OccupancyMap::reset_origin(const Vec2& origin) {
   impl_->tree.clear();
+  std::fill(impl_->leaf.begin(), impl_->leaf.end(), nullptr);  // the nodes are gone
+  impl_->sensor_kz = -1;
   impl_->origin = origin;
   impl_->z0 = std::numeric_limits<double>::quiet_NaN();
   impl_->sensor_height = std::numeric_limits<double>::quiet_NaN();
@@ -166,6 +200,7 @@ void OccupancyMap::insert_scan(const Pose2& pose, const DepthScan& scan, double 
   if (std::isnan(m.sensor_height)) {
     m.sensor_height = sensor_height;
     m.z0 = sensor_height - 0.5 * options_.map_cell;
+    m.sensor_kz = static_cast<int>(m.tree.coordToKey(0.5 * options_.map_cell));
   } else {
     require(std::abs(sensor_height - m.sensor_height) < 1e-3, "", "insert_scan.sensor_height",
             "changed within an episode (the projection band is latched by the first scan)");
@@ -173,23 +208,49 @@ void OccupancyMap::insert_scan(const Pose2& pose, const DepthScan& scan, double 
   const double res = options_.resolution;
   const auto cells_per_beam = static_cast<std::size_t>(scan.max_range / res * 1.5) + 2;
   m.begin_scan(std::min<std::size_t>(scan.size() * cells_per_beam, 1u << 20));
+  m.dense_entries.clear();
+  if (++m.vgen == 0) {
+    std::fill(m.vstamp.begin(), m.vstamp.end(), 0u);
+    m.vgen = 1;
+  }
 
-  const octomap::point3d origin(static_cast<float>(pose.x - m.origin.x()),
-                                static_cast<float>(pose.y - m.origin.y()),
-                                static_cast<float>(sensor_height - m.z0));
+  // Rays are horizontal, so each one is traced in the sensor's voxel layer with a 2D DDA
+  // (Amanatides-Woo) in the tree frame; voxels before the end voxel are free, a hit's end voxel is
+  // occupied (the same voxels OctoMap's computeRayKeys would list, without its 3D overhead).
+  const double ox = pose.x - m.origin.x(), oy = pose.y - m.origin.y();
+  auto emit = [&](std::int64_t vx, std::int64_t vy, bool occupied) {
+    const std::int64_t kx = vx + kKeyCentre, ky = vy + kKeyCentre;
+    if (kx < 0 || ky < 0 || kx > 65535 || ky > 65535) return;  // beyond the tree's extent
+    m.add_any(octomap::OcTreeKey(static_cast<octomap::key_type>(kx), static_cast<octomap::key_type>(ky),
+                                 static_cast<octomap::key_type>(m.sensor_kz)),
+              occupied);
+  };
+  const double inv = 1.0 / res;
   for (std::size_t i = 0; i < scan.size(); ++i) {
     const double a = pose.phi + scan.angles[i];
     const double r = std::clamp(scan.hit[i] ? scan.ranges[i] : scan.max_range, 0.0, scan.max_range);
-    const octomap::point3d end(origin.x() + static_cast<float>(r * std::cos(a)),
-                               origin.y() + static_cast<float>(r * std::sin(a)), origin.z());
-    // computeRayKeys lists the voxels from the origin's up to, excluding, the end voxel.
-    if (m.tree.computeRayKeys(origin, end, m.ray)) {
-      for (const auto& k : m.ray) m.add(k, false);
+    const double dx = r * std::cos(a), dy = r * std::sin(a);
+    auto vx = static_cast<std::int64_t>(std::floor(ox * inv));
+    auto vy = static_cast<std::int64_t>(std::floor(oy * inv));
+    const auto ex = static_cast<std::int64_t>(std::floor((ox + dx) * inv));
+    const auto ey = static_cast<std::int64_t>(std::floor((oy + dy) * inv));
+    const std::int64_t sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+    constexpr double kBig = std::numeric_limits<double>::infinity();
+    double tmx = dx != 0.0 ? ((static_cast<double>(vx + (sx > 0 ? 1 : 0)) * res) - ox) / dx : kBig;
+    double tmy = dy != 0.0 ? ((static_cast<double>(vy + (sy > 0 ? 1 : 0)) * res) - oy) / dy : kBig;
+    const double tdx = dx != 0.0 ? res / std::abs(dx) : kBig, tdy = dy != 0.0 ? res / std::abs(dy) : kBig;
+    std::int64_t budget = std::abs(ex - vx) + std::abs(ey - vy);
+    while ((vx != ex || vy != ey) && budget-- > 0) {
+      emit(vx, vy, false);
+      if (tmx < tmy) {
+        tmx += tdx;
+        vx += sx;
+      } else {
+        tmy += tdy;
+        vy += sy;
+      }
     }
-    if (scan.hit[i]) {
-      octomap::OcTreeKey k;
-      if (m.tree.coordToKeyChecked(end, k)) m.add(k, true);
-    }
+    if (scan.hit[i]) emit(ex, ey, true);
   }
 
   // Touched map cells: the cell holding each updated voxel's centre, if inside the map.
@@ -199,6 +260,29 @@ void OccupancyMap::insert_scan(const Pose2& pose, const DepthScan& scan, double 
     stamp_ = 1;
   }
   const int n = m.ratio;
+  auto touch = [&](int ix, int iy) {
+    const auto lin = static_cast<std::uint32_t>(iy * spec_.width + ix);
+    if (touched_stamp_[lin] != stamp_) {
+      touched_stamp_[lin] = stamp_;
+      touched_.push_back(lin);
+    }
+  };
+  for (const std::uint32_t i : m.dense_entries) {
+    const int vx = static_cast<int>(i % static_cast<std::uint32_t>(m.vw));
+    const int vy = static_cast<int>(i / static_cast<std::uint32_t>(m.vw));
+    const bool occ = m.vocc[i] != 0;
+    if (m.leaf[i] == nullptr) {
+      const octomap::OcTreeKey k(static_cast<octomap::key_type>(static_cast<int>(kKeyCentre) + vx),
+                                 static_cast<octomap::key_type>(static_cast<int>(kKeyCentre) + vy),
+                                 static_cast<octomap::key_type>(m.sensor_kz));
+      m.leaf[i] = m.tree.updateNode(k, occ, /*lazy_eval=*/true);
+    } else if (occ) {
+      m.tree.integrateHit(m.leaf[i]);
+    } else {
+      m.tree.integrateMiss(m.leaf[i]);
+    }
+    touch(vx / n, vy / n);
+  }
   for (std::size_t j = 0; j < m.entry_key.size(); ++j) {
     const octomap::OcTreeKey& k = m.entry_key[j];
     m.tree.updateNode(k, m.entry_occ[j] != 0, /*lazy_eval=*/true);
@@ -210,11 +294,7 @@ void OccupancyMap::insert_scan(const Pose2& pose, const DepthScan& scan, double 
     const int ix = vx >= 0 ? vx / n : -((-vx + n - 1) / n);
     const int iy = vy >= 0 ? vy / n : -((-vy + n - 1) / n);
     if (ix < 0 || iy < 0 || ix >= spec_.width || iy >= spec_.height) continue;
-    const auto lin = static_cast<std::uint32_t>(iy * spec_.width + ix);
-    if (touched_stamp_[lin] != stamp_) {
-      touched_stamp_[lin] = stamp_;
-      touched_.push_back(lin);
-    }
+    touch(ix, iy);
   }
 }
 
@@ -274,7 +354,29 @@ void OccupancyMap::project(Grid2D<float>& obstacle, Grid2D<float>& explored) con
 }
 
 void OccupancyMap::project_incremental(float* out) const {
-  for (const std::uint32_t lin : touched_) project_cell(lin, out);
+  const Impl& m = *impl_;
+  const std::size_t mm = spec_.size();
+  const int n = m.ratio;
+  for (const std::uint32_t lin : touched_) {
+    // Every voxel insert_scan writes inside the map lies in the sensor's layer, which the dense
+    // handles cover, so the cell's known voxels are exactly its n x n handles.
+    const int ix = static_cast<int>(lin % static_cast<std::uint32_t>(spec_.width));
+    const int iy = static_cast<int>(lin / static_cast<std::uint32_t>(spec_.width));
+    float best = -std::numeric_limits<float>::infinity();
+    bool known = false;
+    for (int dy = 0; dy < n; ++dy) {
+      const octomap::OcTreeNode* const* row =
+          &m.leaf[static_cast<std::size_t>((iy * n + dy) * m.vw + ix * n)];
+      for (int dx = 0; dx < n; ++dx) {
+        if (row[dx] != nullptr) {
+          known = true;
+          best = std::max(best, row[dx]->getLogOdds());
+        }
+      }
+    }
+    out[lin] = known ? static_cast<float>(octomap::probability(best)) : 0.0f;
+    out[mm + lin] = known ? 1.0f : 0.0f;
+  }
 }
 
 double OccupancyMap::voxel_probability(const Vec3& p) const {
