@@ -1,0 +1,86 @@
+"""The exported policy (wdt_train.policy.export_policy) follows the learned-policy contract and its
+outputs through the C++ runtime (wdt._native.NnModel) equal PyTorch's on a recorded observation
+sequence with per-agent episode resets (1e-5)."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from wdt_train import wdtm
+from wdt_train.policy import OBS_GROUPS, GruActorCritic, export_policy, obs_to_torch
+
+try:
+    from wdt import _native as native
+except ImportError as exc:
+    native = None
+    REASON = f"wdt._native is not importable ({exc}); build wdt_python and put build/<dir>/python on PYTHONPATH"
+else:
+    REASON = ""
+
+
+def _net(hidden=16):
+    torch.manual_seed(11)
+    net = GruActorCritic(mlp=(32,), hidden=hidden)
+    with torch.no_grad():  # weights large enough that every unit leaves its linear range
+        for p in net.parameters():
+            p.uniform_(-0.5, 0.5)
+    return net.eval()
+
+
+def _recorded_sequence(steps=12, batch=3, seed=4):
+    """Observations as the env gives them (raw units: rad, dB, m)."""
+    rng = np.random.default_rng(seed)
+    seq = []
+    for _ in range(steps):
+        mask = (rng.random((batch, 5)) > 0.4).astype(np.float32)
+        w = np.concatenate([rng.uniform(-np.pi, np.pi, (batch, 10)), rng.uniform(0, 50, (batch, 5))], 1) * np.tile(mask, 3)
+        seq.append({"wireless": w.astype(np.float32), "mask": mask,
+                    "total_snr": rng.uniform(-100, 55, (batch, 1)).astype(np.float32),
+                    "pose": np.concatenate([rng.uniform(-12, 12, (batch, 2)), rng.uniform(-np.pi, np.pi, (batch, 1))], 1).astype(np.float32),
+                    "prev": np.stack([rng.integers(-1, 3, batch), rng.uniform(-np.pi, np.pi, batch)], 1).astype(np.float32)})
+    return seq
+
+
+def test_manifest_follows_the_contract(tmp_path):
+    net = _net()
+    path = export_policy(net, tmp_path / "p.wdtm", "pirl", {"lr": 3e-4})
+    f = wdtm.read(path)
+    assert [(g["name"], g["shape"]) for g in f.manifest["inputs"]] == [(k, [v]) for k, v in OBS_GROUPS.items()]
+    assert f.manifest["outputs"] == ["logits", "value"]
+    assert f.manifest["states"][0]["size"] == 16
+    assert f.metadata["heading_bins"] == 24 and f.metadata["policy"] == "pirl"
+    assert f.metadata["config"] == {"lr": 3e-4}
+    assert "git_revision" in f.metadata
+    # Normalisation in the file: angles / pi, SNR / 50 dB, pose x, y / 10 m.
+    sc = f.tensors["norm.wireless.scale"]
+    np.testing.assert_allclose(sc[:10], 1 / np.pi, rtol=1e-7)
+    np.testing.assert_allclose(sc[10:], 1 / 50, rtol=1e-7)
+    np.testing.assert_allclose(f.tensors["norm.pose.scale"], [0.1, 0.1, 1 / np.pi], rtol=1e-7)
+    np.testing.assert_allclose(f.tensors["norm.total_snr.scale"], [0.02], rtol=1e-7)
+
+
+@pytest.mark.skipif(native is None, reason=REASON)
+def test_cpp_runtime_matches_pytorch_on_a_recorded_sequence(tmp_path):
+    net = _net()
+    path = export_policy(net, tmp_path / "p.wdtm", "nprl", {})
+    model = native.NnModel(str(path))
+    seq = _recorded_sequence()
+    batch = 3
+    state = model.new_state(batch)
+    h = torch.zeros(batch, 16)
+    resets = {4: [0], 7: [1, 2]}  # episode starts: hidden state zeroed before these steps
+    for t, obs in enumerate(seq):
+        for i in resets.get(t, []):
+            state.reset(i)
+            h[i] = 0.0
+        out = model.step(obs, state)
+        with torch.no_grad():
+            logits, value, h = net(obs_to_torch(obs), h)
+        np.testing.assert_allclose(out["logits"], logits.numpy(), atol=1e-5, rtol=0)
+        np.testing.assert_allclose(out["value"][:, 0], value.numpy(), atol=1e-5, rtol=0)
+        np.testing.assert_allclose(state.slot(0), h.numpy(), atol=1e-5, rtol=0)
+    meta = json.loads(model.metadata_json)
+    assert meta["heading_bins"] == 24 and meta["policy"] == "nprl"

@@ -1,0 +1,100 @@
+"""Command line of the trainer (see tools/train_py/README.md):
+
+    python -m wdt_train calibrate   [--tasks A..O] [--out models/reward_weights.json]
+    python -m wdt_train train       --policy pirl|nprl|pirl_no_snr|pirl_no_ls --out models/pirl.wdtm
+    python -m wdt_train fig4        --pirl models/pirl.tasks.csv --nprl models/nprl.tasks.csv
+    python -m wdt_train classifier  [--train-maps A..O] [--test-maps P..U] [--out models/link_state.wdtm]
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from dataclasses import asdict
+
+from wdt_train.ppo import PpoConfig
+from wdt_train.rewards import POLICIES
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--maps-dir", default="maps", help="folder of <X>.yaml map files (default: maps)")
+    p.add_argument("--field-cache", default="build/field_cache", help="on-disk cache of traced fields")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--threads", type=int, default=2, help="torch threads and env threads (default 2)")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m wdt_train", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+
+    t = sub.add_parser("train", help="PPO over the curriculum, export .wdtm")
+    t.add_argument("--policy", choices=POLICIES, required=True)
+    t.add_argument("--out", required=True, help="the .wdtm to write; logs/checkpoint beside it")
+    t.add_argument("--tasks", default="A..O", help="maps and/or tasks in order: 'A..O', 'A1,A2', 'path.yaml:1'")
+    t.add_argument("--weights", default="models/reward_weights.json", help="reward weights from calibrate")
+    t.add_argument("--envs", type=int, default=16)
+    t.add_argument("--max-episodes-per-task", type=int, default=1000)
+    t.add_argument("--mlp", type=int, nargs="*", default=[64], help="Linear layer widths before the GRU")
+    t.add_argument("--hidden", type=int, default=64, help="GRU hidden size (paper's code: 3)")
+    t.add_argument("--activation", default="tanh", choices=["tanh", "relu", "elu"])
+    t.add_argument("--device", default="auto", help="auto (cuda if available), cpu, cuda")
+    t.add_argument("--resume", action="store_true", help="continue from <out>.ckpt.pt")
+    t.add_argument("--max-updates", type=int, default=0, help="stop after this many PPO updates (0: no cap)")
+    d = PpoConfig()
+    for k, v in asdict(d).items():
+        t.add_argument(f"--{k.replace('_', '-')}", type=type(v), default=v, help=f"PPO {k} (default {v})")
+    _common(t)
+
+    c = sub.add_parser("calibrate", help="set the PIRL lambdas from heading-uniform rollouts")
+    c.add_argument("--tasks", default="A..O")
+    c.add_argument("--out", default="models/reward_weights.json")
+    c.add_argument("--envs", type=int, default=16)
+    c.add_argument("--decisions", type=int, default=64, help="decision steps per env and task")
+    _common(c)
+
+    f = sub.add_parser("fig4", help="bar chart of training episodes per task (maps A, I) and totals")
+    f.add_argument("--pirl", required=True, help="PIRL <out>.tasks.csv")
+    f.add_argument("--nprl", required=True, help="NPRL <out>.tasks.csv")
+    f.add_argument("--out", default="models/fig4.png")
+    f.add_argument("--maps", default="A,I")
+
+    k = sub.add_parser("classifier", help="train the WAN link-state classifier, export models/link_state.wdtm")
+    k.add_argument("--train-maps", default="A..O")
+    k.add_argument("--test-maps", default="P..U")
+    k.add_argument("--out", default="models/link_state.wdtm")
+    k.add_argument("--samples-per-task", type=int, default=2000)
+    k.add_argument("--epochs", type=int, default=60)
+    k.add_argument("--layers", type=int, nargs="*", default=[32, 16])
+    _common(k)
+
+    a = ap.parse_args(argv)
+    if a.cmd == "train":
+        from wdt_train.train import TrainConfig, train
+
+        ppo = {k2: getattr(a, k2) for k2 in asdict(d)}
+        cfg = TrainConfig(policy=a.policy, out=a.out, tasks=a.tasks, maps_dir=a.maps_dir, weights=a.weights,
+                          envs=a.envs, threads=a.threads, seed=a.seed, max_episodes_per_task=a.max_episodes_per_task,
+                          mlp=list(a.mlp), hidden=a.hidden, activation=a.activation, device=a.device,
+                          field_cache=a.field_cache, ppo=ppo, max_updates_total=a.max_updates)
+        train(cfg, resume=a.resume)
+    elif a.cmd == "calibrate":
+        from wdt_train import calibrate
+
+        calibrate.run(a.tasks, a.maps_dir, a.out, a.envs, a.decisions, a.seed, a.threads, a.field_cache)
+    elif a.cmd == "fig4":
+        from wdt_train import fig4
+
+        print(fig4.plot(a.pirl, a.nprl, a.out, maps=tuple(m.strip() for m in a.maps.split(","))))
+    elif a.cmd == "classifier":
+        from wdt_train import classifier
+
+        classifier.run(a)
+    return 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    except (ValueError, FileNotFoundError, ImportError) as exc:
+        print(f"wdt_train: error: {exc}", file=sys.stderr)
+        sys.exit(2)
