@@ -34,6 +34,10 @@ add_library(wdt_lcmtypes_cpp INTERFACE)
 # SYSTEM: generated code is not held to the project's warning flags.
 target_include_directories(wdt_lcmtypes_cpp SYSTEM INTERFACE ${cpp_dir})
 target_link_libraries(wdt_lcmtypes_cpp INTERFACE PkgConfig::LCM)
+# LCM 1.3's lcm_coretypes.h decodes float/double through int32_t*/int64_t* casts; under strict
+# aliasing GCC -O2 may drop those stores (decoded doubles read back as 0), so every user of the
+# generated headers is compiled without that assumption.
+target_compile_options(wdt_lcmtypes_cpp INTERFACE -fno-strict-aliasing)
 add_dependencies(wdt_lcmtypes_cpp wdt_lcmtypes_cpp_gen)
 
 # Java classes for lcm-spy.

@@ -85,7 +85,10 @@ int main(int argc, char** argv) {
       if (timeout_s > 0 && seconds_since(start) >= timeout_s) break;
       if (idle_s > 0 && echo.total() > 0 && seconds_since(last) >= idle_s) break;
       const int rc = lcm.handleTimeout(100);
-      if (rc < 0) throw wdt::Error("", "lcm", "handle failed on '" + resolved + "'");
+      if (rc < 0) {
+        if (resolved.rfind("file://", 0) == 0) break;  // end of a log being read back
+        throw wdt::Error("", "lcm", "handle failed on '" + resolved + "'");
+      }
       if (rc > 0) last = Clock::now();
     }
     std::printf("received progress=%lld episode=%lld step=%lld undecodable=%lld\n",

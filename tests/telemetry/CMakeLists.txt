@@ -12,3 +12,12 @@ add_test(NAME telemetry_udpm_netns
           $<TARGET_FILE:wdt_lcm_echo> $<TARGET_FILE:telemetry_udpm_publisher>)
 set_tests_properties(telemetry_udpm_netns PROPERTIES
   LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
+
+# The lcm-spy jar decodes the C++ publisher's bytes (only when the jar is built).
+if(TARGET wdt_lcmtypes_jar)
+  add_test(NAME telemetry_java_decode
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/java_decode_test.sh
+            $<TARGET_FILE:telemetry_udpm_publisher> ${WDT_LCMTYPES_JAR} ${WDT_LCM_JAR}
+            ${Java_JAVAC_EXECUTABLE} ${Java_JAVA_EXECUTABLE})
+  set_tests_properties(telemetry_java_decode PROPERTIES LABELS integration TIMEOUT 120)
+endif()

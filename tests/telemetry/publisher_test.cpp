@@ -420,6 +420,12 @@ TEST(TelemetryFormat, OneLinePerMessage) {
       detail::format_telemetry_line("WDT_STEP", st.data(), static_cast<int>(st.size()));
   EXPECT_NE(sline.find("step=4 action=L true=(1.000,2.000,0.040)"), std::string::npos) << sline;
 
+  // Doubles survive the decode (LCM 1.3 decodes them through an int64_t* cast, which GCC may
+  // optimise away under strict aliasing).
+  const auto pr = enc(detail::to_lcm(make_progress(3, 10), 0));
+  EXPECT_EQ(detail::format_telemetry_line("WDT_PROGRESS", pr.data(), static_cast<int>(pr.size())),
+            "WDT_PROGRESS done=4 total=10 elapsed_s=2.000 rate_per_s=2.000 eta_s=3.000");
+
   // Wrong type for the channel, unknown channel: no line.
   EXPECT_EQ(detail::format_telemetry_line("WDT_PROGRESS", st.data(), static_cast<int>(st.size())), "");
   EXPECT_EQ(detail::format_telemetry_line("OTHER", st.data(), static_cast<int>(st.size())), "");
