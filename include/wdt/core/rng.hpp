@@ -6,6 +6,7 @@
 /// distributions are not specified bit for bit across library implementations.
 #include <cstdint>
 #include <initializer_list>
+#include <string>
 #include <string_view>
 
 namespace wdt {
@@ -17,6 +18,7 @@ std::uint64_t mix64(std::uint64_t x);
 struct SeedPart {
   SeedPart(std::string_view s);           // NOLINT(google-explicit-constructor)
   SeedPart(const char* s);                // NOLINT(google-explicit-constructor)
+  SeedPart(const std::string& s) : SeedPart(std::string_view(s)) {}  // NOLINT
   SeedPart(std::int64_t v);               // NOLINT(google-explicit-constructor)
   SeedPart(int v) : SeedPart(static_cast<std::int64_t>(v)) {}  // NOLINT
   SeedPart(std::uint64_t v) : SeedPart(static_cast<std::int64_t>(v)) {}  // NOLINT

@@ -1,0 +1,153 @@
+// wdt_bench: evaluates every navigator on the test maps and prints the paper's tables.
+//   wdt_bench --maps P..U --seeds 20
+// Writes table1.md, table2.md, table4.md, results.json, episodes.csv, fig5.png and one trajectory
+// picture per task into --out. Ctrl-C stops after the running episodes and keeps what finished.
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "wdt/core/error.hpp"
+#include "wdt/core/log.hpp"
+#include "wdt/eval/map_list.hpp"
+#include "wdt/eval/metrics.hpp"
+#include "wdt/eval/report.hpp"
+#include "wdt/eval/runner.hpp"
+#ifdef WDT_HAVE_TELEMETRY
+#include "wdt/telemetry/publisher.hpp"
+#endif
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_sigint(int) {
+  if (g_stop.exchange(true)) std::_Exit(130);  // a second Ctrl-C leaves at once
+}
+
+std::vector<std::string> split_csv(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"wdt_bench: the paper's tables for every navigator on the WDT floor plans"};
+  std::string maps = "P..U", targets = "all", methods, out = "results/latest";
+  wdt::BenchConfig cfg;
+  std::string maps_dir = "maps", models_dir = "models", cache_dir = ".cache/wdt";
+  int threads = 0;
+  double act_fwd = cfg.sim.actuation.forward, act_lat = cfg.sim.actuation.lateral,
+         act_head_deg = wdt::rad2deg(cfg.sim.actuation.heading);
+  double snr_noise = cfg.sim.wireless.snr_db;
+  bool no_noise = false, no_pictures = false, quiet = false;
+  std::string lcm_url;
+  bool no_lcm = false;
+  int lcm_step_every = 10;
+  app.add_option("--maps", maps, "maps: P..U, A,C,F, train, test, all, or .yaml paths")->capture_default_str();
+  app.add_option("--targets", targets, "targets: all, 1..3, 1,4,7")->capture_default_str();
+  app.add_option("--seeds", cfg.seeds, "repeats per task")->capture_default_str();
+  app.add_option("--methods", methods, "comma-separated navigators (default: oracle,wan,vslam,pirl,nprl,pirl_no_snr,pirl_no_ls)");
+  app.add_option("--threads", threads, "worker threads (0 = all cores)")->capture_default_str();
+  app.add_option("--out", out, "output folder")->capture_default_str();
+  app.add_option("--horizon", cfg.sim.horizon, "primitive actions per episode")->capture_default_str();
+  app.add_option("--maps-dir", maps_dir, "folder of the map files")->capture_default_str();
+  app.add_option("--models-dir", models_dir, "folder of the .wdtm models")->capture_default_str();
+  app.add_option("--cache-dir", cache_dir, "cache of wireless fields and fewest-actions results")->capture_default_str();
+  app.add_option("--actuation-forward", act_fwd, "actuation noise, forward std (m)")->capture_default_str();
+  app.add_option("--actuation-lateral", act_lat, "actuation noise, lateral std (m)")->capture_default_str();
+  app.add_option("--actuation-heading", act_head_deg, "actuation noise, heading std (deg)")->capture_default_str();
+  app.add_option("--wireless-snr-noise", snr_noise, "wireless SNR noise std (dB)")->capture_default_str();
+  app.add_flag("--no-noise", no_noise, "all actuation, odometry and measurement noise off");
+  app.add_flag("--no-pictures", no_pictures, "skip the per-task trajectory pictures");
+  app.add_flag("--quiet", quiet, "no progress line");
+  app.add_option("--lcm", lcm_url, "LCM URL for telemetry (default: $LCM_DEFAULT_URL or udpm://239.255.76.67:7667?ttl=0)");
+  app.add_flag("--no-lcm", no_lcm, "no telemetry");
+  app.add_option("--lcm-step-every", lcm_step_every, "publish every Nth step of each episode (0: no steps)")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    cfg.maps = wdt::parse_map_list(maps);
+    cfg.targets = wdt::parse_target_list(targets);
+    if (cfg.seeds < 1) throw wdt::Error("", "--seeds", "must be at least 1");
+    if (threads < 0) throw wdt::Error("", "--threads", "must not be negative");
+    if (cfg.sim.horizon < 1) throw wdt::Error("", "--horizon", "must be at least 1");
+    cfg.threads = static_cast<std::size_t>(threads);
+    cfg.maps_dir = maps_dir;
+    cfg.models_dir = models_dir;
+    cfg.cache_dir = cache_dir;
+    cfg.progress = !quiet;
+    cfg.sim.actuation.forward = act_fwd;
+    cfg.sim.actuation.lateral = act_lat;
+    cfg.sim.actuation.heading = wdt::deg2rad(act_head_deg);
+    cfg.sim.wireless.snr_db = snr_noise;
+    if (no_noise) {
+      cfg.sim.actuation = {0, 0, 0};
+      cfg.sim.odometry = {0, 0, 0};
+      cfg.sim.wireless = {0, 0, 0};
+    }
+    const std::vector<std::string> names = methods.empty() ? wdt::default_methods() : split_csv(methods);
+    if (names.empty()) throw wdt::Error("", "--methods", "no methods given");
+    for (const auto& n : names) cfg.methods.push_back(wdt::resolve_method(n, cfg.models_dir));
+
+#ifdef WDT_HAVE_TELEMETRY
+    std::unique_ptr<wdt::TelemetryPublisher> telemetry;
+    if (!no_lcm) {
+      try {
+        telemetry = std::make_unique<wdt::TelemetryPublisher>(lcm_url, wdt::StepRate{lcm_step_every, 0.0});
+      } catch (const wdt::Error& e) {
+        wdt::log_warn(std::string("telemetry off: ") + e.what());
+      }
+    }
+    if (telemetry) {
+      wdt::TelemetryPublisher* t = telemetry.get();
+      cfg.on_episode = [t](const wdt::EpisodeRecord& r) { t->publish_episode(r); };
+      cfg.on_progress = [t](const wdt::RunProgress& p) { t->publish_progress(p); };
+      if (lcm_step_every > 0) cfg.on_step = [t](const wdt::StepState& s) { t->publish_step(s); };
+    }
+#else
+    (void)no_lcm;
+    (void)lcm_step_every;
+#endif
+    std::signal(SIGINT, on_sigint);
+    cfg.stop = &g_stop;
+    const wdt::BenchResult result = wdt::run_benchmark(cfg);
+
+    std::string command;
+    for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(i == 0 ? "wdt_bench" : argv[i]);
+    wdt::ReportInput in;
+    in.records = result.records;
+    in.methods = result.methods;
+    in.missing = result.missing;
+    in.maps = result.maps;
+    in.seeds = cfg.seeds;
+    in.command = command;
+    in.interrupted = result.interrupted;
+    const auto metrics = wdt::write_reports(out, in);
+    if (!no_pictures && !result.interrupted) wdt::write_trajectory_pictures(out, cfg, result);
+    std::cout << "\n" << wdt::table1_markdown(in, metrics) << "\n" << wdt::table2_markdown(in, metrics);
+    std::fprintf(stderr,
+                 "wdt_bench: %zu episodes in %.1f s (+ %.1f s preparing: %d fields traced, %d from cache), %.1f episodes/s; "
+                 "reports in %s\n",
+                 result.records.size(), result.run_seconds, result.prepare_seconds, result.fields_traced,
+                 result.fields_cached, result.run_seconds > 0 ? static_cast<double>(result.records.size()) / result.run_seconds : 0.0,
+                 out.c_str());
+    return result.interrupted ? 130 : 0;
+  } catch (const wdt::Error& e) {
+    std::fprintf(stderr, "wdt_bench: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wdt_bench: error: %s\n", e.what());
+    return 2;
+  }
+}

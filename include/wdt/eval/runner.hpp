@@ -1,0 +1,94 @@
+#pragma once
+/// The benchmark runner: tasks x seeds x navigators on a thread pool (DESIGN.md 1, 9). Fields are
+/// traced on first use and cached on disk; the fewest-actions denominators likewise. Results are
+/// identical for any thread count: every episode's randomness comes from
+/// derive_seed({method, map, target, seed}) and records are returned in a fixed order.
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wdt/eval/records.hpp"
+#include "wdt/policy/navigator.hpp"
+#include "wdt/rf/tracer.hpp"
+#include "wdt/sim/config.hpp"
+
+namespace wdt {
+
+/// Builds a fresh navigator for one episode (navigators hold per-episode memory).
+using NavigatorFactory = std::function<std::unique_ptr<Navigator>()>;
+
+/// A method the runner can evaluate: a name, whether it exists, and its factory.
+struct MethodSpec {
+  std::string name;
+  NavigatorFactory factory;    ///< empty when missing
+  std::string missing_reason;  ///< why it cannot run (e.g. "models/pirl.wdtm not found")
+};
+
+/// Resolves a method name: oracle, wan, vslam, or a learned policy <name> read from
+/// models_dir/<name>.wdtm ("pirl", "nprl", "pirl_no_snr", "pirl_no_ls", or any other file name).
+/// A missing or invalid model gives a spec with missing_reason set, never an exception.
+MethodSpec resolve_method(const std::string& name, const std::filesystem::path& models_dir);
+/// The default method list: oracle, wan, vslam, pirl, nprl, pirl_no_snr, pirl_no_ls.
+std::vector<std::string> default_methods();
+
+struct BenchConfig {
+  std::filesystem::path maps_dir = "maps";
+  std::filesystem::path models_dir = "models";
+  std::filesystem::path cache_dir = ".cache/wdt";   ///< fields and fewest-actions results
+  std::vector<std::string> maps;                    ///< names or .yaml paths
+  std::vector<int> targets = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  int seeds = 20;
+  std::vector<MethodSpec> methods;
+  std::size_t threads = 0;                          ///< 0 = all cores
+  SimConfig sim;
+  TracerConfig tracer;
+  bool record_paths = true;                         ///< keep trajectories in the records
+  bool progress = true;                             ///< progress lines on stderr
+  /// Called from worker threads (must be thread-safe): after each primitive or decision step,
+  /// after each episode, and about twice a second with the run's progress.
+  std::function<void(const StepState&)> on_step;
+  std::function<void(const EpisodeRecord&)> on_episode;
+  std::function<void(const RunProgress&)> on_progress;
+  const std::atomic<bool>* stop = nullptr;          ///< set (e.g. by SIGINT) to stop after running episodes
+};
+
+struct TaskInfo {
+  std::string map;
+  int target_id = 0;
+  int category = 0;
+  int fewest_actions = 0;
+};
+
+struct BenchResult {
+  std::vector<EpisodeRecord> records;        ///< finished episodes, in (method, map, target, seed) order
+  std::map<std::string, std::string> missing;///< method -> reason
+  std::vector<std::string> methods;          ///< requested order
+  std::vector<std::string> maps;             ///< map names in order
+  std::vector<TaskInfo> tasks;
+  bool interrupted = false;
+  double prepare_seconds = 0;                ///< loading maps, fields, fewest actions
+  double run_seconds = 0;                    ///< episodes
+  int fields_traced = 0, fields_cached = 0;
+};
+
+/// Loaded floor plans and fields, shared by every episode (immutable once built).
+struct BenchWorld;
+
+/// Runs the benchmark. Throws Error for bad maps (one line naming the file); a missing method is
+/// reported in the result, not thrown.
+BenchResult run_benchmark(const BenchConfig& config);
+
+/// Writes one picture per task with every method's seed-0 trajectory over the map into dir
+/// (trajectories/<map><target>.png). Needs record_paths.
+void write_trajectory_pictures(const std::filesystem::path& dir, const BenchConfig& config,
+                               const BenchResult& result);
+
+/// Order-independent digest of the records (method, map, target, seed, success, actions and the
+/// final true pose bits), for determinism checks.
+std::uint64_t records_digest(const std::vector<EpisodeRecord>& records);
+
+}  // namespace wdt

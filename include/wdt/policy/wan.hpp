@@ -1,0 +1,54 @@
+#pragma once
+/// WAN, the wireless-assisted navigation baseline of the paper's reference [5]: a learned link-state
+/// classifier on the 15 wireless features; in predicted LOS / 1-NLOS a subgoal 0.6 m along the
+/// strongest path's AoA; in predicted 2+-NLOS (or outage) frontier exploration; a loop escape after a
+/// map cell has been visited 15 times.
+#include <map>
+#include <memory>
+
+#include "wdt/nn/model.hpp"
+#include "wdt/policy/explorer.hpp"
+
+namespace wdt {
+
+/// The link-state classifier (models/link_state.wdtm): inputs "wireless" (15), "mask" (5),
+/// "total_snr" (1); output "logits" (3: LOS, 1-NLOS, 2+-NLOS).
+struct LinkStateClassifier {
+  std::shared_ptr<const Model> model;
+  std::array<int, 3> input_slot{};
+  int logits_output = -1;
+};
+LinkStateClassifier load_link_state_classifier(const std::filesystem::path& file);
+
+struct WanOptions {
+  double subgoal_distance = 0.6;   ///< m along the AoA ([5])
+  int max_steps_per_subgoal = 12;
+  int loop_visits = 15;            ///< visits of one cell that trigger the escape ([5])
+  int escape_steps = 20;           ///< primitive actions of exploration after an escape
+};
+
+class WanNavigator final : public Navigator {
+ public:
+  explicit WanNavigator(std::shared_ptr<const LinkStateClassifier> classifier, WanOptions options = {});
+  const std::string& name() const override { return name_; }
+  bool needs_map() const override { return true; }
+  void reset(const TaskContext& context, RobotView& view) override;
+  NavCommand act(RobotView& view) override;
+  /// Predicted link state of an observation (0, 1, 2); outage reads 2.
+  int classify(const WirelessObservation& w);
+
+ private:
+  std::string name_ = "wan";
+  std::shared_ptr<const LinkStateClassifier> classifier_;
+  WanOptions options_;
+  Evaluator evaluator_;
+  ModelState state_;
+  std::vector<std::vector<float>> outputs_;
+  std::vector<float*> output_ptrs_;
+  GoalWalker aoa_walker_;
+  FrontierExplorer explorer_;
+  std::map<std::pair<int, int>, int> visits_;
+  int escape_left_ = 0;
+};
+
+}  // namespace wdt

@@ -1,0 +1,269 @@
+#include "wdt/eval/runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+
+#include "wdt/core/error.hpp"
+#include "wdt/core/file_io.hpp"
+#include "wdt/core/log.hpp"
+#include "wdt/core/progress.hpp"
+#include "wdt/core/rng.hpp"
+#include "wdt/core/thread_pool.hpp"
+#include "wdt/planning/fewest_actions.hpp"
+#include "wdt/policy/learned.hpp"
+#include "wdt/policy/oracle.hpp"
+#include "wdt/policy/vslam.hpp"
+#include "wdt/policy/wan.hpp"
+#include "wdt/rf/field_builder.hpp"
+#include "wdt/scene/map_file.hpp"
+#include "wdt/sim/episode_image.hpp"
+
+namespace wdt {
+
+std::vector<std::string> default_methods() {
+  return {"oracle", "wan", "vslam", "pirl", "nprl", "pirl_no_snr", "pirl_no_ls"};
+}
+
+MethodSpec resolve_method(const std::string& name, const std::filesystem::path& models_dir) {
+  MethodSpec m;
+  m.name = name;
+  if (name == "oracle") {
+    m.factory = [] { return std::make_unique<OracleNavigator>(); };
+    return m;
+  }
+  if (name == "vslam") {
+    m.factory = [] { return std::make_unique<VslamNavigator>(); };
+    return m;
+  }
+  if (name == "wan") {
+    const auto file = models_dir / "link_state.wdtm";
+    try {
+      auto classifier = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(file));
+      m.factory = [classifier] { return std::make_unique<WanNavigator>(classifier); };
+    } catch (const Error& e) {
+      m.missing_reason = std::filesystem::exists(file) ? e.what() : file.string() + " not found";
+    }
+    return m;
+  }
+  const auto file = models_dir / (name + ".wdtm");
+  if (!std::filesystem::exists(file)) {
+    m.missing_reason = file.string() + " not found";
+    return m;
+  }
+  try {
+    auto policy = std::make_shared<const LearnedPolicy>(load_learned_policy(file));
+    m.factory = [name, policy] { return std::make_unique<LearnedNavigator>(name, *policy); };
+  } catch (const Error& e) {
+    m.missing_reason = e.what();
+  }
+  return m;
+}
+
+namespace {
+
+struct TaskData {
+  std::shared_ptr<const FloorPlan> plan;
+  std::shared_ptr<const WirelessField> field;
+  std::shared_ptr<const TaskGeometry> geometry;
+  int target_index = 0;
+  TaskInfo info;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+BenchResult run_benchmark(const BenchConfig& config) {
+  config.sim.validate();
+  config.tracer.validate();
+  if (config.seeds < 1) throw Error("", "--seeds", "must be at least 1");
+  BenchResult result;
+  const auto t0 = std::chrono::steady_clock::now();
+  ThreadPool pool(config.threads);
+
+  // 1. Floor plans.
+  std::vector<std::shared_ptr<const FloorPlan>> plans;
+  for (const std::string& m : config.maps) {
+    auto plan = std::make_shared<FloorPlan>(load_floor_plan(resolve_map(m, config.maps_dir)));
+    result.maps.push_back(plan->spec.name);
+    plans.push_back(std::move(plan));
+  }
+  // 2. Tasks: fields (traced with the whole pool, one after another, or read from the cache).
+  std::vector<TaskData> tasks;
+  for (const auto& plan : plans) {
+    for (int id : config.targets) {
+      const auto& targets = plan->spec.targets;
+      auto it = std::find_if(targets.begin(), targets.end(), [&](const Target& t) { return t.id == id; });
+      if (it == targets.end()) throw Error(plan->spec.file.string(), "targets", "no target with id " + std::to_string(id));
+      if (it->category == TargetCategory::kCandidate)
+        throw Error(plan->spec.file.string(), "targets", "target " + std::to_string(id) +
+                                                            " has no category yet (run wdt_trace --select-targets)");
+      TaskData t;
+      t.plan = plan;
+      t.target_index = static_cast<int>(it - targets.begin());
+      t.info = {plan->spec.name, id, static_cast<int>(it->category), 0};
+      bool cached = false;
+      t.field = std::make_shared<const WirelessField>(
+          load_or_trace_field(*plan, it->position, config.tracer, config.cache_dir / "fields", pool, nullptr, &cached));
+      (cached ? result.fields_cached : result.fields_traced) += 1;
+      tasks.push_back(std::move(t));
+    }
+  }
+  // 3. Geodesic fields and fewest actions, one task per worker.
+  FewestActionsCache fewest_cache(config.cache_dir / "fewest_actions");
+  pool.parallel_for(tasks.size(), [&](std::size_t i) {
+    TaskData& t = tasks[i];
+    t.geometry = make_task_geometry(*t.plan, t.target_index);
+    const auto r = fewest_cache.get(t.plan->grid, t.plan->spec.start,
+                                    t.plan->spec.targets[static_cast<std::size_t>(t.target_index)].position);
+    if (!r) throw Error(t.plan->spec.file.string(), "targets", "target " + std::to_string(t.info.target_id) +
+                                                                  " cannot be reached by primitive actions");
+    t.info.fewest_actions = std::max(1, r->count);
+  });
+  for (const auto& t : tasks) result.tasks.push_back(t.info);
+
+  // 4. Methods.
+  std::vector<const MethodSpec*> runnable;
+  for (const MethodSpec& m : config.methods) {
+    result.methods.push_back(m.name);
+    if (m.factory) runnable.push_back(&m);
+    else result.missing[m.name] = m.missing_reason;
+  }
+  result.prepare_seconds = seconds_since(t0);
+
+  // 5. Episodes: method-major, then task, then seed (the order of the records).
+  const std::size_t per_method = tasks.size() * static_cast<std::size_t>(config.seeds);
+  const std::size_t total = runnable.size() * per_method;
+  std::vector<EpisodeRecord> records(total);
+  std::vector<std::uint8_t> finished(total, 0);
+  Progress progress("wdt_bench", total, "episodes", config.progress);
+  std::mutex progress_mutex;
+  auto last_progress = std::chrono::steady_clock::now();
+  const auto t_run = std::chrono::steady_clock::now();
+  std::atomic<std::int64_t> done_count{0};
+
+  pool.parallel_for(total, [&](std::size_t e) {
+    if (config.stop != nullptr && config.stop->load()) return;
+    const MethodSpec& method = *runnable[e / per_method];
+    const TaskData& t = tasks[(e % per_method) / static_cast<std::size_t>(config.seeds)];
+    const int seed = static_cast<int>(e % static_cast<std::size_t>(config.seeds));
+    const auto te = std::chrono::steady_clock::now();
+    std::unique_ptr<Navigator> nav = method.factory();
+    SimConfig sim = config.sim;
+    sim.mapping = sim.mapping || nav->needs_map();
+    World world(sim);
+    world.set_record_trajectory(config.record_paths);
+    Task task{t.plan, t.field, t.target_index, derive_seed({method.name, t.info.map, t.info.target_id, seed})};
+    world.reset(task, t.geometry);
+    RobotView view(world);
+    TaskContext ctx{&task, t.geometry};
+    nav->reset(ctx, view);
+    EpisodeRecord& r = records[e];
+    r.key = {method.name, t.info.map, t.info.target_id, seed};
+    r.category = t.info.category;
+    r.fewest_actions = t.info.fewest_actions;
+    StepState state;
+    state.key = r.key;
+    while (!world.done()) {
+      const NavCommand cmd = nav->act(view);
+      const StepResult s = cmd.kind == NavCommand::Kind::kPrimitive ? world.step(cmd.action) : world.step_heading(cmd.heading);
+      r.collisions += s.reward[kRewCollision] > 0 ? 1 : 0;
+      if (config.on_step) {
+        state.step = world.steps();
+        state.true_pose = world.true_pose();
+        state.estimated_pose = world.estimated_pose();
+        state.action = std::max(0, world.last_action());
+        state.wireless = world.wireless().features;
+        state.n_paths = 0;
+        for (float m : world.wireless().mask) state.n_paths += m > 0 ? 1 : 0;
+        state.link_state = world.link_state();
+        state.outage = world.wireless().outage;
+        config.on_step(state);
+      }
+    }
+    r.success = world.success();
+    r.actions = world.steps();
+    r.final_distance = (world.true_pose().position() - task.target().position).norm();
+    if (config.record_paths) {
+      r.true_path = world.true_trajectory();
+      r.estimated_path = world.estimated_trajectory();
+    }
+    r.wall_seconds = seconds_since(te);
+    finished[e] = 1;
+    const std::int64_t done = ++done_count;
+    progress.tick();
+    if (config.on_episode) config.on_episode(r);
+    if (config.on_progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_progress > std::chrono::milliseconds(500) || done == static_cast<std::int64_t>(total)) {
+        last_progress = now;
+        RunProgress p;
+        p.done = done;
+        p.total = static_cast<std::int64_t>(total);
+        p.elapsed_s = seconds_since(t_run);
+        p.rate_per_s = p.elapsed_s > 0 ? static_cast<double>(done) / p.elapsed_s : 0;
+        p.eta_s = p.rate_per_s > 0 ? static_cast<double>(p.total - done) / p.rate_per_s : 0;
+        config.on_progress(p);
+      }
+    }
+  }, 1);
+  progress.finish();
+  result.run_seconds = seconds_since(t_run);
+  for (std::size_t e = 0; e < total; ++e) {
+    if (finished[e]) result.records.push_back(std::move(records[e]));
+  }
+  result.interrupted = result.records.size() < total;
+  return result;
+}
+
+void write_trajectory_pictures(const std::filesystem::path& dir, const BenchConfig& config, const BenchResult& result) {
+  static const std::array<std::uint8_t, 3> kColours[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40},
+                                                         {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127}};
+  for (const std::string& m : config.maps) {
+    const FloorPlan plan = load_floor_plan(resolve_map(m, config.maps_dir));
+    for (int id : config.targets) {
+      auto it = std::find_if(plan.spec.targets.begin(), plan.spec.targets.end(), [&](const Target& t) { return t.id == id; });
+      if (it == plan.spec.targets.end()) continue;
+      std::vector<TrajectoryLayer> layers;
+      for (std::size_t k = 0; k < result.methods.size(); ++k) {
+        for (const EpisodeRecord& r : result.records) {
+          if (r.key.method != result.methods[k] || r.key.map != plan.spec.name || r.key.target_id != id || r.key.seed != 0) continue;
+          TrajectoryLayer layer;
+          layer.poses = r.true_path;
+          layer.colour = kColours[k % 8];
+          layer.label = r.key.method + (r.success ? "" : " (failed)");
+          layers.push_back(std::move(layer));
+        }
+      }
+      if (layers.empty()) continue;
+      bool cached = false;
+      ThreadPool pool(1);
+      // Fields are cached by now; drawing the link states needs them.
+      const WirelessField field = load_or_trace_field(plan, it->position, config.tracer, config.cache_dir / "fields", pool, nullptr, &cached);
+      write_episode_image(dir / "trajectories" / (plan.spec.name + std::to_string(id) + ".png"), plan.grid, &field,
+                          plan.spec.start, it->position, layers);
+    }
+  }
+}
+
+std::uint64_t records_digest(const std::vector<EpisodeRecord>& records) {
+  std::uint64_t h = 0;
+  for (const EpisodeRecord& r : records) {
+    std::string s = r.key.method + "|" + r.key.map + "|" + std::to_string(r.key.target_id) + "|" + std::to_string(r.key.seed) +
+                    "|" + std::to_string(r.success) + "|" + std::to_string(r.actions) + "|" + std::to_string(r.collisions);
+    double fd = r.final_distance;
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &fd, sizeof bits);
+    s += "|" + std::to_string(bits);
+    h ^= mix64(hash64(s));  // order-independent
+  }
+  return h;
+}
+
+}  // namespace wdt

@@ -1,0 +1,35 @@
+#include "wdt/policy/vslam.hpp"
+
+#include <cmath>
+
+namespace wdt {
+
+void VslamNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
+  explorer_.reset(derive_seed({"vslam-explore", static_cast<std::int64_t>(context.task->seed)}));
+  goto_.reset();
+  target_.reset();
+  since_look_ = 1 << 20;  // look at the first step
+}
+
+NavCommand VslamNavigator::act(RobotView& view) {
+  const int period = target_ ? options_.look_every_goto : options_.look_every;
+  if (++since_look_ >= period) {
+    since_look_ = 0;
+    if (const auto det = view.look()) {
+      const Pose2& p = view.estimated_pose();
+      const double h = p.phi + det->bearing;
+      target_ = Vec2(p.x + det->range * std::cos(h), p.y + det->range * std::sin(h));
+      goto_.set_goal(*target_);
+    }
+  }
+  if (target_) {
+    if (!goto_.has_goal()) goto_.set_goal(*target_);
+    if (auto a = goto_.next(view)) return NavCommand::primitive(*a);
+    // Reached the estimate without success, or blocked: forget it and look around again.
+    target_.reset();
+    since_look_ = 1 << 20;
+  }
+  return NavCommand::primitive(explorer_.next(view));
+}
+
+}  // namespace wdt
