@@ -35,6 +35,29 @@ inline std::shared_ptr<FloorPlan> room_plan() {
       load_floor_plan(std::string(WDT_SOURCE_DIR) + "/tests/data/scene/room.yaml"));
 }
 
+/// A 4 x 3 m room like the scene tests' one, built with add_box, whose inner faces lie 0.07 m
+/// inside floor-grid cells (x = 0.07, 4.07; y = 0.07, 3.07; pillar [1.82, 2.32] x [1.32, 1.82]),
+/// so no surface sits on a cell or voxel boundary. Start (0.6, 0.6) facing north; target 1 at
+/// (2.6, 0.4).
+inline std::shared_ptr<FloorPlan> box_room_plan() {
+  TriangleMesh mesh;
+  mesh.add_box(Vec3(-0.2, -0.2, -0.1), Vec3(4.3, 3.3, 0.0), Material::kConcrete);
+  mesh.add_box(Vec3(-0.2, -0.2, 2.5), Vec3(4.3, 3.3, 2.6), Material::kCeilingBoard);
+  mesh.add_box(Vec3(-0.2, -0.2, 0.0), Vec3(0.07, 3.3, 2.5), Material::kPlasterboard);
+  mesh.add_box(Vec3(4.07, -0.2, 0.0), Vec3(4.3, 3.3, 2.5), Material::kPlasterboard);
+  mesh.add_box(Vec3(0.07, -0.2, 0.0), Vec3(4.07, 0.07, 2.5), Material::kBrick);
+  mesh.add_box(Vec3(0.07, 3.07, 0.0), Vec3(4.07, 3.3, 2.5), Material::kGlass);
+  mesh.add_box(Vec3(1.82, 1.32, 0.0), Vec3(2.32, 1.82, 2.5), Material::kWood);
+  auto plan = std::make_shared<FloorPlan>();
+  plan->spec.name = "box_room";
+  plan->spec.start = Pose2{0.6, 0.6, kPi / 2};
+  plan->spec.targets.push_back(Target{1, Vec2(2.6, 0.4), TargetCategory::kLos});
+  plan->scene = Scene(std::move(mesh));
+  plan->grid = FloorGrid::build(plan->scene, plan->spec.grid);
+  plan->reachable = plan->grid.reachable_from(plan->grid.spec().cell_of(plan->spec.start.position()));
+  return plan;
+}
+
 /// A field over the plan's free cells whose channel is fn(cell centre); ascent NaN everywhere.
 inline std::shared_ptr<WirelessField> make_field(const FloorPlan& plan,
                                                  const std::function<Channel(const Vec2&)>& fn) {
