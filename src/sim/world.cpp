@@ -54,6 +54,7 @@ void World::reset(const Task& task, std::shared_ptr<const TaskGeometry> geometry
   success_ = collided_ = false;
   last_action_ = -1;
   last_heading_ = 0.0;
+  planner_.reset();
   true_traj_.clear();
   est_traj_.clear();
   if (record_) {
@@ -223,7 +224,21 @@ StepResult World::step_heading(double relative_heading) {
   int k = 0;
   bool any_collision = false;
   StepResult r;
-  while (k < config_.decision_max_primitives && !done()) {
+  if (map_) {
+    // On the robot's own map: the shared local planner (its collision overlay lives per episode).
+    const MapView view = MapView::from_buffer(map_->spec(), map_out_);
+    while (k < config_.decision_max_primitives && !done()) {
+      const PlannerDecision dec = planner_.next_action(est_pose_, view, goal);
+      if (dec.status != PlannerStatus::kAct) break;  // reached or blocked
+      r = primitive(dec.action);
+      ++k;
+      if (collided_) {
+        any_collision = true;
+        planner_.report_collision(est_pose_);
+      }
+    }
+  }
+  while (!map_ && k < config_.decision_max_primitives && !done()) {
     const Vec2 d = goal - est_pose_.position();
     if (d.norm() <= 0.5 * config_.forward_step) break;  // reached
     const double diff = angle_diff(azimuth(d), est_pose_.phi);

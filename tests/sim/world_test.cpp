@@ -312,3 +312,26 @@ TEST(TaskGeometryTest, GeodesicGoesAroundThePillar) {
 
 }  // namespace
 }  // namespace wdt
+
+namespace wdt {
+namespace {
+// Mapping on: the decision step uses the local planner on the robot's own map; in the box room a
+// heading straight at the pillar still makes progress and ends near the subgoal or blocked.
+TEST(WorldDecision, PlannerOnOwnMapReachesSubgoal) {
+  auto plan = test::box_room_plan();
+  plan->spec.start = Pose2{0.6, 1.57, 0.0};
+  plan->spec.targets[0].position = Vec2(3.6, 0.4);
+  auto field = test::make_field(*plan, [](const Vec2& q) { return test::los_channel(q, Vec2(3.6, 0.4)); });
+  SimConfig cfg = test::noiseless();
+  cfg.mapping = true;
+  World w(cfg);
+  w.reset(test::make_task(plan, field));
+  const StepResult r = w.step_heading(0.0);  // subgoal (1.6, 1.57), 0.22 m before the pillar
+  EXPECT_GT(r.reward[kRewPrimitives], 0.0f);
+  EXPECT_LE(r.reward[kRewPrimitives], 12.0f);
+  EXPECT_NEAR(w.true_pose().x, 1.6, 0.3);
+  EXPECT_NEAR(w.true_pose().y, 1.57, 0.3);
+  EXPECT_EQ(r.reward[kRewCollision], 0.0f);
+}
+}  // namespace
+}  // namespace wdt

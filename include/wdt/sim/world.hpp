@@ -12,6 +12,7 @@
 #include "wdt/mapping/depth_scan.hpp"
 #include "wdt/mapping/occupancy_map.hpp"
 #include "wdt/planning/actions.hpp"
+#include "wdt/planning/local_planner.hpp"
 #include "wdt/sim/config.hpp"
 #include "wdt/sim/sensors.hpp"
 #include "wdt/sim/task.hpp"
@@ -63,9 +64,11 @@ class World {
   /// horizon checks; the wireless observation is refreshed. Asserts !done().
   StepResult step(Action action);
   /// Decision step: a heading relative to the robot's estimated heading (rad, CCW positive). A
-  /// subgoal subgoal_distance ahead along it (odometry frame) is walked to by the local planner
-  /// (turn toward it within turn_step/2, then forward; on the robot's map when mapping is on)
-  /// until within forward_step/2 of it, blocked, success, horizon or decision_max_primitives.
+  /// subgoal subgoal_distance ahead along it (odometry frame) is walked to until reached, blocked,
+  /// success, horizon or decision_max_primitives. Mapping on: the shared LocalPlanner (A* on the
+  /// robot's own map; a collision is reported to it and the walk goes on until it says blocked).
+  /// Mapping off: straight line (turn toward the subgoal while the heading error exceeds
+  /// turn_step/2, else forward; reached within forward_step/2; the first collision ends it).
   StepResult step_heading(double relative_heading);
 
   // --- state ---------------------------------------------------------------------------------
@@ -130,6 +133,7 @@ class World {
   std::vector<float> own_map_;
   float* map_out_ = nullptr;
   DepthScan scan_;
+  LocalPlanner planner_;
 };
 
 }  // namespace wdt
