@@ -31,6 +31,7 @@ int run(int argc, char** argv) {
   std::size_t threads = 0;
   wdt::TracerConfig cfg;
   bool no_diffraction = false;
+  bool no_transmission = false;
   app.add_option("map", map, "map name (A..U) or path to a map .yaml")->required();
   app.add_option("--maps-dir", maps_dir, "folder of map files")->capture_default_str();
   app.add_option("--target", target, "target id (1-based; default 1)");
@@ -41,12 +42,16 @@ int run(int argc, char** argv) {
   app.add_option("--depth", cfg.max_depth, "maximum reflections per path")->capture_default_str();
   app.add_option("--rays", cfg.rays, "SBR rays from the Tx")->capture_default_str();
   app.add_flag("--no-diffraction", no_diffraction, "leave out wedge diffraction");
+  app.add_flag("--no-transmission", no_transmission, "leave out transmission through walls");
+  app.add_option("--max-transmissions", cfg.max_transmissions, "maximum wall penetrations per path")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
   cfg.diffraction = !no_diffraction;
+  cfg.transmission = !no_transmission;
   cfg.validate();
   if (all && target != 0) throw wdt::Error("--target and --all exclude each other");
 

@@ -212,7 +212,9 @@ std::uint64_t field_cache_key(const Scene& scene, const FloorGrid& grid, const V
                          r.array_gain_db, r.detection_snr_db, c.reception_factor})
     h = hash_double(h, v);
   for (const std::int64_t v : {std::int64_t{r.max_paths}, std::int64_t{c.max_depth},
-                               std::int64_t{c.diffraction ? 1 : 0}, std::int64_t{c.rays}})
+                               std::int64_t{c.diffraction ? 1 : 0}, std::int64_t{c.rays},
+                               std::int64_t{c.transmission ? 1 : 0},
+                               std::int64_t{c.transmission ? c.max_transmissions : 0}})
     h = hash64(&v, sizeof v, h);
   const GridSpec& g = grid.spec();
   for (const double v : {g.origin.x(), g.origin.y(), g.cell}) h = hash_double(h, v);

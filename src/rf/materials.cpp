@@ -56,6 +56,17 @@ Complex slab_reflection(Complex r, Complex eta, double theta, double thickness_m
   return r * (1.0 - e) / (1.0 - r * r * e);
 }
 
+Complex slab_transmission(Complex r, Complex eta, double theta, double thickness_m,
+                          double frequency_hz) {
+  const double k0 = 2.0 * kPi * frequency_hz / 299792458.0;
+  const Complex q = (k0 * thickness_m) * root_term(eta, theta);
+  const Complex e2 = std::exp(Complex(0.0, -2.0) * q);
+  // Multiple internal bounces summed: t01 t10 e^{-jq} sum (r^2 e^{-j2q})^n with t01 t10 = 1 - r^2;
+  // e^{+j k0 d cos t} refers the phase to the straight free-space crossing (power unaffected).
+  const Complex phase = std::exp(Complex(0.0, -1.0) * (q - k0 * thickness_m * std::cos(theta)));
+  return (1.0 - r * r) * phase / (1.0 - r * r * e2);
+}
+
 double magnitude_db(Complex c) { return 20.0 * std::log10(std::abs(c)); }
 
 Vec3 vertical_polarisation(const Vec3& k) {
@@ -83,6 +94,21 @@ Vec3c reflect_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& n, Complex 
   const Complex a_s = std::conj(e_s) * fresnel_te(eta, theta);
   const Complex a_p = std::conj(e_p) * fresnel_tm(eta, theta);
   return a_s * s.cast<Complex>() + a_p * p_out.cast<Complex>();
+}
+
+Vec3c transmit_field(const Vec3c& e_in, const Vec3& k, const Vec3& n, Complex eta,
+                     double thickness_m, double frequency_hz) {
+  const double cos_t = std::min(1.0, std::abs(k.dot(n)));
+  const double theta = std::acos(cos_t);
+  Vec3 s = k.cross(n);
+  if (s.squaredNorm() < 1e-24) s = k.unitOrthogonal();  // normal incidence: T_TE = T_TM
+  else s.normalize();
+  const Vec3 p = s.cross(k);
+  const Complex e_s = std::conj(e_in.dot(s.cast<Complex>()));
+  const Complex e_p = std::conj(e_in.dot(p.cast<Complex>()));
+  const Complex t_s = slab_transmission(fresnel_te(eta, theta), eta, theta, thickness_m, frequency_hz);
+  const Complex t_p = slab_transmission(fresnel_tm(eta, theta), eta, theta, thickness_m, frequency_hz);
+  return (e_s * t_s) * s.cast<Complex>() + (e_p * t_p) * p.cast<Complex>();
 }
 
 double vertical_reflection_loss_db(const Vec3& k_in, const Vec3& n, Complex eta) {

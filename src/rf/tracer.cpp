@@ -23,6 +23,11 @@ void TracerConfig::validate() const {
   require(max_depth >= 0 && max_depth <= kMaxTraceDepth, "", "tracer.max_depth",
           "must be in 0.." + std::to_string(kMaxTraceDepth));
   require(rays >= 16 && rays <= 100000000, "", "tracer.rays", "must be in 16..1e8");
+  require(max_transmissions >= 0 && max_transmissions <= kMaxTraceDepth, "",
+          "tracer.max_transmissions", "must be in 0.." + std::to_string(kMaxTraceDepth));
+  require(!transmission || max_depth + max_transmissions <= kMaxTraceDepth, "",
+          "tracer.max_transmissions",
+          "max_depth + max_transmissions must be <= " + std::to_string(kMaxTraceDepth));
   require(reception_factor > 0.0 && reception_factor <= 10.0, "", "tracer.reception_factor",
           "must be in (0, 10]");
 }
@@ -33,6 +38,9 @@ constexpr double kSegEps = 1e-4;      // m: start/end shrink of occlusion segmen
 constexpr double kHitTol = 1e-3;      // m: a refined point must be hit within this distance
 constexpr double kEdgePush = 1e-3;    // m: diffraction point pushed off the wedge into the air
 constexpr std::uint32_t kNoFace = 0xFFFFFFFFu;
+constexpr double kMaxSlab = 1.0;      // m: thickest slab a path may pass through
+constexpr double kPruneMarginDb = 6.0;  // dB: SBR keeps branches whose bound is within this
+constexpr std::uint32_t kMaxFaces = 0xFFFFFu;  // face ids fit 20 bits of a SeqKey slot
 
 struct RawHit {
   bool hit = false;
@@ -88,26 +96,39 @@ inline bool raw_occluded(RTCScene scene, const Vec3& o, const Vec3& d, double tn
   return ray.tfar < 0.0f;
 }
 
-/// Candidate interaction sequence: up to kMaxTraceDepth face ids, packed 21 bits each (id + 1,
-/// 0 = none) into two words; ordered so that sorting groups equal sequences.
+/// Candidate interaction sequence: up to kMaxTraceDepth interactions packed 21 bits each into
+/// two words: bits 0..19 = face id + 1 (0 = none), bit 20 = transmission (else reflection);
+/// ordered so that sorting groups equal sequences.
 struct SeqKey {
   std::uint64_t lo = 0, hi = 0;
   bool operator==(const SeqKey&) const = default;
   bool operator<(const SeqKey& o) const { return std::tie(hi, lo) < std::tie(o.hi, o.lo); }
-  void set(int i, std::uint32_t face) {
-    const std::uint64_t v = static_cast<std::uint64_t>(face) + 1u;
+  void set(int i, std::uint32_t face, bool transmission = false) {
+    const std::uint64_t v = (static_cast<std::uint64_t>(face) + 1u) | (transmission ? (1ull << 20) : 0ull);
     if (i < 3) lo |= v << (21 * i);
     else hi |= v << (21 * (i - 3));
   }
-  std::uint32_t get(int i) const {
+  std::uint32_t slot(int i) const {
     const std::uint64_t w = i < 3 ? lo >> (21 * i) : hi >> (21 * (i - 3));
-    return static_cast<std::uint32_t>(w & 0x1FFFFFu) - 1u;  // kNoFace when empty
+    return static_cast<std::uint32_t>(w & 0x1FFFFFu);
   }
+  std::uint32_t get(int i) const {
+    const std::uint32_t v = slot(i);
+    return v == 0 ? kNoFace : (v & 0xFFFFFu) - 1u;
+  }
+  bool is_transmission(int i) const { return (slot(i) >> 20) != 0; }
   int size() const {
     int n = 0;
-    while (n < kMaxTraceDepth && get(n) != kNoFace) ++n;
+    while (n < kMaxTraceDepth && slot(n) != 0) ++n;
     return n;
   }
+};
+
+/// One slab crossed by a straight leg: entry point, entry face, thickness along the normal.
+struct SlabHit {
+  Vec3 p{0, 0, 0};
+  std::uint32_t face = 0;
+  double thickness = 0.0;
 };
 
 struct Deposit {
@@ -125,6 +146,7 @@ struct Tracer::Impl {
   std::vector<std::uint32_t> tri_face;
   std::vector<WedgeEdge> edges;
   std::array<Complex, kMaterialCount> eta{};
+  std::vector<std::uint8_t> transmissible;  // per face: may be penetrated (not floor/ceiling)
 
   void build_faces();
   void build_edges();
@@ -144,6 +166,13 @@ struct Tracer::Impl {
                        SeqKey key, std::vector<Deposit>& out) const;
   bool refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path,
               std::uint64_t& checks) const;
+  bool walk_leg(const Vec3& a, const Vec3& b, std::uint32_t end_face, bool from_tx,
+                const std::uint32_t* expected, int n_expected, int max_new, SlabHit* out,
+                int& n_out, std::uint64_t& checks) const;
+  bool direct_through(const Vec3& tx, const Vec3& rx, TracedPath& path, std::uint64_t& checks) const;
+  double snr_bound(double travelled, double loss_db) const {
+    return path_snr_db(config.radio, std::max(travelled, 1e-3), loss_db);
+  }
   bool diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_id, TracedPath& path,
                 std::uint64_t& checks) const;
   std::vector<std::uint32_t> visible_edges(const Vec3& tx, double rx_z, std::uint64_t& checks) const;
@@ -302,7 +331,11 @@ Tracer::Tracer(const Scene& scene, const TracerConfig& config) : impl_(std::make
     impl_->eta[static_cast<std::size_t>(m)] =
         relative_permittivity(static_cast<Material>(m), config.radio.frequency_hz);
   impl_->build_faces();
-  if (impl_->faces.size() >= 0x1FFFFFu) throw Error("tracer: more than 2^21 planar faces");
+  if (impl_->faces.size() >= kMaxFaces) throw Error("tracer: more than 2^20 planar faces");
+  // Floor and ceiling slabs are not penetrated: nothing is traced on their far side.
+  impl_->transmissible.resize(impl_->faces.size());
+  for (std::size_t f = 0; f < impl_->faces.size(); ++f)
+    impl_->transmissible[f] = std::abs(impl_->faces[f].normal.z()) < 0.5 ? 1 : 0;
 }
 
 Tracer::~Tracer() = default;
@@ -363,6 +396,26 @@ void Tracer::Impl::deposit_segment(const Vec3& o, const Vec3& u, double len, dou
   }
 }
 
+namespace {
+/// Power of the stronger polarisation after a reflection (an optimistic bound for pruning).
+double reflection_power_bound(Complex eta, double theta) {
+  return std::max(std::norm(fresnel_te(eta, theta)), std::norm(fresnel_tm(eta, theta)));
+}
+double transmission_power_bound(Complex eta, double theta, double d, double f) {
+  return std::max(std::norm(slab_transmission(fresnel_te(eta, theta), eta, theta, d, f)),
+                  std::norm(slab_transmission(fresnel_tm(eta, theta), eta, theta, d, f)));
+}
+double loss_of(double power) { return power > 1e-30 ? -10.0 * std::log10(power) : 1e30; }
+
+/// A ray of the SBR tree waiting to be traced.
+struct RayNode {
+  Vec3 o, d;
+  double travelled = 0.0, loss_db = 0.0;
+  SeqKey key;
+  int n = 0, n_refl = 0, n_trans = 0;
+};
+}  // namespace
+
 void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
                          const std::vector<std::uint8_t>& mask, int ray_begin, int ray_end,
                          std::vector<Deposit>& out, std::uint64_t& rays) const {
@@ -371,26 +424,68 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
   const double golden = kPi * (3.0 - std::sqrt(5.0));
   const Aabb3& box = scene.bounds();
   const double far = 2.0 * (box.hi - box.lo).norm() + 1.0;
+  const int max_t = config.transmission ? config.max_transmissions : 0;
+  const double keep = config.radio.detection_snr_db - kPruneMarginDb;
+  const double freq = config.radio.frequency_hz;
+  std::vector<RayNode> stack;
+  stack.reserve(64);
   for (int i = ray_begin; i < ray_end; ++i) {
     const double z = 1.0 - (2.0 * i + 1.0) / n;
     const double rxy = std::sqrt(std::max(0.0, 1.0 - z * z));
     const double phi = golden * i;
-    Vec3 d(rxy * std::cos(phi), rxy * std::sin(phi), z);
-    Vec3 o = tx;
-    double travelled = 0.0;
-    SeqKey key;
-    for (int depth = 0; depth <= config.max_depth; ++depth) {
-      const RawHit h = raw_intersect(rtc, o, d, depth == 0 ? 0.0 : kSegEps, far);
+    stack.clear();
+    RayNode root;
+    root.o = tx;
+    root.d = Vec3(rxy * std::cos(phi), rxy * std::sin(phi), z);
+    stack.push_back(root);
+    // Depth-first over the tree of reflected and transmitted continuations.
+    while (!stack.empty()) {
+      const RayNode nd = stack.back();
+      stack.pop_back();
+      const RawHit h = raw_intersect(rtc, nd.o, nd.d, nd.n == 0 ? 0.0 : kSegEps, far);
       ++rays;
       const double len = h.hit ? h.t : far;
-      if (depth > 0) deposit_segment(o, d, len, travelled, alpha, grid, rx_z, mask, key, out);
-      if (!h.hit || depth == config.max_depth) break;
+      // Transmission-only sequences are found exactly per cell (direct_through), not here.
+      if (nd.n_refl > 0) deposit_segment(nd.o, nd.d, len, nd.travelled, alpha, grid, rx_z, mask, nd.key, out);
+      if (!h.hit || nd.n >= kMaxTraceDepth) continue;
       const std::uint32_t f = face_of(h.prim);
-      const Vec3& nrm = faces[f].normal;
-      o = o + len * d;
-      travelled += len;
-      d = d - 2.0 * d.dot(nrm) * nrm;
-      key.set(depth, f);
+      const PlanarFace& pf = faces[f];
+      const Vec3 p = nd.o + len * nd.d;
+      const double trav = nd.travelled + len;
+      const double cos_i = std::min(1.0, std::abs(nd.d.dot(pf.normal)));
+      const double theta = std::acos(cos_i);
+      const Complex e = eta[static_cast<std::size_t>(pf.material)];
+      if (nd.n_trans < max_t && transmissible[f] != 0 && nd.d.dot(pf.normal) < -1e-3) {
+        const RawHit x = raw_intersect(rtc, p, nd.d, kSegEps, kMaxSlab / cos_i + kSegEps);
+        ++rays;
+        if (x.hit && faces[face_of(x.prim)].normal.dot(pf.normal) < -0.999) {
+          const double loss = nd.loss_db + loss_of(transmission_power_bound(e, theta, x.t * cos_i, freq));
+          if (snr_bound(trav + x.t, loss) >= keep) {
+            RayNode c = nd;
+            c.o = p + x.t * nd.d;
+            c.travelled = trav + x.t;
+            c.loss_db = loss;
+            c.key.set(nd.n, f, true);
+            ++c.n;
+            ++c.n_trans;
+            stack.push_back(c);
+          }
+        }
+      }
+      if (nd.n_refl < config.max_depth) {
+        const double loss = nd.loss_db + loss_of(reflection_power_bound(e, theta));
+        if (snr_bound(trav, loss) >= keep) {
+          RayNode c = nd;
+          c.o = p;
+          c.d = nd.d - 2.0 * nd.d.dot(pf.normal) * pf.normal;
+          c.travelled = trav;
+          c.loss_db = loss;
+          c.key.set(nd.n, f, false);
+          ++c.n;
+          ++c.n_refl;
+          stack.push_back(c);
+        }
+      }
     }
   }
 }
@@ -408,57 +503,160 @@ void Tracer::Impl::finish(TracedPath& p) const {
   p.aoa = azimuth(Vec3(p.points[static_cast<std::size_t>(n)] - p.points[static_cast<std::size_t>(n + 1)]));
 }
 
+bool Tracer::Impl::walk_leg(const Vec3& a, const Vec3& b, std::uint32_t end_face, bool from_tx,
+                            const std::uint32_t* expected, int n_expected, int max_new,
+                            SlabHit* out, int& n_out, std::uint64_t& checks) const {
+  // The straight leg a -> b must end exactly on end_face at b (a reflection point), or, with
+  // end_face == kNoFace, reach b unobstructed. Whatever it hits on the way must be a slab it
+  // crosses: the faces expected[0..n_expected) in order, or (expected == nullptr) any
+  // penetrable slabs, at most max_new. The penetrated faces themselves are not occluders.
+  n_out = 0;
+  const Vec3 dv = b - a;
+  const double len = dv.norm();
+  if (len < 1e-6) return false;
+  const Vec3 u = dv / len;
+  const bool discover = expected == nullptr;
+  Vec3 cur = a;
+  double done = 0.0;
+  double tnear = from_tx ? 0.0 : kSegEps;
+  for (;;) {
+    const double rem = len - done;
+    const bool more = !discover && n_out < n_expected;
+    ++checks;
+    if (end_face == kNoFace && !more && !discover)  // nothing may be in the way any more
+      return !(rem > 2 * kSegEps && raw_occluded(rtc, cur, u, kSegEps, rem - kSegEps));
+    const double tfar = end_face == kNoFace ? rem - kSegEps : rem + kHitTol;
+    const RawHit h = tfar > tnear ? raw_intersect(rtc, cur, u, tnear, tfar) : RawHit{};
+    if (!h.hit) return end_face == kNoFace && !more;
+    const std::uint32_t f = face_of(h.prim);
+    if (end_face != kNoFace && f == end_face && !more && h.t >= rem - kHitTol - 1e-5 * len) return true;
+    if (discover ? n_out >= max_new : (!more || f != expected[n_out])) return false;
+    const PlanarFace& pf = faces[f];
+    const double c = -u.dot(pf.normal);  // cosine of incidence; > 0 when entering from outside
+    if (transmissible[f] == 0 || c < 1e-3) return false;
+    const Vec3 p = cur + h.t * u;
+    ++checks;
+    const RawHit x = raw_intersect(rtc, p, u, kSegEps, kMaxSlab / c + kSegEps);
+    if (!x.hit || faces[face_of(x.prim)].normal.dot(pf.normal) > -0.999) return false;
+    done += h.t + x.t;
+    if (done >= len - kSegEps) return false;  // the end point would be inside the slab
+    out[n_out++] = SlabHit{p, f, x.t * c};
+    cur = p + x.t * u;
+    tnear = kSegEps;
+  }
+}
+
+namespace {
+/// Field after the path's interactions, tracked from the Tx's vertical dipole (|E_in| = 1).
+Vec3c path_field(const TracedPath& p, const std::vector<PlanarFace>& faces,
+                 const std::array<Complex, kMaterialCount>& eta, double freq) {
+  Vec3 k = (p.points[1] - p.points[0]).normalized();
+  Vec3c e = vertical_polarisation(k).cast<Complex>();
+  for (int i = 0; i < p.n_interactions; ++i) {
+    const auto ii = static_cast<std::size_t>(i);
+    const PlanarFace& pf = faces[p.ids[ii]];
+    const Complex m = eta[static_cast<std::size_t>(pf.material)];
+    if (p.kinds[ii] == Interaction::kTransmission)
+      e = transmit_field(e, k, pf.normal, m, p.thickness[ii], freq);
+    else
+      e = reflect_field(e, k, pf.normal, m);
+    k = (p.points[ii + 2] - p.points[ii + 1]).normalized();
+  }
+  return e;
+}
+}  // namespace
+
 bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path,
                           std::uint64_t& checks) const {
   const int n = key.size();
+  // Reflections determine the geometry (image method); transmissions are points on the
+  // straight legs between them.
+  std::array<int, kMaxTraceDepth> refl{};
+  int m = 0;
+  for (int j = 0; j < n; ++j)
+    if (!key.is_transmission(j)) refl[static_cast<std::size_t>(m++)] = j;
+  if (m == 0) return false;  // transmissions only: direct_through() finds those
   std::array<Vec3, kMaxTraceDepth + 1> img;
   img[0] = tx;
-  for (int j = 0; j < n; ++j) {
-    const std::uint32_t f = key.get(j);
-    if (j > 0 && f == key.get(j - 1)) return false;  // the same plane twice in a row
+  for (int r = 0; r < m; ++r) {
+    const std::uint32_t f = key.get(refl[static_cast<std::size_t>(r)]);
+    if (r > 0 && f == key.get(refl[static_cast<std::size_t>(r - 1)])) return false;  // same plane twice
     const PlanarFace& pf = faces[f];
-    const Vec3& p = img[static_cast<std::size_t>(j)];
-    img[static_cast<std::size_t>(j + 1)] = p - 2.0 * (pf.normal.dot(p) - pf.offset) * pf.normal;
+    const Vec3& p = img[static_cast<std::size_t>(r)];
+    img[static_cast<std::size_t>(r + 1)] = p - 2.0 * (pf.normal.dot(p) - pf.offset) * pf.normal;
   }
-  path.n_interactions = n;
-  path.points[0] = tx;
-  path.points[static_cast<std::size_t>(n + 1)] = rx;
+  std::array<Vec3, kMaxTraceDepth> rpt;
   Vec3 target = rx;
-  for (int j = n; j >= 1; --j) {
-    const PlanarFace& pf = faces[key.get(j - 1)];
-    const Vec3& im = img[static_cast<std::size_t>(j)];
+  for (int r = m; r >= 1; --r) {
+    const PlanarFace& pf = faces[key.get(refl[static_cast<std::size_t>(r - 1)])];
+    const Vec3& im = img[static_cast<std::size_t>(r)];
     const double da = pf.normal.dot(target) - pf.offset;
     const double db = pf.normal.dot(im) - pf.offset;
     if (da * db >= 0.0 || std::abs(da - db) < 1e-12) return false;  // not on opposite sides
     const double t = da / (da - db);
     target = target + t * (im - target);
-    path.points[static_cast<std::size_t>(j)] = target;
-    path.kinds[static_cast<std::size_t>(j - 1)] = Interaction::kReflection;
-    path.ids[static_cast<std::size_t>(j - 1)] = key.get(j - 1);
+    rpt[static_cast<std::size_t>(r - 1)] = target;
   }
-  // Every segment: the next face is the first thing hit (exactly at the refined point), and the
-  // last segment reaches the receiver unobstructed.
-  for (int i = 0; i < n; ++i) {
-    const Vec3& a = path.points[static_cast<std::size_t>(i)];
-    const Vec3& b = path.points[static_cast<std::size_t>(i + 1)];
-    const Vec3 d = b - a;
-    const double len = d.norm();
-    if (len < 1e-6) return false;
-    ++checks;
-    const RawHit h = raw_intersect(rtc, a, d / len, i == 0 ? 0.0 : kSegEps, len + kHitTol);
-    if (!h.hit || face_of(h.prim) != key.get(i) || h.t < len - kHitTol - 1e-5 * len) return false;
+  path.n_interactions = n;
+  path.points[0] = tx;
+  path.points[static_cast<std::size_t>(n + 1)] = rx;
+  // Every leg: the slabs of the sequence crossed in order (entering and leaving parallel faces),
+  // nothing else in the way, and the next reflection face hit exactly at the refined point.
+  int j = 0;  // next interaction index
+  for (int leg = 0; leg <= m; ++leg) {
+    const Vec3 a = leg == 0 ? tx : rpt[static_cast<std::size_t>(leg - 1)];
+    const bool last = leg == m;
+    const Vec3 b = last ? rx : rpt[static_cast<std::size_t>(leg)];
+    const int j_end = last ? n : refl[static_cast<std::size_t>(leg)];
+    std::array<std::uint32_t, kMaxTraceDepth> exp{};
+    const int n_exp = j_end - j;
+    for (int q = 0; q < n_exp; ++q) exp[static_cast<std::size_t>(q)] = key.get(j + q);
+    std::array<SlabHit, kMaxTraceDepth> slabs;
+    int n_slabs = 0;
+    const std::uint32_t end_face = last ? kNoFace : key.get(j_end);
+    if (!walk_leg(a, b, end_face, leg == 0, exp.data(), n_exp, 0, slabs.data(), n_slabs, checks))
+      return false;
+    for (int q = 0; q < n_slabs; ++q, ++j) {
+      const auto jj = static_cast<std::size_t>(j);
+      path.points[jj + 1] = slabs[static_cast<std::size_t>(q)].p;
+      path.kinds[jj] = Interaction::kTransmission;
+      path.ids[jj] = slabs[static_cast<std::size_t>(q)].face;
+      path.thickness[jj] = static_cast<float>(slabs[static_cast<std::size_t>(q)].thickness);
+    }
+    if (!last) {
+      const auto jj = static_cast<std::size_t>(j);
+      path.points[jj + 1] = b;
+      path.kinds[jj] = Interaction::kReflection;
+      path.ids[jj] = end_face;
+      path.thickness[jj] = 0.0f;
+      ++j;
+    }
   }
-  ++checks;
-  if (blocked(path.points[static_cast<std::size_t>(n)], rx)) return false;
-  // Polarisation-tracked reflection loss (vertical dipole at the Tx, DESIGN.md 3.2).
-  Vec3 k_in = (path.points[1] - tx).normalized();
-  Vec3c e = vertical_polarisation(k_in).cast<Complex>();
-  for (int i = 0; i < n; ++i) {
-    const PlanarFace& pf = faces[key.get(i)];
-    e = reflect_field(e, k_in, pf.normal, eta[static_cast<std::size_t>(pf.material)]);
-    k_in = (path.points[static_cast<std::size_t>(i + 2)] - path.points[static_cast<std::size_t>(i + 1)]).normalized();
+  // Polarisation-tracked interaction loss (vertical dipole at the Tx, DESIGN.md 3.2).
+  const double power = path_field(path, faces, eta, config.radio.frequency_hz).squaredNorm();
+  if (!(power > 0.0)) return false;
+  path.interaction_loss_db = -10.0 * std::log10(power);
+  finish(path);
+  return true;
+}
+
+bool Tracer::Impl::direct_through(const Vec3& tx, const Vec3& rx, TracedPath& path,
+                                  std::uint64_t& checks) const {
+  std::array<SlabHit, kMaxTraceDepth> slabs;
+  int n = 0;
+  if (!walk_leg(tx, rx, kNoFace, true, nullptr, 0, config.max_transmissions, slabs.data(), n, checks) || n == 0)
+    return false;
+  path.n_interactions = n;
+  path.points[0] = tx;
+  for (int q = 0; q < n; ++q) {
+    const auto qq = static_cast<std::size_t>(q);
+    path.points[qq + 1] = slabs[qq].p;
+    path.kinds[qq] = Interaction::kTransmission;
+    path.ids[qq] = slabs[qq].face;
+    path.thickness[qq] = static_cast<float>(slabs[qq].thickness);
   }
-  const double power = e.squaredNorm();
+  path.points[static_cast<std::size_t>(n + 1)] = rx;
+  const double power = path_field(path, faces, eta, config.radio.frequency_hz).squaredNorm();
   if (!(power > 0.0)) return false;
   path.interaction_loss_db = -10.0 * std::log10(power);
   finish(path);
@@ -535,6 +733,8 @@ void Tracer::Impl::trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys
     p.interaction_loss_db = 0.0;
     finish(p);
     out.push_back(p);
+  } else if (config.transmission && config.max_transmissions > 0) {
+    if (direct_through(tx, rx, p, checks)) out.push_back(p);
   }
   for (std::size_t i = 0; i < n_keys; ++i) {
     if (i > 0 && keys[i] == keys[i - 1]) continue;
@@ -560,7 +760,7 @@ std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const Gr
   // 1. Shoot and bounce, in fixed chunks of rays (results independent of the thread count).
   std::vector<std::vector<Deposit>> chunks;
   std::vector<std::uint64_t> sbr_counts;
-  if (im.config.max_depth > 0) {
+  if (im.config.max_depth > 0) {  // transmission-only sequences need no SBR
     constexpr int kChunk = 512;
     const int n_chunks = (im.config.rays + kChunk - 1) / kChunk;
     chunks.resize(static_cast<std::size_t>(n_chunks));

@@ -87,6 +87,79 @@ TEST(Materials, SlabReflection) {
   EXPECT_NEAR(std::abs(slab_reflection(rc, c, 0.4, 2.0, kF) - rc), 0.0, 1e-6);
 }
 
+TEST(Materials, SlabTransmissionLosslessHalfWave) {
+  const double lambda = kSpeedOfLight / kF;
+  const Complex eta(4.0, 0.0);
+  // Normal incidence, d = lambda / (2 sqrt(eps)): q = pi, the slab is transparent.
+  const double d0 = lambda / 4.0;
+  EXPECT_NEAR(std::abs(slab_transmission(fresnel_te(eta, 0.0), eta, 0.0, d0, kF)), 1.0, 1e-12);
+  // Oblique (40 deg): half wave along the normal inside, d = lambda / (2 sqrt(eta - sin^2)).
+  const double t = 40.0 * kPi / 180.0;
+  const double d1 = lambda / (2.0 * std::sqrt(4.0 - std::sin(t) * std::sin(t)));
+  EXPECT_NEAR(std::abs(slab_transmission(fresnel_te(eta, t), eta, t, d1, kF)), 1.0, 1e-12);
+  EXPECT_NEAR(std::abs(slab_transmission(fresnel_tm(eta, t), eta, t, d1, kF)), 1.0, 1e-12);
+  // Quarter wave: |T|^2 = 1 - |R|^2 with R = 2r / (1 + r^2) (closed form, normal incidence).
+  const Complex r = fresnel_te(eta, 0.0);  // -1/3
+  const double rq = std::norm(2.0 * r / (1.0 + r * r));
+  EXPECT_NEAR(std::norm(slab_transmission(r, eta, 0.0, d0 / 2.0, kF)), 1.0 - rq, 1e-12);
+}
+
+TEST(Materials, SlabTransmissionConservesPowerWhenLossless) {
+  const Complex eta(2.73, 0.0);
+  for (const double t : {0.0, 0.3, 0.9, 1.3}) {
+    for (const double d : {0.013, 0.1, 0.237}) {
+      for (const bool te : {true, false}) {
+        const Complex r = te ? fresnel_te(eta, t) : fresnel_tm(eta, t);
+        const double sum = std::norm(slab_reflection(r, eta, t, d, kF)) +
+                           std::norm(slab_transmission(r, eta, t, d, kF));
+        EXPECT_NEAR(sum, 1.0, 1e-12) << "t " << t << " d " << d << " te " << te;
+      }
+    }
+  }
+}
+
+TEST(Materials, SlabTransmissionThickLossyLimit) {
+  // Thick lossy slab: the internal bounces die out, |T|^2 -> (1 - |r|^2)^2 e^{-2 alpha d / cos t'}
+  // (alpha = k0 |Im sqrt(eta)| the field attenuation, t' the refraction angle; low-loss form).
+  const Complex eta = relative_permittivity(Material::kPlasterboard, kF);
+  const double k0 = 2.0 * kPi * kF / kSpeedOfLight;
+  const double d = 0.3;
+  for (const double t : {0.0, 0.5}) {
+    const Complex r = fresnel_te(eta, t);
+    const double alpha = k0 * std::abs(std::sqrt(eta).imag());
+    const double sin_tp = std::sin(t) / std::sqrt(eta.real());
+    const double cos_tp = std::sqrt(1.0 - sin_tp * sin_tp);
+    const double expected = std::pow(1.0 - std::norm(r), 2.0) * std::exp(-2.0 * alpha * d / cos_tp);
+    const double got = std::norm(slab_transmission(r, eta, t, d, kF));
+    EXPECT_GT(-10.0 * std::log10(got), 30.0);  // about 60 dB/m in plasterboard at 28 GHz
+    EXPECT_NEAR(10.0 * std::log10(got / expected), 0.0, 0.1) << "t " << t;
+  }
+}
+
+TEST(Materials, TransmitFieldSplitsTeTm) {
+  const Complex eta = relative_permittivity(Material::kGlass, kF);
+  const double d = 0.01;
+  // Horizontal incidence on a vertical wall: the vertical field is pure TE.
+  const Vec3 n(1, 0, 0);
+  const Vec3 k = Vec3(1, 0.5, 0).normalized();
+  const double t = std::acos(k.dot(n));
+  const Vec3c e = vertical_polarisation(k).cast<Complex>();
+  const Vec3c out = transmit_field(e, k, n, eta, d, kF);
+  EXPECT_NEAR(out.squaredNorm(), std::norm(slab_transmission(fresnel_te(eta, t), eta, t, d, kF)), 1e-12);
+  // Field stays transverse to k.
+  EXPECT_NEAR(std::abs(out.dot(k.cast<Complex>())), 0.0, 1e-12);
+  // A tilted ray: power splits by (E.s)^2 into TE and the rest into TM.
+  const Vec3 k2 = Vec3(1, 0.4, -0.3).normalized();
+  const double t2 = std::acos(k2.dot(n));
+  const Vec3 e2 = vertical_polarisation(k2);
+  const double fs = std::pow(e2.dot(k2.cross(n).normalized()), 2.0);
+  const double expect = fs * std::norm(slab_transmission(fresnel_te(eta, t2), eta, t2, d, kF)) +
+                        (1.0 - fs) * std::norm(slab_transmission(fresnel_tm(eta, t2), eta, t2, d, kF));
+  EXPECT_GT(fs, 0.5);
+  EXPECT_LT(fs, 0.999);
+  EXPECT_NEAR(transmit_field(e2.cast<Complex>(), k2, -n, eta, d, kF).squaredNorm(), expect, 1e-12);
+}
+
 TEST(Materials, VerticalPolarisationMapsToTeOnWallsAndTmOnFloor) {
   const Complex c = relative_permittivity(Material::kConcrete, kF);
   const double t = 0.7;

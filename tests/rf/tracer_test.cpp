@@ -160,8 +160,16 @@ TEST(Tracer, OccluderRemovesLos) {
   EXPECT_TRUE(has_los(with_los));
   EXPECT_FALSE(has_los(without));
   // Around a 2 m wide, 3 m high block with no other surfaces: the only paths are edge
-  // diffractions (one per vertical edge the rays can wrap around).
-  for (const auto& p : without) EXPECT_EQ(p.kinds[0], Interaction::kDiffraction);
+  // diffractions (one per vertical edge the rays can wrap around) and the penetration of the
+  // 0.2 m concrete block, which is far below detection (concrete absorbs ~ 400 dB/m at 28 GHz).
+  for (const auto& p : without) {
+    if (p.kinds[0] == Interaction::kTransmission) {
+      EXPECT_EQ(p.n_interactions, 1);
+      EXPECT_LT(p.snr_db, -30.0);
+    } else {
+      EXPECT_EQ(p.kinds[0], Interaction::kDiffraction);
+    }
+  }
 }
 
 TEST(Tracer, WedgeDiffractionInShadow) {
@@ -259,6 +267,120 @@ TEST(Tracer, LinkStateOnHandMadeScenes) {
   const Vec3 tx(0, 0, 1.5);
   EXPECT_EQ(make_channel(tracer.trace(tx, Vec3(6, 0, 1.0)), cfg.radio).link_state, LinkState::kNlos1);
   EXPECT_EQ(make_channel(tracer.trace(tx, Vec3(0, 3, 1.0)), cfg.radio).link_state, LinkState::kLos);
+}
+
+const TracedPath* find_kinds(const std::vector<TracedPath>& paths,
+                             std::initializer_list<Interaction> kinds) {
+  for (const TracedPath& p : paths) {
+    if (p.n_interactions != static_cast<int>(kinds.size())) continue;
+    bool same = true;
+    int i = 0;
+    for (const Interaction k : kinds) same = same && p.kinds[static_cast<std::size_t>(i++)] == k;
+    if (same) return &p;
+  }
+  return nullptr;
+}
+
+// Slab power transmission of a vertically polarised ray (independent restatement of the split).
+double expected_slab_loss(const Vec3& k, const Vec3& n, Complex eta, double d) {
+  const Vec3 e = (Vec3::UnitZ() - k.z() * k).normalized();
+  const Vec3 s = k.cross(n);
+  const double fs = s.norm() < 1e-12 ? 1.0 : std::pow(e.dot(s.normalized()), 2.0);
+  const double th = std::acos(std::min(1.0, std::abs(k.dot(n))));
+  return -10.0 * std::log10(fs * std::norm(slab_transmission(fresnel_te(eta, th), eta, th, d, kF)) +
+                            (1.0 - fs) * std::norm(slab_transmission(fresnel_tm(eta, th), eta, th, d, kF)));
+}
+
+TEST(Transmission, SingleWallSlabLoss) {
+  // A 0.1 m plasterboard wall x in [3, 3.1], far wider and higher than the link: nothing else.
+  const Scene scene = make_scene({{Vec3(3, -20, -5), Vec3(3.1, 20, 8)}}, Material::kPlasterboard);
+  TracerConfig cfg;
+  cfg.diffraction = false;
+  const Tracer tracer(scene, cfg);
+  const Complex eta = relative_permittivity(Material::kPlasterboard, kF);
+  const Vec3 tx(0, 0, 1.5);
+  for (const Vec3& rx : {Vec3(6, 0, 1.5), Vec3(6, 2, 1.0)}) {
+    ASSERT_TRUE(scene.segment_blocked(tx, rx));
+    const auto paths = tracer.trace(tx, rx);
+    const TracedPath* p = find_kinds(paths, {Interaction::kTransmission});
+    ASSERT_NE(p, nullptr);
+    const Vec3 k = (rx - tx).normalized();
+    const double loss = expected_slab_loss(k, Vec3(-1, 0, 0), eta, 0.1);
+    EXPECT_GT(loss, 3.0);
+    EXPECT_NEAR(p->interaction_loss_db, loss, 1e-4);
+    EXPECT_NEAR(p->thickness[0], 0.1, 1e-5);
+    EXPECT_NEAR(p->length_m, (rx - tx).norm(), 1e-9);
+    EXPECT_NEAR(p->snr_db, path_snr_db(cfg.radio, (rx - tx).norm(), loss), 1e-4);
+    EXPECT_NEAR(p->points[1].x(), 3.0, 1e-5);  // entry point on the near face
+    EXPECT_NEAR(p->aoa, azimuth(Vec3(tx - rx)), 1e-9);
+    // Nothing else reaches the receiver: the link state is 1 (one penetration).
+    const Channel ch = make_channel(paths, cfg.radio);
+    EXPECT_FALSE(ch.outage);
+    EXPECT_EQ(ch.link_state, LinkState::kNlos1);
+    EXPECT_EQ(ch.paths[0].interactions, 1);
+  }
+  // Transmission off: no path at all, outage.
+  cfg.transmission = false;
+  const auto off = Tracer(scene, cfg).trace(tx, Vec3(6, 0, 1.5));
+  EXPECT_TRUE(off.empty());
+  EXPECT_TRUE(make_channel(off, cfg.radio).outage);
+}
+
+TEST(Transmission, TwoWallsTwoPenetrations) {
+  // Plasterboard 0.1 m at x = 2 and brick 0.2 m at x = 4.
+  TriangleMesh mesh;
+  mesh.add_box(Vec3(2, -20, -5), Vec3(2.1, 20, 8), Material::kPlasterboard);
+  mesh.add_box(Vec3(4, -20, -5), Vec3(4.2, 20, 8), Material::kBrick);
+  const Scene scene(std::move(mesh));
+  TracerConfig cfg;
+  cfg.diffraction = false;
+  const Vec3 tx(0, 0, 1.5), rx(6, 1, 1.5);
+  const Vec3 k = (rx - tx).normalized();
+  const double loss = expected_slab_loss(k, Vec3(-1, 0, 0), relative_permittivity(Material::kPlasterboard, kF), 0.1) +
+                      expected_slab_loss(k, Vec3(-1, 0, 0), relative_permittivity(Material::kBrick, kF), 0.2);
+  const auto paths = Tracer(scene, cfg).trace(tx, rx);
+  const TracedPath* p = find_kinds(paths, {Interaction::kTransmission, Interaction::kTransmission});
+  ASSERT_NE(p, nullptr);
+  EXPECT_NE(p->ids[0], p->ids[1]);
+  EXPECT_NEAR(p->thickness[0], 0.1, 1e-5);
+  EXPECT_NEAR(p->thickness[1], 0.2, 1e-5);
+  // Horizontal path: pure TE through both, so the losses add.
+  EXPECT_NEAR(p->interaction_loss_db, loss, 1e-4);
+  EXPECT_NEAR(p->length_m, (rx - tx).norm(), 1e-9);
+  EXPECT_EQ(make_channel(paths, cfg.radio).link_state, LinkState::kNlos2);
+  // At most one penetration allowed: the path is gone.
+  cfg.max_transmissions = 1;
+  const auto one = Tracer(scene, cfg).trace(tx, rx);
+  EXPECT_EQ(find_kinds(one, {Interaction::kTransmission, Interaction::kTransmission}), nullptr);
+}
+
+TEST(Transmission, PenetrationThenReflection) {
+  // Metal mirror y in [4, 4.2]; plasterboard wall x in [3, 3.1] for y < 3.9.
+  TriangleMesh mesh;
+  mesh.add_box(Vec3(-10, 4, -5), Vec3(20, 4.2, 8), Material::kMetal);
+  mesh.add_box(Vec3(3, -20, -5), Vec3(3.1, 3.9, 8), Material::kPlasterboard);
+  const Scene scene(std::move(mesh));
+  TracerConfig cfg;
+  cfg.diffraction = false;
+  const Vec3 tx(0, 0, 1.5), rx(7, 0, 1.5);
+  const auto paths = Tracer(scene, cfg).trace(tx, rx);
+  // Image of the Tx in y = 4 is (0, 8): the reflection point is (3.5, 4); the leg Tx -> (3.5, 4)
+  // crosses the wall at y = 4 * 3 / 3.5 = 3.43 < 3.9: penetration first, then the mirror.
+  const TracedPath* tr = find_kinds(paths, {Interaction::kTransmission, Interaction::kReflection});
+  ASSERT_NE(tr, nullptr);
+  EXPECT_NEAR(tr->length_m, (rx - Vec3(0, 8, 1.5)).norm(), 1e-9);
+  EXPECT_NEAR(tr->points[1].x(), 3.0, 1e-5);
+  EXPECT_NEAR(tr->points[1].y(), 4.0 * 3.0 / 3.5, 1e-5);
+  EXPECT_NEAR(tr->points[2].x(), 3.5, 1e-9);
+  EXPECT_NEAR(tr->points[2].y(), 4.0, 1e-9);
+  const Vec3 k1 = Vec3(3.5, 4, 0).normalized();
+  const double loss =
+      expected_slab_loss(k1, Vec3(-1, 0, 0), relative_permittivity(Material::kPlasterboard, kF), 0.1) -
+      10.0 * std::log10(std::norm(fresnel_te(relative_permittivity(Material::kMetal, kF), std::acos(k1.y()))));
+  EXPECT_NEAR(tr->interaction_loss_db, loss, 1e-4);
+  // The direct penetration exists too; the mirror alone does not (the wall is in the way).
+  EXPECT_NE(find_kinds(paths, {Interaction::kTransmission}), nullptr);
+  EXPECT_EQ(find_kinds(paths, {Interaction::kReflection}), nullptr);
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ struct FieldStats {
 FieldStats field_stats(const WirelessField& field);
 
 /// Version of the cache file layout (bump on any change of layout or of tracer physics).
-inline constexpr std::uint32_t kFieldCacheVersion = 1;
+inline constexpr std::uint32_t kFieldCacheVersion = 2;
 
 /// Cache key: scene content hash, Tx position, rx height, every tracer and radio setting, the
 /// grid spec and which cells are traced, and kFieldCacheVersion.

@@ -38,6 +38,15 @@ Complex fresnel_tm(Complex eta, double theta);
 Complex slab_reflection(Complex r, Complex eta, double theta, double thickness_m,
                         double frequency_hz);
 
+/// Transmission coefficient of a slab of thickness_m (air on both sides) at incidence angle theta,
+/// given the half-space coefficient r (TE or TM) of the same polarisation (ITU-R P.2040-3 eq. 38
+/// form, with the phase referred to the free-space path across the slab):
+/// q = (2 pi d / lambda) sqrt(eta - sin^2 t),
+/// T = (1 - r^2) e^{-j (q - k0 d cos t)} / (1 - r^2 e^{-j2q}).
+/// |T| = 1 for a lossless half-wave slab; |T|^2 -> |1 - r^2|^2 e^{2 Im q} for a thick lossy one.
+Complex slab_transmission(Complex r, Complex eta, double theta, double thickness_m,
+                          double frequency_hz);
+
 /// |c|^2 in dB (20 log10 |c|); -inf for 0.
 double magnitude_db(Complex c);
 
@@ -57,6 +66,13 @@ Vec3 vertical_polarisation(const Vec3& k);
 /// At normal incidence (k_in x n = 0) s is any unit vector normal to k_in (both give the same
 /// power because r_TM = -r_TE there and p_out = -p_in). Returns the reflected field.
 Vec3c reflect_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& n, Complex eta);
+
+/// Transmission of a ray's field through a slab (air on both sides) whose faces have unit normal
+/// n (either sign), incident unit direction k (unchanged on exit; the lateral shift inside the
+/// slab is ignored), permittivity eta, thickness_m. Same TE/TM basis as reflect_field(), with
+/// p = s x k on both sides: E_out = T_TE (E.s) s + T_TM (E.p) p.
+Vec3c transmit_field(const Vec3c& e_in, const Vec3& k, const Vec3& n, Complex eta,
+                     double thickness_m, double frequency_hz);
 
 /// Power loss (dB, >= 0) of one reflection of a vertically polarised ray leaving a z-dipole:
 /// -10 log10(|E_out|^2 / |E_in|^2) with E_in = vertical_polarisation(k_in). For a vertical wall

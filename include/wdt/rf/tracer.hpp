@@ -1,6 +1,6 @@
 #pragma once
-/// The ray tracer (DESIGN.md 3.3, docs/physics.md): LOS, specular reflections up to max_depth
-/// and first-order diffraction at vertical wedge edges (ITU-R P.526 knife-edge loss), on the
+/// The ray tracer (DESIGN.md 3.3, docs/physics.md): LOS, specular reflections up to max_depth,
+/// transmission through wall slabs (up to max_transmissions per path) and first-order diffraction at vertical wedge edges (ITU-R P.526 knife-edge loss), on the
 /// scene's triangles through Embree. Candidate interaction sequences come from shooting-and-
 /// bouncing rays (Fibonacci sphere) with reception spheres around each receiver; every candidate
 /// is refined by the image method into an exact path whose segments are all checked for
@@ -30,7 +30,15 @@ struct TracerConfig {
   RadioConfig radio;
   int max_depth = 3;              ///< maximum number of specular reflections per path (0..6)
   bool diffraction = true;        ///< first-order diffraction at vertical wedge edges
-  int rays = 100000;              ///< SBR rays on the Fibonacci sphere around the Tx
+  /// Transmission through slabs (wall boxes: enter one face, leave the parallel opposite face)
+  /// with the P.2040 slab coefficient; each penetration is one interaction. On by default (see
+  /// docs/physics.md: DESIGN.md had it off).
+  bool transmission = true;
+  /// Maximum penetrations per path (0..6; max_depth + max_transmissions <= 6 when on).
+  int max_transmissions = 2;
+  /// SBR rays on the Fibonacci sphere around the Tx (50k: with transmission on, 25k..200k give
+  /// the same link-state counts within 1 cell on map P; see docs/physics.md).
+  int rays = 50000;
   /// Reception-sphere radius = reception_factor * (mean ray spacing, rad) * unfolded distance.
   /// Generous on purpose: false candidates are rejected by the exact refinement.
   double reception_factor = 1.0;
@@ -56,12 +64,16 @@ struct WedgeEdge {
 /// One exact propagation path.
 struct TracedPath {
   int n_interactions = 0;                               ///< 0 = LOS
-  std::array<Vec3, kMaxTraceDepth + 2> points{};       ///< Tx, interaction points..., Rx
+  /// Tx, interaction points..., Rx (a transmission's point is where the path enters the slab).
+  std::array<Vec3, kMaxTraceDepth + 2> points{};
   std::array<Interaction, kMaxTraceDepth> kinds{};     ///< kind of interaction i
-  std::array<std::uint32_t, kMaxTraceDepth> ids{};     ///< face id (reflection) or edge id
+  /// Face id (reflection; transmission: the entry face) or edge id (diffraction).
+  std::array<std::uint32_t, kMaxTraceDepth> ids{};
+  /// Slab thickness along the face normal of each transmission, m (0 for other kinds).
+  std::array<float, kMaxTraceDepth> thickness{};
   double length_m = 0.0;          ///< unfolded length
   double delay_s = 0.0;           ///< length / c
-  double interaction_loss_db = 0.0;  ///< sum of reflection and diffraction losses (>= 0)
+  double interaction_loss_db = 0.0;  ///< reflection, transmission and diffraction losses (>= 0)
   double snr_db = 0.0;            ///< link budget (RadioConfig) over length_m and the losses
   double aoa = 0.0;               ///< azimuth from the Rx back along the last segment, rad
   double aod = 0.0;               ///< azimuth of the first segment leaving the Tx, rad
