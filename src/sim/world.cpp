@@ -238,7 +238,10 @@ StepResult World::step_heading(double relative_heading) {
       }
     }
   }
-  while (!map_ && k < config_.decision_max_primitives && !done()) {
+  // Mapping off, or the planner found nothing to do at once (e.g. a subgoal outside the map): the
+  // straight-line walk, so that every decision step takes at least one primitive and the horizon
+  // always ends an episode.
+  while ((!map_ || k == 0) && k < config_.decision_max_primitives && !done()) {
     const Vec2 d = goal - est_pose_.position();
     if (d.norm() <= 0.5 * config_.forward_step) break;  // reached
     const double diff = angle_diff(azimuth(d), est_pose_.phi);

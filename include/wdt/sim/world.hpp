@@ -69,6 +69,8 @@ class World {
   /// robot's own map; a collision is reported to it and the walk goes on until it says blocked).
   /// Mapping off: straight line (turn toward the subgoal while the heading error exceeds
   /// turn_step/2, else forward; reached within forward_step/2; the first collision ends it).
+  /// The straight line also runs when the planner takes no action at all (reached or blocked at
+  /// once), so a decision step always takes >= 1 primitive action.
   StepResult step_heading(double relative_heading);
 
   // --- state ---------------------------------------------------------------------------------

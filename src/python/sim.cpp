@@ -1,0 +1,221 @@
+// Bindings of the simulator (wdt/sim): floor plans, wireless fields, tasks and the vector
+// environment. Thin: arrays are numpy views over the environment's own buffers (no copies), the
+// GIL is released while C++ steps, wdt::Error surfaces as wdt.WdtError.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <memory>
+
+#include "python/registry.hpp"
+#include "wdt/core/error.hpp"
+#include "wdt/core/thread_pool.hpp"
+#include "wdt/rf/field_builder.hpp"
+#include "wdt/sim/episode_image.hpp"
+#include "wdt/sim/vec_env.hpp"
+
+namespace py = pybind11;
+
+namespace {
+
+/// A float/int view over env-owned memory; `owner` keeps the environment alive.
+template <typename T>
+py::array view(T* data, std::vector<py::ssize_t> shape, py::handle owner) {
+  std::vector<py::ssize_t> strides(shape.size());
+  py::ssize_t s = sizeof(T);
+  for (std::size_t i = shape.size(); i-- > 0;) {
+    strides[i] = s;
+    s *= shape[i];
+  }
+  return py::array_t<T>(shape, strides, data, owner);
+}
+
+}  // namespace
+
+WDT_PY_PART(sim) {
+  using wdt::Action; using wdt::CameraImage; using wdt::Error; using wdt::FloorPlan; using wdt::GridIndex;
+  using wdt::GridSpec; using wdt::MotionNoise; using wdt::Pose2; using wdt::SimConfig; using wdt::Target;
+  using wdt::TargetDetection; using wdt::Task; using wdt::ThreadPool; using wdt::TracerConfig;
+  using wdt::TrajectoryLayer; using wdt::VecEnv; using wdt::WirelessField; using wdt::WirelessNoise;
+  using wdt::kMaxPaths; using wdt::kRewardColumns; using wdt::kWirelessFeatures;
+
+  py::class_<FloorPlan, std::shared_ptr<FloorPlan>>(m, "FloorPlan", "A loaded floor plan (mesh, scene, floor grid); immutable.")
+      .def_property_readonly("name", [](const FloorPlan& p) { return p.spec.name; })
+      .def_property_readonly("file", [](const FloorPlan& p) { return p.spec.file; })
+      .def_property_readonly("start", [](const FloorPlan& p) {
+        return py::make_tuple(p.spec.start.x, p.spec.start.y, p.spec.start.phi);
+      }, "start pose (x m, y m, phi rad), world frame")
+      .def_property_readonly("targets", [](const FloorPlan& p) {
+        py::list out;
+        for (const Target& t : p.spec.targets)
+          out.append(py::make_tuple(t.id, t.position.x(), t.position.y(), std::string(wdt::category_name(t.category))));
+        return out;
+      }, "list of (id, x m, y m, category)")
+      .def_property_readonly("grid_shape", [](const FloorPlan& p) {
+        return py::make_tuple(p.grid.spec().height, p.grid.spec().width);
+      })
+      .def("free_grid", [](const FloorPlan& p) {
+        const GridSpec& gs = p.grid.spec();
+        py::array_t<std::uint8_t> a({gs.height, gs.width});
+        auto r = a.mutable_unchecked<2>();
+        for (int iy = 0; iy < gs.height; ++iy)
+          for (int ix = 0; ix < gs.width; ++ix) r(iy, ix) = p.grid.free(GridIndex{ix, iy}) ? 1 : 0;
+        return a;
+      }, "uint8 [H, W] copy: 1 where the floor grid is free (row iy, column ix)");
+
+  m.def("load_floor_plan", [](const std::filesystem::path& file) {
+    return std::make_shared<FloorPlan>(wdt::load_floor_plan(file));
+  }, py::arg("file"), py::call_guard<py::gil_scoped_release>(), "Loads a map YAML (mesh, scene, floor grid).");
+
+  py::class_<WirelessField, std::shared_ptr<WirelessField>>(m, "WirelessField", "Traced channels per free cell for one Tx; immutable.")
+      .def_property_readonly("tx", [](const WirelessField& f) { return py::make_tuple(f.tx().x(), f.tx().y(), f.tx().z()); })
+      .def("link_state", [](const WirelessField& f) {
+        const GridSpec& gs = f.spec();
+        py::array_t<std::int8_t> a({gs.height, gs.width});
+        auto r = a.mutable_unchecked<2>();
+        for (int iy = 0; iy < gs.height; ++iy)
+          for (int ix = 0; ix < gs.width; ++ix) {
+            const GridIndex g{ix, iy};
+            r(iy, ix) = !f.has(g) ? std::int8_t{-1}
+                                  : (f.at(g).outage ? std::int8_t{3} : static_cast<std::int8_t>(f.at(g).link_state));
+          }
+        return a;
+      }, "int8 [H, W] copy: 0 LOS, 1 1-NLOS, 2 2+-NLOS, 3 outage, -1 not traced");
+
+  m.def("load_or_trace_field", [](const FloorPlan& plan, int target_index, const std::filesystem::path& cache_dir,
+                                  int rays, int max_depth, bool diffraction, std::size_t threads) {
+    if (target_index < 0 || static_cast<std::size_t>(target_index) >= plan.spec.targets.size())
+      throw Error(plan.spec.file.string(), "target_index", "out of range");
+    TracerConfig cfg;
+    cfg.rays = rays;
+    cfg.max_depth = max_depth;
+    cfg.diffraction = diffraction;
+    cfg.validate();
+    ThreadPool pool(threads);
+    return std::make_shared<WirelessField>(wdt::load_or_trace_field(
+        plan, plan.spec.targets[static_cast<std::size_t>(target_index)].position, cfg, cache_dir, pool));
+  }, py::arg("plan"), py::arg("target_index"), py::arg("cache_dir") = std::filesystem::path(),
+     py::arg("rays") = TracerConfig{}.rays, py::arg("max_depth") = TracerConfig{}.max_depth,
+     py::arg("diffraction") = TracerConfig{}.diffraction, py::arg("threads") = 0,
+     py::call_guard<py::gil_scoped_release>(),
+     "The field of a plan's target (0-based index): from the cache folder when valid, else traced.");
+
+  py::class_<MotionNoise>(m, "MotionNoise", "Gaussian sigmas of one action: forward m, lateral m, heading rad.")
+      .def(py::init<>())
+      .def(py::init([](double f, double l, double h) { return MotionNoise{f, l, h}; }), py::arg("forward"), py::arg("lateral"), py::arg("heading"))
+      .def_readwrite("forward", &MotionNoise::forward)
+      .def_readwrite("lateral", &MotionNoise::lateral)
+      .def_readwrite("heading", &MotionNoise::heading);
+  py::class_<WirelessNoise>(m, "WirelessNoise", "Sigmas of the wireless measurement: snr_db dB, angle_los / angle_nlos rad.")
+      .def(py::init<>())
+      .def_readwrite("snr_db", &WirelessNoise::snr_db)
+      .def_readwrite("angle_los", &WirelessNoise::angle_los)
+      .def_readwrite("angle_nlos", &WirelessNoise::angle_nlos);
+  py::class_<SimConfig>(m, "SimConfig", "Simulator settings (wdt/sim/config.hpp); defaults as DESIGN.md 3.5.")
+      .def(py::init<>())
+      .def_readwrite("actuation", &SimConfig::actuation)
+      .def_readwrite("odometry", &SimConfig::odometry)
+      .def_readwrite("wireless", &SimConfig::wireless)
+      .def_readwrite("mapping", &SimConfig::mapping)
+      .def_property("map_size", [](const SimConfig& c) { return c.map.map_size; }, [](SimConfig& c, int v) { c.map.map_size = v; })
+      .def_readwrite("success_radius", &SimConfig::success_radius)
+      .def_readwrite("horizon", &SimConfig::horizon)
+      .def_readwrite("subgoal_distance", &SimConfig::subgoal_distance)
+      .def_readwrite("decision_max_primitives", &SimConfig::decision_max_primitives)
+      .def("validate", &SimConfig::validate);
+
+  py::class_<Task>(m, "Task", "A (plan, field, target index) episode definition.")
+      .def(py::init([](std::shared_ptr<FloorPlan> plan, std::shared_ptr<WirelessField> field, int target_index, std::uint64_t seed) {
+        Task t{std::move(plan), std::move(field), target_index, seed};
+        t.validate();
+        return t;
+      }), py::arg("plan"), py::arg("field"), py::arg("target_index"), py::arg("seed") = 0)
+      .def_readonly("target_index", &Task::target_index);
+
+  py::list cols;
+  for (const char* c : {"dist_euclid", "dist_geodesic", "link_increase", "aoa_error", "aoa_mask",
+                        "ascent_error", "ascent_mask", "success", "collision", "primitives", "link_state"})
+    cols.append(c);
+  m.attr("REWARD_COLUMNS") = cols;
+  m.attr("WIRELESS_FEATURES") = kWirelessFeatures;
+
+  py::class_<VecEnv>(m, "VecEnv",
+                     "N worlds stepped together (wdt/sim/vec_env.hpp). Array properties are views over the "
+                     "environment's buffers: they change in place on reset/step (copy to keep).")
+      .def(py::init([](std::vector<Task> tasks, int num_envs, const SimConfig& config, std::uint64_t seed, std::size_t threads) {
+        return std::make_unique<VecEnv>(std::move(tasks), num_envs, config, seed, threads);
+      }), py::arg("tasks"), py::arg("num_envs"), py::arg("config") = SimConfig{}, py::arg("seed") = 0, py::arg("threads") = 1)
+      .def("reset", &VecEnv::reset, py::call_guard<py::gil_scoped_release>())
+      .def("step", [](VecEnv& e, const py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>& a) {
+        if (a.size() != e.num_envs()) throw Error("", "actions", "expected " + std::to_string(e.num_envs()) + " actions, got " + std::to_string(a.size()));
+        const std::int32_t* p = a.data();
+        py::gil_scoped_release release;
+        e.step(p);
+      }, py::arg("actions"), "One primitive per env: int32 [N] of 0 F, 1 L, 2 R.")
+      .def("step_heading", [](VecEnv& e, const py::array_t<float, py::array::c_style | py::array::forcecast>& h) {
+        if (h.size() != e.num_envs()) throw Error("", "headings", "expected " + std::to_string(e.num_envs()) + " headings, got " + std::to_string(h.size()));
+        const float* p = h.data();
+        py::gil_scoped_release release;
+        e.step_heading(p);
+      }, py::arg("headings"), "One decision step per env: float32 [N] headings (rad) relative to the estimated heading.")
+      .def_property_readonly("num_envs", &VecEnv::num_envs)
+      .def_property_readonly("map_size", &VecEnv::map_size)
+      .def_property_readonly("wireless", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.wireless(), {e.num_envs(), kWirelessFeatures}, self); })
+      .def_property_readonly("mask", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.mask(), {e.num_envs(), kMaxPaths}, self); })
+      .def_property_readonly("total_snr", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.total_snr(), {e.num_envs()}, self); })
+      .def_property_readonly("pose", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.pose(), {e.num_envs(), 3}, self); })
+      .def_property_readonly("prev", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.prev(), {e.num_envs(), 2}, self); })
+      .def_property_readonly("map", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.map(), {e.num_envs(), 2, e.map_size(), e.map_size()}, self); })
+      .def_property_readonly("reward", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.reward(), {e.num_envs(), static_cast<py::ssize_t>(kRewardColumns)}, self); })
+      .def_property_readonly("done", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.done(), {e.num_envs()}, self); })
+      .def_property_readonly("truncated", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.truncated(), {e.num_envs()}, self); })
+      .def_property_readonly("episode_steps", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.episode_steps(), {e.num_envs()}, self); })
+      .def_property_readonly("episode_success", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.episode_success(), {e.num_envs()}, self); })
+      .def_property_readonly("task_index", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.task_index(), {e.num_envs()}, self); })
+      .def_property_readonly("episode_index", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.episode_index(), {e.num_envs()}, self); })
+      .def("true_pose", [](const VecEnv& e, int i) {
+        if (i < 0 || i >= e.num_envs()) throw Error("", "env", "index out of range");
+        const Pose2& p = e.world(i).true_pose();
+        return py::make_tuple(p.x, p.y, p.phi);
+      }, py::arg("env"), "True pose (x, y, phi) of env i, world frame (privileged; for evaluation).")
+      .def("estimated_pose", [](const VecEnv& e, int i) {
+        if (i < 0 || i >= e.num_envs()) throw Error("", "env", "index out of range");
+        const Pose2& p = e.world(i).estimated_pose();
+        return py::make_tuple(p.x, p.y, p.phi);
+      }, py::arg("env"), "Odometry pose (x, y, phi) of env i.")
+      .def("camera", [](const VecEnv& e, int i) {
+        if (i < 0 || i >= e.num_envs()) throw Error("", "env", "index out of range");
+        CameraImage img;
+        std::optional<TargetDetection> d;
+        {
+          py::gil_scoped_release release;
+          d = e.world(i).detect(img);
+        }
+        py::array_t<std::uint8_t> rgb({img.height, img.width, 3});
+        std::copy(img.rgb.begin(), img.rgb.end(), rgb.mutable_data());
+        py::object det = py::none();
+        if (d) det = py::make_tuple(d->bearing, d->range, d->pixels);
+        return py::make_tuple(rgb, det);
+      }, py::arg("env"), "Renders env i's camera: (uint8 [H, W, 3] RGB copy, (bearing rad, range m, pixels) or None).");
+
+  m.def("write_episode_image", [](const std::filesystem::path& file, const FloorPlan& plan, const WirelessField* field,
+                                  int target_index, const std::vector<std::tuple<py::array_t<double>, std::tuple<int, int, int>, std::string>>& layers) {
+    if (target_index < 0 || static_cast<std::size_t>(target_index) >= plan.spec.targets.size())
+      throw Error(plan.spec.file.string(), "target_index", "out of range");
+    std::vector<TrajectoryLayer> ls;
+    for (const auto& [poses, colour, label] : layers) {
+      if (poses.ndim() != 2 || poses.shape(1) < 2) throw Error(file.string(), "layers", "poses must be [T, 2 or 3]");
+      TrajectoryLayer l;
+      auto r = poses.unchecked<2>();
+      for (py::ssize_t i = 0; i < poses.shape(0); ++i) l.poses.push_back(Pose2{r(i, 0), r(i, 1), poses.shape(1) > 2 ? r(i, 2) : 0.0});
+      l.colour = {static_cast<std::uint8_t>(std::get<0>(colour)), static_cast<std::uint8_t>(std::get<1>(colour)),
+                  static_cast<std::uint8_t>(std::get<2>(colour))};
+      l.label = label;
+      ls.push_back(std::move(l));
+    }
+    wdt::write_episode_image(file, plan.grid, field, plan.spec.start,
+                        plan.spec.targets[static_cast<std::size_t>(target_index)].position, ls);
+  }, py::arg("file"), py::arg("plan"), py::arg("field"), py::arg("target_index"), py::arg("layers"),
+     "Writes the top-down PNG: floor grid, link states, layers = [(poses [T,3] world m/rad, (r,g,b), label)].");
+}
