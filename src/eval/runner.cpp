@@ -68,6 +68,7 @@ struct TaskData {
   std::shared_ptr<const FloorPlan> plan;
   std::shared_ptr<const WirelessField> field;
   std::shared_ptr<const TaskGeometry> geometry;
+  std::shared_ptr<const std::vector<Action>> fewest_plan;
   int target_index = 0;
   TaskInfo info;
 };
@@ -100,9 +101,6 @@ BenchResult run_benchmark(const BenchConfig& config) {
       const auto& targets = plan->spec.targets;
       auto it = std::find_if(targets.begin(), targets.end(), [&](const Target& t) { return t.id == id; });
       if (it == targets.end()) throw Error(plan->spec.file.string(), "targets", "no target with id " + std::to_string(id));
-      if (it->category == TargetCategory::kCandidate)
-        throw Error(plan->spec.file.string(), "targets", "target " + std::to_string(id) +
-                                                            " has no category yet (run wdt_trace --select-targets)");
       TaskData t;
       t.plan = plan;
       t.target_index = static_cast<int>(it - targets.begin());
@@ -111,6 +109,11 @@ BenchResult run_benchmark(const BenchConfig& config) {
       t.field = std::make_shared<const WirelessField>(
           load_or_trace_field(*plan, it->position, config.tracer, config.cache_dir / "fields", pool, nullptr, &cached));
       (cached ? result.fields_cached : result.fields_traced) += 1;
+      if (it->category == TargetCategory::kCandidate) {
+        // An unclassified target (a user's map) gets its category from the field at the start.
+        const GridIndex s = t.field->spec().cell_of(plan->spec.start.position());
+        t.info.category = t.field->has(s) ? static_cast<int>(t.field->at(s).link_state) : 2;
+      }
       tasks.push_back(std::move(t));
     }
   }
@@ -124,6 +127,7 @@ BenchResult run_benchmark(const BenchConfig& config) {
     if (!r) throw Error(t.plan->spec.file.string(), "targets", "target " + std::to_string(t.info.target_id) +
                                                                   " cannot be reached by primitive actions");
     t.info.fewest_actions = std::max(1, r->count);
+    t.fewest_plan = std::make_shared<const std::vector<Action>>(r->actions);
   });
   for (const auto& t : tasks) result.tasks.push_back(t.info);
 
@@ -161,7 +165,7 @@ BenchResult run_benchmark(const BenchConfig& config) {
     Task task{t.plan, t.field, t.target_index, derive_seed({method.name, t.info.map, t.info.target_id, seed})};
     world.reset(task, t.geometry);
     RobotView view(world);
-    TaskContext ctx{&task, t.geometry};
+    TaskContext ctx{&task, t.geometry, t.fewest_plan};
     nav->reset(ctx, view);
     EpisodeRecord& r = records[e];
     r.key = {method.name, t.info.map, t.info.target_id, seed};

@@ -3,59 +3,96 @@
 #include <cmath>
 #include <limits>
 
+#include "wdt/core/error.hpp"
+#include "wdt/planning/fewest_actions.hpp"
+
 namespace wdt {
 
-void OracleNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
+void OracleNavigator::reset(const TaskContext& context, RobotView& view) {
   ctx_ = context;
-  if (!ctx_.geometry) ctx_.geometry = make_task_geometry(*context.task->plan, context.task->target_index);
-}
-
-double OracleNavigator::distance_at(const Vec2& p) const {
-  const FloorGrid& grid = ctx_.task->plan->grid;
-  const GridIndex c = grid.spec().cell_of(p);
-  double best = std::numeric_limits<double>::infinity();
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
-      const GridIndex n{c.ix + dx, c.iy + dy};
-      if (!grid.free(n)) continue;
-      const double g = ctx_.geometry->geodesic(n);
-      if (!std::isfinite(g)) continue;
-      const Vec2 centre = grid.spec().center(n);
-      if (!grid.segment_free(p, centre)) continue;
-      best = std::min(best, g + (centre - p).norm());
-    }
-  return best;
+  const World& w = view.privileged();
+  const FloorPlan& plan = *context.task->plan;
+  if (context.fewest_plan) {
+    plan_ = *context.fewest_plan;
+  } else {
+    const auto r = fewest_actions(plan.grid, w.true_pose(), context.task->target().position);
+    if (!r) throw Error(plan.spec.file.string(), "targets", "the oracle finds no path to the target");
+    plan_ = r->actions;
+  }
+  poses_ = {w.true_pose()};
+  path_ = {w.true_pose().position()};
+  for (Action a : plan_) {
+    poses_.push_back(apply_action(poses_.back(), a, w.config().forward_step, w.config().turn_step));
+    if (a == Action::kForward) path_.push_back(poses_.back().position());
+  }
+  // Aim past the target so the last stretch is tracked too.
+  next_ = 0;
+  progress_ = 0;
+  on_plan_ = true;
 }
 
 NavCommand OracleNavigator::act(RobotView& view) {
   const World& w = view.privileged();
   const Pose2 p = w.true_pose();
-  const Vec2 target = ctx_.task->target().position;
-  const FloorGrid& grid = ctx_.task->plan->grid;
-  const double step = w.config().forward_step;
-  // Straight at the target when the way is clear (the last metres, and LOS corridors).
-  double best_heading = std::atan2(target.y() - p.y, target.x() - p.x);
-  if (!grid.segment_free(p.position(), target)) {
-    // Otherwise the heading (of 72) whose two-step lookahead lowers the geodesic distance most.
-    double best = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 72; ++k) {
-      const double h = 2.0 * kPi * k / 72.0;
-      const Vec2 d(std::cos(h), std::sin(h));
-      const Vec2 a = p.position() + step * d, b = p.position() + 2.0 * step * d;
-      if (!grid.segment_free(p.position(), a)) continue;
-      const double g = grid.segment_free(a, b) ? distance_at(b) + 1e-3 * std::abs(angle_diff(h, p.phi))
-                                                : distance_at(a) + step;
-      if (g < best) {
-        best = g;
-        best_heading = h;
-      }
+  if (on_plan_ && next_ < plan_.size()) {
+    const Pose2& want = poses_[next_];
+    if (std::abs(want.x - p.x) < 1e-9 && std::abs(want.y - p.y) < 1e-9 && std::abs(angle_diff(want.phi, p.phi)) < 1e-9)
+      return NavCommand::primitive(plan_[next_++]);
+    on_plan_ = false;  // noise moved the robot off the exact plan: track it from here on
+  }
+  // Nearest path point at or after the last one (monotone progress), then ~0.5 m beyond it.
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t nearest = progress_;
+  for (std::size_t i = progress_; i < path_.size() && i < progress_ + 12; ++i) {
+    const double d = (path_[i] - p.position()).norm();
+    if (d < best) {
+      best = d;
+      nearest = i;
     }
   }
-  const double err = angle_diff(best_heading, p.phi);
+  progress_ = nearest;
+  const FloorGrid& grid = ctx_.task->plan->grid;
+  std::size_t aim_i = std::min(path_.size() - 1, nearest + 2);
+  // Prefer the farthest of the next few points still in straight, collision-free reach.
+  for (std::size_t i = std::min(path_.size() - 1, nearest + 4); i > nearest + 2; --i) {
+    if (grid.segment_free(p.position(), path_[i])) {
+      aim_i = i;
+      break;
+    }
+  }
+  Vec2 aim = path_[aim_i];
+  if ((aim - p.position()).norm() < 0.05) aim = ctx_.task->target().position;
+  const double err = angle_diff(std::atan2(aim.y() - p.y, aim.x() - p.x), p.phi);
   const double half_turn = 0.5 * w.config().turn_step;
-  if (err > half_turn) return NavCommand::primitive(Action::kLeft);
-  if (err < -half_turn) return NavCommand::primitive(Action::kRight);
-  return NavCommand::primitive(Action::kForward);
+  // Hysteresis: reversing the last turn needs a full turn step of error, or heading noise makes
+  // the robot rock left-right around the +-5 deg band.
+  const double left_band = w.last_action() == static_cast<int>(Action::kRight) ? w.config().turn_step : half_turn;
+  const double right_band = w.last_action() == static_cast<int>(Action::kLeft) ? w.config().turn_step : half_turn;
+  if (err > left_band) return NavCommand::primitive(Action::kLeft);
+  if (err < -right_band) return NavCommand::primitive(Action::kRight);
+  if (grid.segment_free(p.position(), apply_action(p, Action::kForward, w.config().forward_step).position())) {
+    blocked_ = 0;
+    return NavCommand::primitive(Action::kForward);
+  }
+  // The straight step would graze an obstacle. Re-plan from the true pose (rare), then follow the
+  // new plan the same way.
+  if (++blocked_ >= 2) {
+    blocked_ = 0;
+    if (const auto r = fewest_actions(grid, p, ctx_.task->target().position)) {
+      plan_ = r->actions;
+      poses_ = {p};
+      path_ = {p.position()};
+      for (Action a : plan_) {
+        poses_.push_back(apply_action(poses_.back(), a, w.config().forward_step, w.config().turn_step));
+        if (a == Action::kForward) path_.push_back(poses_.back().position());
+      }
+      next_ = 0;
+      progress_ = 0;
+      on_plan_ = true;
+      if (!plan_.empty()) return NavCommand::primitive(plan_[next_++]);
+    }
+  }
+  return NavCommand::primitive(err >= 0 ? Action::kLeft : Action::kRight);
 }
 
 }  // namespace wdt

@@ -9,9 +9,25 @@ void VslamNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
   goto_.reset();
   target_.reset();
   since_look_ = 1 << 20;  // look at the first step
+  // One full turn, looking every step: the camera's 79 deg field of view covers it in 36 turns
+  // of 10 deg, but every 3rd turn (30 deg apart) suffices; look at each for robustness.
+  spin_left_ = 36;
 }
 
 NavCommand VslamNavigator::act(RobotView& view) {
+  // First a look around on the spot (as Active Neural SLAM starts), until the target is seen.
+  if (spin_left_ > 0 && !target_) {
+    --spin_left_;
+    if (const auto det = view.look()) {
+      const Pose2& p = view.estimated_pose();
+      const double h = p.phi + det->bearing;
+      target_ = Vec2(p.x + det->range * std::cos(h), p.y + det->range * std::sin(h));
+      goto_.set_goal(*target_);
+      spin_left_ = 0;
+    } else {
+      return NavCommand::primitive(Action::kLeft);
+    }
+  }
   const int period = target_ ? options_.look_every_goto : options_.look_every;
   if (++since_look_ >= period) {
     since_look_ = 0;

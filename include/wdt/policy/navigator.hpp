@@ -54,6 +54,8 @@ struct NavCommand {
 struct TaskContext {
   const Task* task = nullptr;
   std::shared_ptr<const TaskGeometry> geometry;  ///< geodesic field to the target (privileged)
+  /// A fewest-actions sequence from the start (privileged; null: the oracle plans itself).
+  std::shared_ptr<const std::vector<Action>> fewest_plan;
 };
 
 class Navigator {

@@ -1,6 +1,11 @@
 #pragma once
-/// The oracle: follows the true geodesic distance field to the target from the true pose (closed
-/// loop, so actuation noise does not throw it off). A sanity bound for the benchmark: NPL near 1.
+/// The oracle: a sanity bound for the benchmark (NPL near 1). It replays a fewest-actions sequence
+/// computed on the true floor grid from the start; while actuation noise keeps the true pose on the
+/// plan it replays the plan's actions exactly, and once the pose has drifted it tracks the plan's
+/// path in closed loop from the true pose: it steers at the path point about 0.5 m ahead of the
+/// nearest one (turning while the heading error exceeds half a turn step, else forward).
+#include <vector>
+
 #include "wdt/policy/navigator.hpp"
 
 namespace wdt {
@@ -12,11 +17,15 @@ class OracleNavigator final : public Navigator {
   NavCommand act(RobotView& view) override;
 
  private:
-  /// Any-angle estimate of the geodesic distance at a point: min over the 3 x 3 cells around it
-  /// of geodesic(cell) + straight distance to the cell centre, where that segment is free.
-  double distance_at(const Vec2& p) const;
   std::string name_ = "oracle";
   TaskContext ctx_;
+  std::vector<Action> plan_;      ///< fewest-actions sequence from the start
+  std::vector<Pose2> poses_;      ///< noise-free pose after each planned action (start first)
+  std::vector<Vec2> path_;        ///< distinct positions along the plan
+  std::size_t next_ = 0;          ///< next planned action while on the plan
+  std::size_t progress_ = 0;      ///< index into path_ of the nearest point so far
+  bool on_plan_ = true;
+  int blocked_ = 0;               ///< consecutive straight steps found blocked
 };
 
 }  // namespace wdt

@@ -31,6 +31,7 @@ class VslamNavigator final : public Navigator {
   GoalWalker goto_;
   std::optional<Vec2> target_;
   int since_look_ = 1 << 20;
+  int spin_left_ = 0;
 };
 
 }  // namespace wdt
