@@ -21,13 +21,13 @@ grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0
 radio: {tx_height: 1.500, rx_height: 1.000}
 start: {x: 15.375, y: 6.125, heading_deg: 180.000}
 targets:
-  - {id: 1, x: 7.375, y: 19.875, category: candidate}
-  - {id: 2, x: 20.375, y: 16.375, category: candidate}
-  - {id: 3, x: 1.625, y: 10.625, category: candidate}
-  - {id: 4, x: 21.375, y: 1.875, category: candidate}
-  - {id: 5, x: 5.875, y: 2.625, category: candidate}
-  - {id: 6, x: 11.125, y: 13.125, category: candidate}
-  - {id: 7, x: 15.375, y: 1.125, category: candidate}
-  - {id: 8, x: 9.875, y: 6.375, category: candidate}
-  - {id: 9, x: 15.375, y: 19.375, category: candidate}
-  - {id: 10, x: 3.875, y: 16.125, category: candidate}
+  - {id: 1, x: 15.875, y: 20.375, category: los}
+  - {id: 2, x: 1.125, y: 5.625, category: los}
+  - {id: 3, x: 6.625, y: 6.375, category: los}
+  - {id: 4, x: 19.875, y: 0.625, category: nlos1}
+  - {id: 5, x: 5.375, y: 1.875, category: nlos1}
+  - {id: 6, x: 18.625, y: 13.375, category: nlos1}
+  - {id: 7, x: 21.125, y: 9.375, category: nlos2}
+  - {id: 8, x: 11.375, y: 11.875, category: nlos2}
+  - {id: 9, x: 22.625, y: 16.625, category: nlos2}
+  - {id: 10, x: 1.875, y: 10.625, category: nlos2}

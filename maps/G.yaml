@@ -21,13 +21,13 @@ grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0
 radio: {tx_height: 1.500, rx_height: 1.000}
 start: {x: 2.625, y: 18.875, heading_deg: -90.000}
 targets:
-  - {id: 1, x: 18.875, y: 11.125, category: candidate}
-  - {id: 2, x: 0.875, y: 6.125, category: candidate}
-  - {id: 3, x: 14.375, y: 19.375, category: candidate}
-  - {id: 4, x: 14.125, y: 2.125, category: candidate}
-  - {id: 5, x: 7.375, y: 1.875, category: candidate}
-  - {id: 6, x: 5.375, y: 11.875, category: candidate}
-  - {id: 7, x: 8.875, y: 7.375, category: candidate}
-  - {id: 8, x: 12.125, y: 14.375, category: candidate}
-  - {id: 9, x: 19.875, y: 5.625, category: candidate}
-  - {id: 10, x: 20.875, y: 18.875, category: candidate}
+  - {id: 1, x: 2.125, y: 1.375, category: los}
+  - {id: 2, x: 1.875, y: 10.625, category: los}
+  - {id: 3, x: 0.625, y: 6.375, category: los}
+  - {id: 4, x: 8.125, y: 5.875, category: nlos1}
+  - {id: 5, x: 7.625, y: 15.125, category: nlos1}
+  - {id: 6, x: 6.375, y: 19.125, category: nlos1}
+  - {id: 7, x: 16.625, y: 17.375, category: nlos2}
+  - {id: 8, x: 15.625, y: 9.875, category: nlos2}
+  - {id: 9, x: 11.375, y: 19.375, category: nlos2}
+  - {id: 10, x: 15.375, y: 2.625, category: nlos2}

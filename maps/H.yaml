@@ -21,13 +21,13 @@ grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0
 radio: {tx_height: 1.500, rx_height: 1.000}
 start: {x: 12.375, y: 7.375, heading_deg: 90.000}
 targets:
-  - {id: 1, x: 23.125, y: 14.125, category: candidate}
-  - {id: 2, x: 1.875, y: 15.375, category: candidate}
-  - {id: 3, x: 14.125, y: 16.625, category: candidate}
-  - {id: 4, x: 21.875, y: 4.375, category: candidate}
-  - {id: 5, x: 1.375, y: 3.625, category: candidate}
-  - {id: 6, x: 8.375, y: 13.125, category: candidate}
-  - {id: 7, x: 9.625, y: 20.375, category: candidate}
-  - {id: 8, x: 6.125, y: 7.625, category: candidate}
-  - {id: 9, x: 15.375, y: 11.625, category: candidate}
-  - {id: 10, x: 20.875, y: 20.625, category: candidate}
+  - {id: 1, x: 11.875, y: 16.875, category: los}
+  - {id: 2, x: 23.375, y: 17.625, category: los}
+  - {id: 3, x: 5.625, y: 10.625, category: los}
+  - {id: 4, x: 3.125, y: 20.625, category: nlos1}
+  - {id: 5, x: 18.125, y: 14.125, category: nlos1}
+  - {id: 6, x: 13.875, y: 1.625, category: nlos1}
+  - {id: 7, x: 3.375, y: 3.375, category: nlos2}
+  - {id: 8, x: 21.125, y: 4.875, category: nlos2}
+  - {id: 9, x: 18.625, y: 0.625, category: nlos2}
+  - {id: 10, x: 0.875, y: 0.625, category: nlos2}

@@ -21,13 +21,13 @@ grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0
 radio: {tx_height: 1.500, rx_height: 1.000}
 start: {x: 7.125, y: 18.375, heading_deg: 0.000}
 targets:
-  - {id: 1, x: 19.625, y: 7.125, category: candidate}
-  - {id: 2, x: 3.375, y: 1.125, category: candidate}
-  - {id: 3, x: 0.875, y: 11.875, category: candidate}
-  - {id: 4, x: 14.125, y: 14.125, category: candidate}
-  - {id: 5, x: 10.125, y: 2.375, category: candidate}
-  - {id: 6, x: 21.875, y: 1.125, category: candidate}
-  - {id: 7, x: 20.125, y: 12.625, category: candidate}
-  - {id: 8, x: 7.625, y: 9.625, category: candidate}
-  - {id: 9, x: 12.875, y: 18.625, category: candidate}
-  - {id: 10, x: 15.625, y: 9.625, category: candidate}
+  - {id: 1, x: 17.125, y: 15.625, category: los}
+  - {id: 2, x: 21.375, y: 12.125, category: los}
+  - {id: 3, x: 12.625, y: 14.875, category: los}
+  - {id: 4, x: 9.625, y: 6.375, category: nlos1}
+  - {id: 5, x: 14.125, y: 8.375, category: nlos1}
+  - {id: 6, x: 5.125, y: 13.375, category: nlos1}
+  - {id: 7, x: 2.125, y: 7.625, category: nlos2}
+  - {id: 8, x: 3.125, y: 1.375, category: nlos2}
+  - {id: 9, x: 21.375, y: 1.625, category: nlos2}
+  - {id: 10, x: 12.875, y: 11.875, category: nlos2}

@@ -21,13 +21,13 @@ grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0
 radio: {tx_height: 1.500, rx_height: 1.000}
 start: {x: 12.125, y: 10.875, heading_deg: 180.000}
 targets:
-  - {id: 1, x: 21.625, y: 15.375, category: candidate}
-  - {id: 2, x: 17.375, y: 0.875, category: candidate}
-  - {id: 3, x: 2.375, y: 16.875, category: candidate}
-  - {id: 4, x: 4.375, y: 1.375, category: candidate}
-  - {id: 5, x: 4.625, y: 10.625, category: candidate}
-  - {id: 6, x: 11.875, y: 18.875, category: candidate}
-  - {id: 7, x: 8.875, y: 6.625, category: candidate}
-  - {id: 8, x: 1.125, y: 6.625, category: candidate}
-  - {id: 9, x: 20.875, y: 8.375, category: candidate}
-  - {id: 10, x: 11.625, y: 1.875, category: candidate}
+  - {id: 1, x: 6.625, y: 15.375, category: los}
+  - {id: 2, x: 6.625, y: 6.125, category: los}
+  - {id: 3, x: 1.375, y: 8.375, category: los}
+  - {id: 4, x: 17.375, y: 19.375, category: nlos1}
+  - {id: 5, x: 20.125, y: 6.625, category: nlos1}
+  - {id: 6, x: 18.875, y: 14.625, category: nlos1}
+  - {id: 7, x: 2.625, y: 13.375, category: nlos2}
+  - {id: 8, x: 5.125, y: 3.125, category: nlos2}
+  - {id: 9, x: 5.625, y: 18.625, category: nlos2}
+  - {id: 10, x: 21.625, y: 2.875, category: nlos2}

@@ -21,13 +21,13 @@ grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0
 radio: {tx_height: 1.500, rx_height: 1.000}
 start: {x: 6.125, y: 20.125, heading_deg: -90.000}
 targets:
-  - {id: 1, x: 19.125, y: 1.875, category: candidate}
-  - {id: 2, x: 3.875, y: 5.625, category: candidate}
-  - {id: 3, x: 16.125, y: 15.375, category: candidate}
-  - {id: 4, x: 10.625, y: 12.625, category: candidate}
-  - {id: 5, x: 16.125, y: 22.375, category: candidate}
-  - {id: 6, x: 3.875, y: 11.625, category: candidate}
-  - {id: 7, x: 9.625, y: 2.375, category: candidate}
-  - {id: 8, x: 14.125, y: 8.875, category: candidate}
-  - {id: 9, x: 2.125, y: 18.125, category: candidate}
-  - {id: 10, x: 19.375, y: 18.625, category: candidate}
+  - {id: 1, x: 5.625, y: 8.125, category: los}
+  - {id: 2, x: 5.625, y: 16.125, category: los}
+  - {id: 3, x: 6.375, y: 2.375, category: los}
+  - {id: 4, x: 10.625, y: 16.375, category: nlos1}
+  - {id: 5, x: 8.875, y: 8.625, category: nlos1}
+  - {id: 6, x: 3.375, y: 4.625, category: nlos1}
+  - {id: 7, x: 13.875, y: 20.375, category: nlos2}
+  - {id: 8, x: 0.875, y: 15.125, category: nlos2}
+  - {id: 9, x: 16.125, y: 11.875, category: nlos2}
+  - {id: 10, x: 9.125, y: 12.875, category: nlos2}

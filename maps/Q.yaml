@@ -21,13 +21,13 @@ grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0
 radio: {tx_height: 1.500, rx_height: 1.000}
 start: {x: 7.875, y: 18.875, heading_deg: 180.000}
 targets:
-  - {id: 1, x: 8.625, y: 0.875, category: candidate}
-  - {id: 2, x: 20.625, y: 23.625, category: candidate}
-  - {id: 3, x: 14.875, y: 11.125, category: candidate}
-  - {id: 4, x: 1.125, y: 6.125, category: candidate}
-  - {id: 5, x: 17.625, y: 2.125, category: candidate}
-  - {id: 6, x: 21.375, y: 15.375, category: candidate}
-  - {id: 7, x: 15.375, y: 18.375, category: candidate}
-  - {id: 8, x: 2.375, y: 21.125, category: candidate}
-  - {id: 9, x: 15.375, y: 24.375, category: candidate}
-  - {id: 10, x: 20.125, y: 10.375, category: candidate}
+  - {id: 1, x: 16.125, y: 18.625, category: los}
+  - {id: 2, x: 6.375, y: 25.125, category: los}
+  - {id: 3, x: 1.125, y: 19.125, category: los}
+  - {id: 4, x: 13.375, y: 22.125, category: nlos1}
+  - {id: 5, x: 1.875, y: 24.125, category: nlos1}
+  - {id: 6, x: 12.875, y: 14.125, category: nlos1}
+  - {id: 7, x: 19.375, y: 14.625, category: nlos2}
+  - {id: 8, x: 17.125, y: 24.375, category: nlos2}
+  - {id: 9, x: 13.375, y: 9.125, category: nlos2}
+  - {id: 10, x: 20.375, y: 19.375, category: nlos2}

@@ -21,13 +21,13 @@ grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0
 radio: {tx_height: 1.500, rx_height: 1.000}
 start: {x: 5.375, y: 18.875, heading_deg: -90.000}
 targets:
-  - {id: 1, x: 20.875, y: 21.375, category: candidate}
-  - {id: 2, x: 4.875, y: 2.125, category: candidate}
-  - {id: 3, x: 13.125, y: 23.125, category: candidate}
-  - {id: 4, x: 7.875, y: 10.375, category: candidate}
-  - {id: 5, x: 12.375, y: 15.625, category: candidate}
-  - {id: 6, x: 0.875, y: 6.875, category: candidate}
-  - {id: 7, x: 20.125, y: 14.125, category: candidate}
-  - {id: 8, x: 2.625, y: 11.875, category: candidate}
-  - {id: 9, x: 1.125, y: 21.625, category: candidate}
-  - {id: 10, x: 2.125, y: 16.625, category: candidate}
+  - {id: 1, x: 19.625, y: 18.875, category: los}
+  - {id: 2, x: 4.875, y: 8.375, category: los}
+  - {id: 3, x: 10.125, y: 18.375, category: los}
+  - {id: 4, x: 7.875, y: 0.625, category: nlos1}
+  - {id: 5, x: 1.875, y: 6.375, category: nlos1}
+  - {id: 6, x: 2.125, y: 21.625, category: nlos1}
+  - {id: 7, x: 15.625, y: 14.875, category: nlos2}
+  - {id: 8, x: 2.625, y: 13.375, category: nlos2}
+  - {id: 9, x: 10.125, y: 22.625, category: nlos2}
+  - {id: 10, x: 17.875, y: 22.625, category: nlos2}

@@ -21,13 +21,13 @@ grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0
 radio: {tx_height: 1.500, rx_height: 1.000}
 start: {x: 11.625, y: 15.875, heading_deg: 90.000}
 targets:
-  - {id: 1, x: 8.875, y: 0.875, category: candidate}
-  - {id: 2, x: 17.875, y: 9.125, category: candidate}
-  - {id: 3, x: 1.125, y: 15.875, category: candidate}
-  - {id: 4, x: 9.625, y: 7.625, category: candidate}
-  - {id: 5, x: 1.625, y: 3.125, category: candidate}
-  - {id: 6, x: 15.375, y: 3.875, category: candidate}
-  - {id: 7, x: 17.125, y: 15.375, category: candidate}
-  - {id: 8, x: 1.375, y: 10.125, category: candidate}
-  - {id: 9, x: 4.625, y: 12.375, category: candidate}
-  - {id: 10, x: 9.625, y: 12.875, category: candidate}
+  - {id: 1, x: 10.375, y: 13.125, category: los}
+  - {id: 2, x: 8.875, y: 17.125, category: los}
+  - {id: 3, x: 12.875, y: 18.625, category: los}
+  - {id: 4, x: 8.625, y: 6.625, category: nlos1}
+  - {id: 5, x: 16.375, y: 17.875, category: nlos1}
+  - {id: 6, x: 14.875, y: 14.125, category: nlos1}
+  - {id: 7, x: 1.375, y: 12.875, category: nlos2}
+  - {id: 8, x: 9.375, y: 1.625, category: nlos2}
+  - {id: 9, x: 17.125, y: 10.875, category: nlos2}
+  - {id: 10, x: 12.875, y: 8.125, category: nlos2}

@@ -34,7 +34,20 @@ cv::Scalar colour(Material m) {  // BGR
 
 }  // namespace
 
-std::vector<std::uint8_t> map_to_png(const GeneratedMap& map) {
+std::vector<std::uint8_t> map_to_png(const GeneratedMap& map) { return map_to_png(map, {}); }
+
+std::vector<std::uint8_t> map_to_png(const GeneratedMap& map,
+                                     const std::vector<TargetCategory>& categories) {
+  auto disc = [&](std::size_t i) -> cv::Scalar {  // BGR
+    const TargetCategory c = i < categories.size() ? categories[i] : TargetCategory::kCandidate;
+    switch (c) {
+      case TargetCategory::kLos: return {60, 160, 40};
+      case TargetCategory::kNlos1: return {0, 140, 230};
+      case TargetCategory::kNlos2: return {40, 40, 200};
+      case TargetCategory::kCandidate: break;
+    }
+    return {150, 60, 20};
+  };
   const int w_px = map.width * kPxPerM / 1000 + 2 * kMargin;
   const int h_px = map.depth * kPxPerM / 1000 + 2 * kMargin;
   cv::Mat img(kTitle + h_px + kLegend, w_px, CV_8UC3, cv::Scalar(250, 250, 250));
@@ -72,7 +85,7 @@ std::vector<std::uint8_t> map_to_png(const GeneratedMap& map) {
   for (std::size_t i = 0; i < map.targets.size(); ++i) {
     const cv::Point c = px(static_cast<int>(std::lround(map.targets[i].x() * 1000)),
                            static_cast<int>(std::lround(map.targets[i].y() * 1000)));
-    cv::circle(img, c, 11, {150, 60, 20}, cv::FILLED, cv::LINE_AA);
+    cv::circle(img, c, 11, disc(i), cv::FILLED, cv::LINE_AA);
     const std::string label = std::to_string(i + 1);
     int base = 0;
     const cv::Size ts = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &base);
@@ -95,8 +108,28 @@ std::vector<std::uint8_t> map_to_png(const GeneratedMap& map) {
     cv::putText(img, name, {lx + 18, ly + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.42, {20, 20, 20}, 1, cv::LINE_AA);
     lx += 26 + 8 * static_cast<int>(name.size());
   }
-  cv::putText(img, "arrow: start   discs: candidate targets   grid: 1 m", {lx + 10, ly + 12},
-              cv::FONT_HERSHEY_SIMPLEX, 0.42, {20, 20, 20}, 1, cv::LINE_AA);
+  if (categories.empty()) {
+    cv::putText(img, "arrow: start   discs: candidate targets   grid: 1 m", {lx + 10, ly + 12},
+                cv::FONT_HERSHEY_SIMPLEX, 0.42, {20, 20, 20}, 1, cv::LINE_AA);
+  } else {
+    cv::putText(img, "arrow: start   targets:", {lx + 10, ly + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.42,
+                {20, 20, 20}, 1, cv::LINE_AA);
+    lx += 190;
+    const std::pair<TargetCategory, const char*> cats[] = {
+        {TargetCategory::kLos, "LOS"}, {TargetCategory::kNlos1, "1-NLOS"}, {TargetCategory::kNlos2, "2+-NLOS"}};
+    for (const auto& [c, name] : cats) {
+      auto col = [&] {
+        switch (c) {
+          case TargetCategory::kLos: return cv::Scalar(60, 160, 40);
+          case TargetCategory::kNlos1: return cv::Scalar(0, 140, 230);
+          default: return cv::Scalar(40, 40, 200);
+        }
+      }();
+      cv::circle(img, {lx + 7, ly + 7}, 7, col, cv::FILLED, cv::LINE_AA);
+      cv::putText(img, name, {lx + 18, ly + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.42, {20, 20, 20}, 1, cv::LINE_AA);
+      lx += 30 + 8 * static_cast<int>(std::string(name).size());
+    }
+  }
   std::vector<std::uint8_t> png;
   if (!cv::imencode(".png", img, png, {cv::IMWRITE_PNG_COMPRESSION, 9}))
     throw Error("map " + map.name + ": PNG encoding failed");

@@ -23,6 +23,10 @@ MapSpec map_to_spec(const GeneratedMap& map, const std::filesystem::path& out_di
 /// PNG bytes of a top-down picture: walls coloured by material, doorways as gaps, furniture,
 /// the start as an arrow, candidate targets numbered. About 40 px per metre.
 std::vector<std::uint8_t> map_to_png(const GeneratedMap& map);
+/// Same picture with the targets coloured by category (categories[i] for map.targets[i]; LOS
+/// green, 1-NLOS amber, 2+-NLOS red, candidate as above) and a legend saying so.
+std::vector<std::uint8_t> map_to_png(const GeneratedMap& map,
+                                     const std::vector<TargetCategory>& categories);
 
 /// Paths of the files written for one map.
 struct MapFiles {
