@@ -32,9 +32,9 @@ endif()
 
 add_subdirectory(lcmtypes)
 add_subdirectory(src)
-if(WDT_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()
 if(WDT_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(WDT_BUILD_TESTS)
+  add_subdirectory(tests)  # after bench: some tests drive wdt_bench
 endif()
