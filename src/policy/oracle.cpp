@@ -36,14 +36,17 @@ NavCommand OracleNavigator::act(RobotView& view) {
   const Pose2 p = w.true_pose();
   if (on_plan_ && next_ < plan_.size()) {
     const Pose2& want = poses_[next_];
-    if (std::abs(want.x - p.x) < 1e-9 && std::abs(want.y - p.y) < 1e-9 && std::abs(angle_diff(want.phi, p.phi)) < 1e-9)
-      return NavCommand::primitive(plan_[next_++]);
+    // Replay while noise keeps the robot close to the planned pose (exactly, without noise).
+    const bool near = (want.position() - p.position()).norm() < 0.08 && std::abs(angle_diff(want.phi, p.phi)) < deg2rad(4.0);
+    const bool safe = plan_[next_] != Action::kForward ||
+                      ctx_.task->plan->grid.segment_free(p.position(), apply_action(p, Action::kForward, w.config().forward_step).position());
+    if (near && safe) return NavCommand::primitive(plan_[next_++]);
     on_plan_ = false;  // noise moved the robot off the exact plan: track it from here on
   }
   // Nearest path point at or after the last one (monotone progress), then ~0.5 m beyond it.
   double best = std::numeric_limits<double>::infinity();
   std::size_t nearest = progress_;
-  for (std::size_t i = progress_; i < path_.size() && i < progress_ + 12; ++i) {
+  for (std::size_t i = progress_; i < path_.size() && i < progress_ + 16; ++i) {
     const double d = (path_[i] - p.position()).norm();
     if (d < best) {
       best = d;
@@ -54,7 +57,7 @@ NavCommand OracleNavigator::act(RobotView& view) {
   const FloorGrid& grid = ctx_.task->plan->grid;
   std::size_t aim_i = std::min(path_.size() - 1, nearest + 2);
   // Prefer the farthest of the next few points still in straight, collision-free reach.
-  for (std::size_t i = std::min(path_.size() - 1, nearest + 4); i > nearest + 2; --i) {
+  for (std::size_t i = std::min(path_.size() - 1, nearest + 12); i > nearest + 2; --i) {
     if (grid.segment_free(p.position(), path_[i])) {
       aim_i = i;
       break;
