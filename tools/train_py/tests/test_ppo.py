@@ -111,7 +111,7 @@ def test_ppo_update_raises_the_probability_of_advantaged_actions():
     # One-step episodes; action 5 gets reward 1, every other 0. After updates, p(5) must rise.
     net = _net(hidden=8)
     opt = torch.optim.Adam(net.parameters(), lr=3e-3)
-    cfg = PpoConfig(rollout=16, epochs=4, minibatches=2, entropy_coef=0.0)
+    cfg = PpoConfig(rollout=16, epochs=4, minibatches=2, entropy_coef=0.0, reward_scale=1.0)
     rng = np.random.default_rng(1)
     gen = torch.Generator().manual_seed(0)
     o = _obs(rng, 8)

@@ -73,18 +73,21 @@ def test_masks_are_applied_even_if_an_error_column_is_not_zeroed():
     assert R.compose(row, "pirl", W)[0] == pytest.approx(0.0)
 
 
-def test_calibration_equalises_mean_magnitudes():
+def test_calibration_equalises_mean_magnitudes_per_active_step():
     w = R.calibrate_lambdas(EPISODE, R.RewardWeights(w_dist=2.0))
-    # mean |2 d| = (2 + 1 + 1.5 + 0.5) / 4 = 1.25
-    # mean C_LS = 2/4 = 0.5 -> 2.5; mean C_AoA = 0.29/4 -> 1.25*4/0.29; mean C_SNR = 1/4 -> 5
-    # mean |d * nlos2| = (0.75 + 0.25)/4 = 0.25 -> 5
-    assert w.lambda_ls == pytest.approx(2.5)
-    assert w.lambda_aoa == pytest.approx(5.0 / 0.29)
-    assert w.lambda_snr == pytest.approx(5.0)
-    assert w.lambda_d2 == pytest.approx(5.0)
+    # reference: mean |2 d| over all steps = (2 + 1 + 1.5 + 0.5) / 4 = 1.25
+    # C_LS active in step 2 only (2)             -> 1.25 / 2 = 0.625
+    # C_AoA active in steps 1, 2 (0.25, 0.04)     -> 1.25 / 0.145
+    # C_SNR active in step 3 (1.0)                -> 1.25
+    # |d| in 2+-NLOS, steps 3, 4 (0.75, 0.25)     -> 1.25 / 0.5 = 2.5
+    assert w.lambda_ls == pytest.approx(0.625)
+    assert w.lambda_aoa == pytest.approx(1.25 / 0.145)
+    assert w.lambda_snr == pytest.approx(1.25)
+    assert w.lambda_d2 == pytest.approx(2.5)
     t = R.terms(EPISODE)
     for lam, key in ((w.lambda_ls, "c_ls"), (w.lambda_aoa, "c_aoa"), (w.lambda_snr, "c_snr")):
-        assert np.mean(np.abs(lam * t[key])) == pytest.approx(1.25)
+        active = t[key] != 0
+        assert np.mean(np.abs(lam * t[key][active])) == pytest.approx(1.25)
 
 
 def test_calibration_of_an_absent_term_is_zero():

@@ -19,7 +19,9 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--maps-dir", default="maps", help="folder of <X>.yaml map files (default: maps)")
     p.add_argument("--field-cache", default="build/field_cache", help="on-disk cache of traced fields")
     p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--threads", type=int, default=2, help="torch threads and env threads (default 2)")
+    p.add_argument("--threads", type=int, default=1, help="env threads (VecEnv pool, default 1)")
+    p.add_argument("--torch-threads", type=int, default=1,
+                   help="torch threads (default 1: on the loaded 2-core box 2 threads ran ~30x slower)")
 
 
 def main(argv=None) -> int:
@@ -39,6 +41,7 @@ def main(argv=None) -> int:
     t.add_argument("--activation", default="tanh", choices=["tanh", "relu", "elu"])
     t.add_argument("--device", default="auto", help="auto (cuda if available), cpu, cuda")
     t.add_argument("--resume", action="store_true", help="continue from <out>.ckpt.pt")
+    t.add_argument("--horizon", type=int, default=0, help="primitives per episode (0: simulator default 1000)")
     t.add_argument("--max-updates", type=int, default=0, help="stop after this many PPO updates (0: no cap)")
     d = PpoConfig()
     for k, v in asdict(d).items():
@@ -73,9 +76,10 @@ def main(argv=None) -> int:
 
         ppo = {k2: getattr(a, k2) for k2 in asdict(d)}
         cfg = TrainConfig(policy=a.policy, out=a.out, tasks=a.tasks, maps_dir=a.maps_dir, weights=a.weights,
-                          envs=a.envs, threads=a.threads, seed=a.seed, max_episodes_per_task=a.max_episodes_per_task,
+                          envs=a.envs, threads=a.threads, torch_threads=a.torch_threads, seed=a.seed, max_episodes_per_task=a.max_episodes_per_task,
                           mlp=list(a.mlp), hidden=a.hidden, activation=a.activation, device=a.device,
-                          field_cache=a.field_cache, ppo=ppo, max_updates_total=a.max_updates)
+                          field_cache=a.field_cache, ppo=ppo, max_updates_total=a.max_updates,
+                          horizon=a.horizon)
         train(cfg, resume=a.resume)
     elif a.cmd == "calibrate":
         from wdt_train import calibrate

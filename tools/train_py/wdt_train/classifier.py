@@ -147,7 +147,7 @@ def metrics(labels: np.ndarray, pred: np.ndarray) -> dict:
 
 
 def run(a, log=stderr_log) -> dict:
-    torch.set_num_threads(max(1, a.threads))
+    torch.set_num_threads(max(1, a.torch_threads))
     torch.manual_seed(a.seed)
     t0 = time.perf_counter()
     train_tasks = parse_tasks(a.train_maps, Path(a.maps_dir))

@@ -67,6 +67,14 @@ def target_index(plan, target_id: int) -> int:
     return ids.index(target_id)
 
 
+def sim_config(horizon: int = 0):
+    """The simulator's default SimConfig, with another horizon (primitives) when > 0."""
+    cfg = native().SimConfig()
+    if horizon > 0:
+        cfg.horizon = int(horizon)
+    return cfg
+
+
 def make_task(ref: TaskRef, field_cache: str):
     n = native()
     plan = load_plan(str(ref.map_file))

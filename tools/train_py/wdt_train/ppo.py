@@ -19,7 +19,7 @@ from wdt_train.policy import OBS_GROUPS, GruActorCritic
 
 @dataclass
 class PpoConfig:
-    lr: float = 3e-4
+    lr: float = 1e-3
     gamma: float = 0.99
     gae_lambda: float = 0.95
     clip: float = 0.2
@@ -29,6 +29,8 @@ class PpoConfig:
     entropy_coef: float = 0.01
     max_grad_norm: float = 0.5
     rollout: int = 32             # decisions per env per update (BPTT length)
+    reward_scale: float = 0.1     # rewards are multiplied by this before GAE (keeps the value loss from
+                                  # dominating the clipped gradient: returns reach ~100 unscaled)
 
     def to_json(self) -> dict:
         return asdict(self)
@@ -96,7 +98,7 @@ def ppo_update(net: GruActorCritic, opt: torch.optim.Optimizer, ro: Rollout, las
     """PPO epochs over the chunk (first ro.t steps); minibatches are groups of envs. Returns the
     mean losses, entropy, approximate KL and clip fraction."""
     T = ro.t
-    adv, ret = gae(ro.rewards[:T], ro.values[:T], ro.dones[:T], last_value, cfg.gamma, cfg.gae_lambda)
+    adv, ret = gae(ro.rewards[:T] * cfg.reward_scale, ro.values[:T], ro.dones[:T], last_value, cfg.gamma, cfg.gae_lambda)
     adv_t = torch.as_tensor(adv, dtype=torch.float32, device=device)
     ret_t = torch.as_tensor(ret, dtype=torch.float32, device=device)
     obs = {g: torch.as_tensor(a[:T], device=device) for g, a in ro.obs.items()}

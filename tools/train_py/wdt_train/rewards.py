@@ -126,17 +126,26 @@ def compose(ing: np.ndarray, policy: str, w: RewardWeights) -> np.ndarray:
 
 
 def calibrate_lambdas(ing: np.ndarray, base: RewardWeights | None = None) -> RewardWeights:
-    """Lambdas such that mean |lambda_i * C_i| (over all steps of ing) equals mean |w_dist * d_geo|.
-    A term that never occurs gets lambda 0 (reported in .calibration)."""
+    """Lambdas such that each physics term, on the steps where it is active (non-zero), has the
+    same mean magnitude as the distance cost |w_dist * d_geo| over all steps.
+
+    Why per active step: matching means over *all* steps gives a rare term (a link-state increase
+    occurs in ~2% of random steps) a weight ~50x its per-event size; that one penalty (~12.7 per
+    event, more than the success bonus) then dominates the return and PPO learned nothing on A1
+    in 60 updates, while with per-event matching (lambda_LS ~0.25) it solved A1. Equal per-event
+    magnitude is the reading of "so that no one dominates the rest in magnitude" (section IV g)
+    that keeps every term on the distance cost's scale. A term that never occurs gets lambda 0.
+    """
     base = base or RewardWeights()
     t = terms(ing)
     ref = float(np.mean(np.abs(base.w_dist * t["dist"])))
-    stats = {"steps": int(len(ing)), "mean_abs_dist_cost": ref}
+    stats = {"steps": int(len(ing)), "mean_abs_dist_cost": ref, "matching": "per active step"}
     lam = {}
     for name, key in (("lambda_ls", "c_ls"), ("lambda_aoa", "c_aoa"), ("lambda_snr", "c_snr"), ("lambda_d2", "dist_nlos2")):
-        m = float(np.mean(np.abs(t[key])))
-        stats[f"mean_abs_{key}"] = m
-        stats[f"active_share_{key}"] = float(np.mean(t[key] != 0))
+        active = t[key] != 0
+        m = float(np.mean(np.abs(t[key][active]))) if active.any() else 0.0
+        stats[f"mean_abs_active_{key}"] = m
+        stats[f"active_share_{key}"] = float(np.mean(active))
         lam[name] = ref / m if m > 0 else 0.0
     w = RewardWeights(**{**asdict(base), **lam})
     w.calibration = stats

@@ -52,7 +52,8 @@ class TrainConfig:
     maps_dir: str = "maps"
     weights: str | None = "models/reward_weights.json"
     envs: int = 16
-    threads: int = 2              # torch threads and env threads
+    threads: int = 1              # env threads (VecEnv pool)
+    torch_threads: int = 1        # torch intra-op threads; 1 measured ~30x faster than 2 on the shared 2-core box
     seed: int = 1
     max_episodes_per_task: int = 1000
     success_window: int = 10
@@ -64,6 +65,7 @@ class TrainConfig:
     field_cache: str = "build/field_cache"
     ppo: dict = field(default_factory=lambda: PpoConfig().to_json())
     max_updates_total: int = 0    # 0 = unlimited (a safety cap for tests)
+    horizon: int = 0              # primitives per episode; 0 = the simulator's default (1000)
     progress_every_s: float = 5.0
 
 
@@ -108,7 +110,7 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
     """Runs the curriculum; returns a summary dict (also written to <out>.json)."""
     if cfg.policy not in POLICIES:
         raise ValueError(f"--policy {cfg.policy!r}: expected one of {POLICIES}")
-    torch.set_num_threads(max(1, cfg.threads))
+    torch.set_num_threads(max(1, cfg.torch_threads))
     torch.manual_seed(cfg.seed)
     device = _device(cfg.device)
     ppo_cfg = PpoConfig(**cfg.ppo)
@@ -148,7 +150,8 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
             task = tasks[pos]
             t0 = time.perf_counter()
             env = envs_mod.TaskEnv([task], cfg.envs, seed=derive_seed(cfg.seed, pos, task.name, "env"),
-                                   threads=cfg.threads, field_cache=cfg.field_cache)
+                                   threads=cfg.threads, field_cache=cfg.field_cache,
+                                   config=envs_mod.sim_config(cfg.horizon))
             gen = torch.Generator().manual_seed(derive_seed(cfg.seed, pos, task.name, "torch"))
             actor = Actor(net, cfg.envs, device)
             window = SuccessWindow(cfg.success_window, cfg.success_need)
@@ -218,6 +221,34 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
     summary = {"config": meta_cfg, "counters": counters, "tasks": len(tasks), "model": str(p["model"])}
     p["config"].write_text(json.dumps(summary, indent=2) + "\n")
     return summary
+
+
+@torch.no_grad()
+def evaluate(net: GruActorCritic, task: TaskRef, episodes: int, seed: int, envs: int = 16, greedy: bool = False,
+             horizon: int = 0, field_cache: str = "build/field_cache", threads: int = 1) -> dict:
+    """Success rate and mean primitives of the first `episodes` finished episodes of a policy on
+    one task (sampled headings unless greedy; seeded)."""
+    device = next(net.parameters()).device
+    env = envs_mod.TaskEnv([task], envs, seed=derive_seed(seed, task.name, "eval"), threads=threads,
+                           field_cache=field_cache, config=envs_mod.sim_config(horizon))
+    gen = torch.Generator().manual_seed(derive_seed(seed, task.name, "eval-torch"))
+    actor = Actor(net, envs, device)
+    succ, prims, n = 0, [], 0
+    steps = np.zeros(envs)
+    obs = env.obs()
+    while n < episodes:
+        a, _, _ = actor.act(obs_to_torch(obs, device), gen, greedy=greedy)
+        ing, done, success = env.step(heading_of_bin(a))
+        steps += ing[:, 9]
+        actor.episode_done(done)
+        for i in np.flatnonzero(done):
+            if n < episodes:
+                n += 1
+                succ += int(success[i])
+                prims.append(steps[i])
+            steps[i] = 0
+        obs = env.obs()
+    return {"episodes": n, "success_rate": succ / n, "mean_primitives": float(np.mean(prims))}
 
 
 def _progress(log, pos, n_tasks, task: TaskRef, ep, window, counters, ep_running, elapsed, tasks_run, start_pos,
