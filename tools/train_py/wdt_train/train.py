@@ -66,6 +66,7 @@ class TrainConfig:
     ppo: dict = field(default_factory=lambda: PpoConfig().to_json())
     max_updates_total: int = 0    # 0 = unlimited (a safety cap for tests)
     horizon: int = 0              # primitives per episode; 0 = the simulator's default (1000)
+    stop_after_tasks: int = 0     # end the run (resumable) after this many tasks of this run; 0 = all
     progress_every_s: float = 5.0
 
 
@@ -130,7 +131,7 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
             raise FileNotFoundError(f"{p['ckpt']}: no checkpoint to resume from")
         ck = torch.load(p["ckpt"], map_location=device, weights_only=False)
         old = ck["config"]
-        for k in ("policy", "tasks", "seed", "envs", "hidden", "mlp"):
+        for k in ("policy", "tasks", "seed", "envs", "hidden", "mlp", "horizon", "max_episodes_per_task"):
             if old.get(k) != asdict(cfg).get(k):
                 raise ValueError(f"{p['ckpt']}: config.{k}: checkpoint has {old.get(k)!r}, run asks {asdict(cfg).get(k)!r}")
         net.load_state_dict(ck["net"])
@@ -214,6 +215,8 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
                           extra={"tasks_done": pos + 1, "tasks_total": len(tasks), "episodes": counters["episodes"]})
             net.to(device)
             if cfg.max_updates_total and counters["updates"] >= cfg.max_updates_total:
+                break
+            if cfg.stop_after_tasks and tasks_this_run >= cfg.stop_after_tasks:
                 break
     finally:
         task_log.close()

@@ -1,0 +1,81 @@
+"""Training over the real C++ simulator (needs wdt._native with the VecEnv bindings): a short,
+seeded PPO run on task A1 (horizon 300 primitives) lifts the success rate far above the untrained
+policy's, for two seeds; a run stopped at a task boundary and resumed equals an uninterrupted one."""
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+import torch
+
+ROOT = Path(__file__).resolve().parents[3]
+MAPS = ROOT / "maps"
+
+try:
+    from wdt import _native as native
+
+    if not hasattr(native, "VecEnv"):
+        raise ImportError("wdt._native has no VecEnv (simulator bindings not built)")
+except ImportError as exc:
+    native = None
+    REASON = f"wdt._native simulator bindings not importable ({exc}); build wdt_python, set PYTHONPATH"
+else:
+    REASON = ""
+
+pytestmark = pytest.mark.skipif(native is None or not (MAPS / "A.yaml").exists(), reason=REASON or "maps/A.yaml missing")
+
+
+@pytest.fixture(scope="module")
+def cache(tmp_path_factory):
+    return str(tmp_path_factory.mktemp("fields"))
+
+
+def _cfg(tmp, cache, **kw):
+    from wdt_train.train import TrainConfig
+
+    base = dict(policy="pirl", out=str(tmp / "p.wdtm"), tasks="A1", maps_dir=str(MAPS),
+                weights=str(ROOT / "models" / "reward_weights.json"), envs=16, seed=1, horizon=300,
+                max_episodes_per_task=100000, success_need=10, max_updates_total=60, field_cache=cache,
+                progress_every_s=1e9)
+    base.update(kw)
+    return TrainConfig(**base)
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_short_training_beats_the_untrained_policy(tmp_path, cache, seed):
+    from wdt_train.curriculum import parse_tasks
+    from wdt_train.policy import GruActorCritic
+    from wdt_train.train import evaluate, paths_for, train
+
+    task = parse_tasks("A1", MAPS)[0]
+    torch.manual_seed(seed)
+    before = evaluate(GruActorCritic(), task, 32, seed=99, horizon=300, field_cache=cache, greedy=True)
+    cfg = _cfg(tmp_path, cache, seed=seed)
+    train(cfg, log=lambda m: None)
+    net = GruActorCritic()
+    net.load_state_dict(torch.load(paths_for(cfg.out)["ckpt"], weights_only=False)["net"])
+    after = evaluate(net, task, 32, seed=99, horizon=300, field_cache=cache, greedy=True)
+    assert before["success_rate"] <= 0.1
+    assert after["success_rate"] >= 0.6, (before, after)
+
+
+def test_resume_at_a_task_boundary_equals_an_uninterrupted_run(tmp_path, cache):
+    from wdt_train.train import paths_for, train
+
+    kw = dict(tasks="A1,A2", max_episodes_per_task=40, max_updates_total=0, success_need=6)
+    a = _cfg(tmp_path / "a", cache, **kw)
+    train(a, log=lambda m: None)
+    b = _cfg(tmp_path / "b", cache, stop_after_tasks=1, **kw)
+    train(b, log=lambda m: None)
+    assert len(list(csv.DictReader(open(paths_for(b.out)["tasks"])))) == 1
+    b.stop_after_tasks = 0
+    train(b, resume=True, log=lambda m: None)
+    ra = list(csv.DictReader(open(paths_for(a.out)["tasks"])))
+    rb = list(csv.DictReader(open(paths_for(b.out)["tasks"])))
+    keys = ("task", "episodes", "successes", "decisions", "primitives", "updates")
+    assert [[r[k] for k in keys] for r in ra] == [[r[k] for k in keys] for r in rb]
+    wa = torch.load(paths_for(a.out)["ckpt"], weights_only=False)["net"]
+    wb = torch.load(paths_for(b.out)["ckpt"], weights_only=False)["net"]
+    for k in wa:
+        assert torch.equal(wa[k], wb[k]), k
