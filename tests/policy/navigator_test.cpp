@@ -1,0 +1,159 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "wdt/core/error.hpp"
+#include "wdt/core/file_io.hpp"
+#include "wdt/core/thread_pool.hpp"
+#include "wdt/eval/runner.hpp"
+#include "wdt/planning/fewest_actions.hpp"
+#include "wdt/policy/learned.hpp"
+#include "wdt/policy/oracle.hpp"
+#include "wdt/policy/vslam.hpp"
+#include "wdt/policy/wan.hpp"
+#include "wdt/rf/field_builder.hpp"
+#include "wdt/scene/map_file.hpp"
+
+namespace wdt {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kPolicyData = fs::path(WDT_TEST_DATA) / "policy";
+
+/// The fixture room (tests/data/scene) with its traced fields, loaded once.
+struct Room {
+  std::shared_ptr<const FloorPlan> plan;
+  std::vector<std::shared_ptr<const WirelessField>> fields;
+  Room() {
+    plan = std::make_shared<FloorPlan>(load_floor_plan(fs::path(WDT_TEST_DATA) / "scene" / "room.yaml"));
+    ThreadPool pool(2);
+    for (const Target& t : plan->spec.targets)
+      fields.push_back(std::make_shared<WirelessField>(
+          load_or_trace_field(*plan, t.position, TracerConfig{}, fs::path(WDT_BINARY_DIR) / "test_cache" / "fields", pool)));
+  }
+};
+const Room& room() {
+  static const Room r;
+  return r;
+}
+
+SimConfig noise_free() {
+  SimConfig c;
+  c.actuation = {0, 0, 0};
+  c.odometry = {0, 0, 0};
+  c.wireless = {0, 0, 0};
+  return c;
+}
+
+/// Runs one episode of a navigator; returns the world at the end.
+std::unique_ptr<World> run(Navigator& nav, int target_index, SimConfig cfg, std::uint64_t seed = 1) {
+  cfg.mapping = cfg.mapping || nav.needs_map();
+  auto world = std::make_unique<World>(cfg);
+  const Task task{room().plan, room().fields[static_cast<std::size_t>(target_index)], target_index, seed};
+  auto geometry = make_task_geometry(*task.plan, target_index);
+  world->reset(task, geometry);
+  RobotView view(*world);
+  TaskContext ctx{&task, geometry, nullptr};
+  nav.reset(ctx, view);
+  while (!world->done()) {
+    const NavCommand c = nav.act(view);
+    if (c.kind == NavCommand::Kind::kPrimitive) world->step(c.action);
+    else world->step_heading(c.heading);
+  }
+  return world;
+}
+
+TEST(Oracle, NoiseFreeTakesTheFewestActions) {
+  for (int t = 0; t < 2; ++t) {
+    OracleNavigator oracle;
+    const auto w = run(oracle, t, noise_free());
+    ASSERT_TRUE(w->success()) << "target " << t;
+    const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start, room().plan->spec.targets[static_cast<std::size_t>(t)].position);
+    ASSERT_TRUE(fewest);
+    EXPECT_EQ(w->steps(), fewest->count);
+  }
+}
+
+TEST(Oracle, SucceedsWithNoise) {
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    OracleNavigator oracle;
+    const auto w = run(oracle, 0, SimConfig{}, seed);
+    EXPECT_TRUE(w->success()) << "seed " << seed;
+    EXPECT_LT(w->steps(), 80);
+  }
+}
+
+TEST(Learned, ConstantPolicyPicksItsBinAndResetsState) {
+  const LearnedPolicy policy = load_learned_policy(kPolicyData / "const_heading.wdtm");
+  EXPECT_EQ(policy.heading_bins, 24);
+  LearnedNavigator nav("fixture", policy);
+  World world(noise_free());
+  const Task task{room().plan, room().fields[0], 0, 1};
+  world.reset(task);
+  RobotView view(world);
+  TaskContext ctx{&task, nullptr, nullptr};
+  nav.reset(ctx, view);
+  const NavCommand c = nav.act(view);
+  EXPECT_EQ(c.kind, NavCommand::Kind::kHeading);
+  EXPECT_NEAR(c.heading, kPi / 2, 1e-12);  // bin 6 of 24
+  // The inputs are exactly what the vector environment writes.
+  const PolicyInputs in = policy_inputs(world);
+  EXPECT_EQ(in.total_snr[0], world.wireless().total_snr_db);
+  EXPECT_EQ(in.pose[0], 0.0f);
+  EXPECT_EQ(in.prev[0], -1.0f);
+}
+
+TEST(Learned, BadPolicyFilesAreRejectedWithTheirReason) {
+  try {
+    load_learned_policy(kPolicyData / "always_los.wdtm");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("always_los.wdtm"), std::string::npos) << e.what();
+  }
+  const fs::path truncated = fs::path(WDT_BINARY_DIR) / "truncated_policy.wdtm";
+  const std::string bytes = read_file(kPolicyData / "const_heading.wdtm");
+  write_file_atomic(truncated, bytes.substr(0, bytes.size() / 2));
+  EXPECT_THROW(load_learned_policy(truncated), Error);
+  // The runner reports a bad or missing model as missing, never throws.
+  fs::create_directories(fs::path(WDT_BINARY_DIR) / "bad_models");
+  write_file_atomic(fs::path(WDT_BINARY_DIR) / "bad_models" / "pirl.wdtm", bytes.substr(0, 100));
+  const MethodSpec bad = resolve_method("pirl", fs::path(WDT_BINARY_DIR) / "bad_models");
+  EXPECT_FALSE(bad.factory);
+  EXPECT_NE(bad.missing_reason.find("pirl.wdtm"), std::string::npos) << bad.missing_reason;
+  const MethodSpec none = resolve_method("nprl", fs::path(WDT_BINARY_DIR) / "bad_models");
+  EXPECT_NE(none.missing_reason.find("not found"), std::string::npos);
+  EXPECT_TRUE(resolve_method("const_heading", kPolicyData).factory);
+}
+
+TEST(Wan, FollowsTheAoaWhenItBelievesLos) {
+  auto los = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(kPolicyData / "always_los.wdtm"));
+  WanNavigator wan(los);
+  const auto w = run(wan, 0, noise_free());
+  EXPECT_TRUE(w->success());
+  // Target 1 hides behind the pillar from the start: the strongest path is a reflection, and
+  // 0.6 m subgoals along its AoA still lead there well within a few times the fewest actions.
+  const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start, room().plan->spec.targets[0].position);
+  EXPECT_LE(w->steps(), 5 * fewest->count);
+}
+
+TEST(Wan, ExploresWhenItBelievesNlos2) {
+  auto nlos = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(kPolicyData / "always_nlos2.wdtm"));
+  WanNavigator wan(nlos);
+  EXPECT_EQ(wan.classify(WirelessObservation{}), 2);  // outage reads 2
+  SimConfig cfg = noise_free();
+  cfg.horizon = 300;
+  const auto w = run(wan, 0, cfg);
+  EXPECT_GT(w->steps(), 0);
+  EXPECT_THROW(load_link_state_classifier(kPolicyData / "const_heading.wdtm"), Error);
+}
+
+TEST(Vslam, SeesTheTargetAndGoesThere) {
+  VslamNavigator vslam;
+  const auto w = run(vslam, 0, noise_free());
+  EXPECT_TRUE(w->success());
+  EXPECT_LT(w->steps(), 200);
+}
+
+}  // namespace
+}  // namespace wdt
