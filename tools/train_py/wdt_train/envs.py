@@ -61,9 +61,10 @@ def load_field(map_file: str, target_id: int, field_cache: str):
 
 
 def target_index(plan, target_id: int) -> int:
-    ids = [t.id for t in plan.spec.targets]
+    """0-based index of a target id in the plan (plan.targets: (id, x, y, category) tuples)."""
+    ids = [int(t[0]) for t in plan.targets]
     if target_id not in ids:
-        raise ValueError(f"{plan.spec.file}: targets: no target with id {target_id}")
+        raise ValueError(f"{plan.file}: targets: no target with id {target_id}")
     return ids.index(target_id)
 
 
