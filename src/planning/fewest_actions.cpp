@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstring>
 #include <deque>
+#include <limits>
+#include <numbers>
+#include <queue>
 #include <sstream>
 #include <string>
 
@@ -28,7 +31,7 @@ struct Node {
 class StateMap {
  public:
   StateMap() { resize(1u << 16); }
-  // Returns the node index stored for key, or inserts `value` and returns it.
+  // The node index stored for key; inserts `value` if absent.
   std::uint32_t find_or_insert(std::uint64_t key, std::uint32_t value, bool& inserted) {
     if ((count_ + 1) * 2 > keys_.size()) resize(keys_.size() * 2);
     std::size_t i = slot(key);
@@ -135,9 +138,12 @@ std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const P
   StateMap index;
   // Bucket queue on f = g + h; entries are node indices, stale ones skipped when popped.
   std::vector<std::vector<std::uint32_t>> buckets(64);
-  auto push = [&](std::uint32_t n, int f) {
-    if (static_cast<std::size_t>(f) >= buckets.size()) buckets.resize(static_cast<std::size_t>(f) * 2 + 1);
-    buckets[static_cast<std::size_t>(f)].push_back(n);
+  std::size_t f = 0;  // the bucket being expanded
+  auto push = [&](std::uint32_t n, int fn) {
+    const auto fi = static_cast<std::size_t>(fn);
+    if (fi >= buckets.size()) buckets.resize(fi * 2 + 1);
+    buckets[fi].push_back(n);
+    if (fi < f) f = fi;  // cannot happen with this consistent heuristic; kept for safety
   };
   bool ins = false;
   nodes.push_back({p0.x(), p0.y(), -1, 0, 0, Action::kForward, false});
@@ -155,12 +161,14 @@ std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const P
     return res;
   };
 
-  for (std::size_t f = 0; f < buckets.size(); ++f) {
+  for (; f < buckets.size(); ++f) {
     while (!buckets[f].empty()) {
       const std::uint32_t cur = buckets[f].back();  // LIFO: deeper states first among equal f
       buckets[f].pop_back();
       Node nd = nodes[cur];
       if (nd.closed || nd.g + heuristic(nd.x, nd.y) != static_cast<int>(f)) continue;  // stale
+      // Goal test on expansion, as A* requires for optimality.
+      if (std::hypot(nd.x - target.x(), nd.y - target.y()) <= r) return finish(static_cast<std::int32_t>(cur));
       nodes[cur].closed = true;
       for (Action a : {Action::kForward, Action::kLeft, Action::kRight}) {
         double x = nd.x, y = nd.y;
@@ -174,20 +182,19 @@ std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const P
         }
         const int g = nd.g + 1;
         const auto candidate = static_cast<std::uint32_t>(nodes.size());
+        const Node fresh{x, y, static_cast<std::int32_t>(cur), g, static_cast<std::uint8_t>(h), a, false};
         const std::uint32_t n = index.find_or_insert(key_of(x, y, h), candidate, ins);
         if (ins) {
           if (nodes.size() >= options.max_states)
             throw Error("", "fewest_actions", "search exceeded max_states = " + std::to_string(options.max_states));
-          nodes.push_back({x, y, static_cast<std::int32_t>(cur), g, static_cast<std::uint8_t>(h), a, false});
+          nodes.push_back(fresh);
         } else {
+          // Expanded buckets stay closed: their representative is final (docs: merging). An open
+          // bucket has no children yet, so a cheaper way in simply replaces its representative.
           Node& old = nodes[n];
           if (old.closed || old.g <= g) continue;
-          // A better way into this state's bucket: the new pose becomes its representative.
-          old = {x, y, static_cast<std::int32_t>(cur), g, static_cast<std::uint8_t>(h), a, false};
+          old = fresh;
         }
-        // Goal test on generation is exact here: unit costs and a consistent heuristic that is
-        // >= 1 off the goal mean no shorter goal can still be in the queue.
-        if (std::hypot(x - target.x(), y - target.y()) <= r) return finish(static_cast<std::int32_t>(n));
         push(n, g + heuristic(x, y));
       }
     }

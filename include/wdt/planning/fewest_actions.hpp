@@ -33,8 +33,9 @@ struct FewestActionsResult {
 
 /// Fewest F/L/R actions from start to any pose within goal_radius of target (world frame, m),
 /// with exact kinematics (apply_action) and grid.segment_free as the motion rule. A* over
-/// (position quantised to position_quantum, heading index 0..35) with unit costs and the
-/// admissible heuristic ceil((|p - target| - goal_radius) / 0.25). nullopt when no pose within
+/// (position quantised to position_quantum, heading index 0..35) with unit costs, the consistent
+/// heuristic ceil((|p - target| - goal_radius) / 0.25) and the goal test on expansion, so the
+/// count equals BFS's on the same quantised state graph. nullopt when no pose within
 /// goal_radius of the target is reachable. Throws Error if the search exceeds max_states or the
 /// options are invalid. Thread-safe (no shared state).
 std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const Pose2& start,
