@@ -9,8 +9,7 @@ void VslamNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
   goto_.reset();
   target_.reset();
   since_look_ = 1 << 20;  // look at the first step
-  // One full turn, looking every step: the camera's 79 deg field of view covers it in 36 turns
-  // of 10 deg, but every 3rd turn (30 deg apart) suffices; look at each for robustness.
+  // One full turn of 36 x 10 deg, looking every 30 deg, unless the target is seen first.
   spin_left_ = 36;
 }
 
@@ -18,6 +17,8 @@ NavCommand VslamNavigator::act(RobotView& view) {
   // First a look around on the spot (as Active Neural SLAM starts), until the target is seen.
   if (spin_left_ > 0 && !target_) {
     --spin_left_;
+    // Every third turn (30 deg apart) is enough for the camera's 79 deg field of view.
+    if (spin_left_ % 3 != 2) return NavCommand::primitive(Action::kLeft);
     if (const auto det = view.look()) {
       const Pose2& p = view.estimated_pose();
       const double h = p.phi + det->bearing;

@@ -10,7 +10,7 @@
 namespace wdt {
 
 struct VslamOptions {
-  int look_every = 3;      ///< primitive actions between camera frames while exploring
+  int look_every = 4;      ///< primitive actions between camera frames while exploring
   int look_every_goto = 6; ///< while going to a sighted target
 };
 
