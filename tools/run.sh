@@ -82,6 +82,8 @@ case "$JOB" in
     say "ctest"
     ctest --test-dir "$BUILD" --output-on-failure -j 2
     say "pytest"
-    cd tools/train_py && "$VENV/bin/python" -m pytest -q ;;
+    (cd tools/train_py && "$VENV/bin/python" -m pytest -q)
+    say "fuzzing the .wdtm reader for ${WDT_FUZZ_SECONDS:-15} s (libFuzzer)"
+    tools/fuzz_wdtm.sh "${WDT_FUZZ_SECONDS:-15}" 2>&1 | tail -n 3 ;;
   *) say "unknown job '$JOB' (bench, test, setup)"; exit 2 ;;
 esac
