@@ -3,6 +3,7 @@
     python -m wdt_train calibrate   [--tasks A..O] [--out models/reward_weights.json]
     python -m wdt_train train       --policy pirl|nprl|pirl_no_snr|pirl_no_ls --out models/pirl.wdtm
     python -m wdt_train fig4        --pirl models/pirl.tasks.csv --nprl models/nprl.tasks.csv
+    python -m wdt_train interpret   --model models/pirl.wdtm [--map maps/P.yaml --target 7 --out docs/images]
     python -m wdt_train classifier  [--train-maps A..O] [--test-maps P..U] [--out models/link_state.wdtm]
 """
 from __future__ import annotations
@@ -70,6 +71,18 @@ def main(argv=None) -> int:
     k.add_argument("--layers", type=int, nargs="*", default=[32, 16])
     _common(k)
 
+    i = sub.add_parser("interpret", help="Fig. 6: moving-direction histograms and input gradients at LOS / 1-NLOS / 2+-NLOS cells")
+    i.add_argument("--model", required=True, help="<X>.wdtm or <X>.ckpt.pt")
+    i.add_argument("--map", default="maps/P.yaml", help="map YAML (default: test map P)")
+    i.add_argument("--target", type=int, default=7, help="target id whose field has all three link states")
+    i.add_argument("--out", default="docs/images", help="folder for fig6*.png and fig6.json")
+    i.add_argument("--samples", type=int, default=1000, help="noisy wireless draws per position")
+    i.add_argument("--phi-deg", type=float, default=0.0, help="robot heading (world, deg) at the positions")
+    i.add_argument("--field-cache", default=".cache/wdt/fields", help="on-disk cache of traced fields")
+    i.add_argument("--seed", type=int, default=1)
+    i.add_argument("--fig4-logs", nargs=2, metavar=("PIRL_CSV", "NPRL_CSV"),
+                   help="also write <out>/fig4.json: training episodes per category, PIRL vs NPRL")
+
     a = ap.parse_args(argv)
     if a.cmd == "train":
         from wdt_train.train import TrainConfig, train
@@ -89,6 +102,19 @@ def main(argv=None) -> int:
         from wdt_train import fig4
 
         print(fig4.plot(a.pirl, a.nprl, a.out, maps=tuple(m.strip() for m in a.maps.split(","))))
+    elif a.cmd == "interpret":
+        import math
+
+        import torch
+
+        from wdt_train import interpret
+
+        torch.set_num_threads(1)  # the shared 2-core box (see README, Threads)
+        summary = interpret.run(a.model, a.map, a.target, a.out, field_cache=a.field_cache, samples=a.samples,
+                                phi=math.radians(a.phi_deg), seed=a.seed)
+        print(interpret.format_summary(summary))
+        if a.fig4_logs:
+            print(interpret.fig4_totals(a.fig4_logs[0], a.fig4_logs[1], f"{a.out}/fig4.json"))
     elif a.cmd == "classifier":
         from wdt_train import classifier
 
