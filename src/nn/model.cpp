@@ -2,19 +2,21 @@
 // the tensors and the graph, each problem reported as one wdt::Error.
 #include "wdt/nn/model.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <set>
 
-#include "nn/json.hpp"
 #include "wdt/core/error.hpp"
 #include "wdt/core/file_io.hpp"
 #include "wdt/nn/wdtm_file.hpp"
 
 namespace wdt {
 
-using detail::Json;
 using detail::NnOpSpec;
+using Json = nlohmann::json;
 
 const char* nn_op_name(NnOp op) {
   switch (op) {
@@ -40,6 +42,72 @@ constexpr std::int64_t kMaxElements = std::int64_t{1} << 24;
 constexpr std::int64_t kMaxTotalElements = std::int64_t{1} << 26;  // all values together, per agent
 constexpr std::size_t kMaxItems = 4096;  // ops, values, tensors
 
+// Containers (objects, arrays) may nest this deep, the manifest object counting as 1: bounds
+// the work and the recursion of anything walking the tree on hostile input.
+constexpr int kMaxDepth = 64;
+
+// nlohmann's what() is "[json.exception.<kind>.<id>] <text>"; keep only the text. Parse errors
+// also carry "parse error at line L, column C: ", replaced by the byte offset we report.
+std::string nlohmann_problem(const nlohmann::json::exception& e) {
+  std::string what = e.what();
+  if (what.rfind("[json.exception.", 0) == 0) {
+    if (const auto p = what.find("] "); p != std::string::npos) what.erase(0, p + 2);
+  }
+  if (what.rfind("parse error", 0) == 0) {
+    if (const auto p = what.find(": "); p != std::string::npos) what.erase(0, p + 2);
+  }
+  return what;
+}
+
+// Strict parse of the manifest text (RFC 8259: no comments, nothing after the value, valid
+// UTF-8): nlohmann checks the syntax; the callback adds the two rules nlohmann does not
+// enforce, the nesting limit and the rejection of duplicate keys (nlohmann would silently keep
+// the last one, so two readers could disagree about the same file).
+[[noreturn]] void json_fail(const std::string& file, const std::string& problem) {
+  throw Error(file, "manifest", "invalid JSON: " + problem);
+}
+
+Json parse_manifest(std::string_view text, const std::string& file) {
+  // One entry per open container: the keys seen so far (arrays keep an empty, unused set).
+  std::vector<std::set<std::string>> open;
+  const nlohmann::json::parser_callback_t check = [&](int depth, nlohmann::json::parse_event_t event, Json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        if (depth >= kMaxDepth) json_fail(file, "nesting deeper than " + std::to_string(kMaxDepth));
+        open.emplace_back();
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        if (!open.empty()) open.pop_back();
+        break;
+      case Event::key:
+        if (!open.empty() && !open.back().insert(parsed.get_ref<const std::string&>()).second)
+          json_fail(file, "duplicate key '" + parsed.get_ref<const std::string&>() + "'");
+        break;
+      case Event::value: break;
+    }
+    return true;  // keep everything; rejection is by exception
+  };
+  try {
+    return Json::parse(text.data(), text.data() + text.size(), check, /*allow_exceptions=*/true,
+                       /*ignore_comments=*/false);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte counts from 1 (n + 1 at the end of an n-byte text); report the 0-based offset.
+    const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+    json_fail(file, nlohmann_problem(e) + " at byte " + std::to_string(at));
+  } catch (const nlohmann::json::exception& e) {
+    json_fail(file, nlohmann_problem(e));  // e.g. out_of_range.406: a number overflowing a double
+  }
+}
+
+const Json* find(const Json& obj, const std::string& key) {
+  if (!obj.is_object()) return nullptr;
+  const auto it = obj.find(key);
+  return it == obj.end() ? nullptr : &*it;
+}
+
 std::string shape_str(const std::vector<int>& s) {
   std::string out = "[";
   for (std::size_t i = 0; i < s.size(); ++i) out += (i ? "," : "") + std::to_string(s[i]);
@@ -58,31 +126,46 @@ class ModelLoader {
   }
 
   const Json& member(const Json& obj, const std::string& key, const std::string& where) const {
-    const Json* v = obj.find(key);
+    const Json* v = find(obj, key);
     if (!v) fail(where + "." + key, "missing");
     return *v;
   }
   void only_keys(const Json& obj, std::initializer_list<const char*> keys, const std::string& where) const {
-    for (const auto& [k, v] : obj.object) {
+    for (const auto& item : obj.items()) {
       bool ok = false;
-      for (const char* allowed : keys) ok = ok || k == allowed;
-      if (!ok) fail(where + "." + k, "unknown key (this runtime does not understand it)");
+      for (const char* allowed : keys) ok = ok || item.key() == allowed;
+      if (!ok) fail(where + "." + item.key(), "unknown key (this runtime does not understand it)");
     }
   }
   const std::string& str(const Json& v, const std::string& where) const {
-    if (!v.is_string() || v.string.empty()) fail(where, "expected a non-empty string");
-    return v.string;
+    if (!v.is_string() || v.get_ref<const std::string&>().empty()) fail(where, "expected a non-empty string");
+    return v.get_ref<const std::string&>();
   }
+  // Accepts JSON integers and, as before, floats with an integral value ("2.0"), in [lo, hi].
+  // Callers keep hi within int.
   int integer(const Json& v, const std::string& where, std::int64_t lo, std::int64_t hi) const {
-    if (!v.is_number() || v.number != std::floor(v.number) || v.number < static_cast<double>(lo) ||
-        v.number > static_cast<double>(hi))
+    bool ok = false;
+    std::int64_t n = 0;
+    if (v.is_number_unsigned()) {
+      const auto u = v.get<std::uint64_t>();
+      ok = u <= static_cast<std::uint64_t>(hi);
+      n = ok ? static_cast<std::int64_t>(u) : 0;
+    } else if (v.is_number_integer()) {
+      n = v.get<std::int64_t>();
+      ok = n <= hi;
+    } else if (v.is_number_float()) {
+      const double d = v.get<double>();
+      ok = d == std::floor(d) && d >= static_cast<double>(lo) && d <= static_cast<double>(hi);
+      n = ok ? static_cast<std::int64_t>(d) : 0;
+    }
+    if (!ok || n < lo || n > hi)
       fail(where, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return static_cast<int>(v.number);
+    return static_cast<int>(n);
   }
-  const std::vector<Json>& array(const Json& v, const std::string& where) const {
+  const Json& array(const Json& v, const std::string& where) const {
     if (!v.is_array()) fail(where, "expected an array");
-    if (v.array.size() > kMaxItems) fail(where, "too many entries");
-    return v.array;
+    if (v.size() > kMaxItems) fail(where, "too many entries");
+    return v;
   }
   std::vector<int> shape(const Json& v, const std::string& where, std::size_t min_rank, std::size_t max_rank) const {
     const auto& a = array(v, where);
@@ -182,8 +265,8 @@ class ModelLoader {
       in.shape = shape(member(g, "shape", where), where + ".shape", 1, 3);
       if (in.shape.size() == 2) fail(where + ".shape", "input groups are [n] vectors or [C,H,W] maps");
       in.size = numel(in.shape);
-      const Json* off = g.find("offset");
-      const Json* sc = g.find("scale");
+      const Json* off = find(g, "offset");
+      const Json* sc = find(g, "scale");
       if ((off == nullptr) != (sc == nullptr)) fail(where, "normalisation needs both offset and scale");
       if (off) {
         in.offset = m_.tensors_[static_cast<std::size_t>(tensor_ref(*off, where + ".offset", {in.size}))].data;
@@ -259,7 +342,7 @@ class ModelLoader {
                                   ", the op needs [out," + std::to_string(in) + "]");
         const int out = ws[0];
         op.weight = tensor_ref(wj, w + ".weight", {out, in});
-        if (const Json* b = o.find("bias"); b && !b->is_null()) op.bias = tensor_ref(*b, w + ".bias", {out});
+        if (const Json* b = find(o, "bias"); b && !b->is_null()) op.bias = tensor_ref(*b, w + ".bias", {out});
         out_shape = {out};
         break;
       }
@@ -273,9 +356,9 @@ class ModelLoader {
       case NnOp::ELU: {
         only_keys(o, {"op", "name", "inputs", "outputs", "alpha"}, where);
         need_inputs(1);
-        if (const Json* a = o.find("alpha")) {
-          if (!a->is_number() || !(std::fabs(a->number) < 1e30)) fail(w + ".alpha", "expected a finite number");
-          op.alpha = static_cast<float>(a->number);
+        if (const Json* a = find(o, "alpha")) {
+          if (!a->is_number() || !(std::fabs(a->get<double>()) < 1e30)) fail(w + ".alpha", "expected a finite number");
+          op.alpha = static_cast<float>(a->get<double>());
         }
         out_shape = value(op.inputs[0]).shape;
         break;
@@ -307,8 +390,8 @@ class ModelLoader {
         if (static_cast<std::int64_t>(h) * 3 > kMaxElements) fail(w, "hidden size too large");
         op.weight = tensor_ref(member(o, "weight_ih", where), w + ".weight_ih", {3 * h, in});
         op.weight_hh = tensor_ref(member(o, "weight_hh", where), w + ".weight_hh", {3 * h, h});
-        const Json* bi = o.find("bias_ih");
-        const Json* bh = o.find("bias_hh");
+        const Json* bi = find(o, "bias_ih");
+        const Json* bh = find(o, "bias_hh");
         if ((bi && !bi->is_null()) != (bh && !bh->is_null())) fail(w, "bias_ih and bias_hh go together");
         if (bi && !bi->is_null()) {
           op.bias = tensor_ref(*bi, w + ".bias_ih", {3 * h});
@@ -332,9 +415,9 @@ class ModelLoader {
           fail(w + ".weight", "shape mismatch: tensor '" + wname + "' is " + shape_str(ws) + ", the op needs [out," +
                                   std::to_string(x.shape[0]) + ",kh,kw]");
         op.weight = tensor_ref(wj, w + ".weight", ws);
-        if (const Json* b = o.find("bias"); b && !b->is_null()) op.bias = tensor_ref(*b, w + ".bias", {ws[0]});
+        if (const Json* b = find(o, "bias"); b && !b->is_null()) op.bias = tensor_ref(*b, w + ".bias", {ws[0]});
         auto pair = [&](const char* key, int* dst, int lo) {
-          const Json* p = o.find(key);
+          const Json* p = find(o, key);
           if (!p) return;
           const auto& a = array(*p, w + "." + key);
           if (a.size() != 2) fail(w + "." + key, "expected [h, w]");
@@ -360,15 +443,15 @@ class ModelLoader {
   void load(std::string_view bytes) {
     m_.source_ = file_;
     WdtmContainer c = parse_wdtm_container(bytes, file_);
-    Json root = detail::parse_json(c.manifest, file_);
+    const Json root = parse_manifest(c.manifest, file_);
     if (!root.is_object()) fail("manifest", "expected a JSON object");
     only_keys(root, {"format", "inputs", "states", "ops", "outputs", "tensors", "metadata"}, "manifest");
-    if (const Json* f = root.find("format"); !f || !f->is_string() || f->string != "wdtm")
+    if (const Json* f = find(root, "format"); !f || !f->is_string() || f->get_ref<const std::string&>() != "wdtm")
       fail("manifest.format", "expected \"wdtm\"");
     read_tensors(member(root, "tensors", "manifest"), c.data);
     read_inputs(member(root, "inputs", "manifest"));
     std::vector<std::string> updates;
-    read_states(root.find("states"), updates);
+    read_states(find(root, "states"), updates);
     const auto& ops = array(member(root, "ops", "manifest"), "ops");
     for (std::size_t i = 0; i < ops.size(); ++i) read_op(ops[i], i);
     for (std::size_t s = 0; s < updates.size(); ++s) {
@@ -395,9 +478,11 @@ class ModelLoader {
     }
     for (std::size_t t = 0; t < used_.size(); ++t)
       if (!used_[t]) fail("tensors[" + m_.tensors_[t].name + "]", "not used by any op or input");
-    if (const Json* meta = root.find("metadata")) {
+    if (const Json* meta = find(root, "metadata")) {
       if (!meta->is_object()) fail("manifest.metadata", "expected a JSON object");
-      m_.metadata_json_ = detail::dump_json(*meta);
+      // Compact, keys sorted. The parser already rejected invalid UTF-8, so dump() cannot throw
+      // type_error.316; load_model_from_bytes still converts any nlohmann exception.
+      m_.metadata_json_ = meta->dump();
     }
   }
 
@@ -434,7 +519,13 @@ const NnTensor* Model::tensor(std::string_view name) const {
 
 std::shared_ptr<const Model> load_model_from_bytes(std::string_view bytes, const std::string& source) {
   auto m = std::make_shared<Model>();
-  detail::ModelLoader(source, *m).load(bytes);
+  try {
+    detail::ModelLoader(source, *m).load(bytes);
+  } catch (const nlohmann::json::exception& e) {
+    // Not expected (every access is type-checked first), but the contract is that only
+    // wdt::Error leaves the loader.
+    throw Error(source, "manifest", nlohmann_problem(e));
+  }
   return m;
 }
 

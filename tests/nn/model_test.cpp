@@ -3,6 +3,7 @@
 #include "wdt/nn/model.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -10,7 +11,6 @@
 #include <functional>
 #include <limits>
 
-#include "nn/json.hpp"
 #include "nn_test_util.hpp"
 #include "wdt/core/error.hpp"
 #include "wdt/core/file_io.hpp"
@@ -19,7 +19,7 @@
 namespace wdt {
 namespace {
 
-using detail::Json;
+using Json = nlohmann::json;
 using test::golden;
 using test::nn_data;
 using test::replay_error;
@@ -50,11 +50,11 @@ TEST_P(Parity, OneChangedWeightByteBreaksParity) {
   // Locate the first weight matrix (not a normalisation vector) and flip a high mantissa bit of
   // its first element: a valid float, changed by a sizeable factor.
   auto original = load_model_from_bytes(bytes, arch);
-  const Json m = detail::parse_json(c.manifest, arch);
+  const Json m = Json::parse(c.manifest);
   std::size_t offset = 0;
-  for (const auto& t : m.find("tensors")->array)
-    if (t.find("shape")->array.size() >= 2) {
-      offset = static_cast<std::size_t>(t.find("offset")->number);
+  for (const auto& t : m.at("tensors"))
+    if (t.at("shape").size() >= 2) {
+      offset = t.at("offset").get<std::size_t>();
       break;
     }
   c.data[offset + 2] = static_cast<char>(c.data[offset + 2] ^ 0x40);
@@ -214,14 +214,14 @@ std::string load_error(const std::string& bytes) {
 
 std::string edit_manifest(const std::string& bytes, const std::function<void(Json&)>& fn) {
   WdtmContainer c = parse_wdtm_container(bytes, "fixture");
-  Json j = detail::parse_json(c.manifest, "fixture");
+  Json j = Json::parse(c.manifest);
   fn(j);
-  return write_wdtm_container(detail::dump_json(j), c.data);
+  return write_wdtm_container(j.dump(), c.data);
 }
 
 Json& tensor_entry(Json& m, const std::string& name) {
-  for (auto& t : m.object["tensors"].array)
-    if (t.object["name"].string == name) return t;
+  for (auto& t : m.at("tensors"))
+    if (t.at("name") == name) return t;
   throw std::runtime_error("no tensor " + name);
 }
 
@@ -296,42 +296,37 @@ TEST_F(BadFile, FlippedManifestBytesWithFixedChecksumNeverCrash) {
 }
 
 TEST_F(BadFile, UnknownOp) {
-  auto b = edit_manifest(mlp, [](Json& m) { m.object["ops"].array[2].object["op"].string = "Gelu"; });
+  auto b = edit_manifest(mlp, [](Json& m) { m["ops"][2]["op"] = "Gelu"; });
   EXPECT_EQ(load_error(b), "bad.wdtm: ops[2].op: unknown op 'Gelu'");
 }
 
 TEST_F(BadFile, UnknownKeyIsNotIgnored) {
-  auto b = edit_manifest(conv, [](Json& m) {
-    Json d;
-    d.type = Json::Type::Number;
-    d.number = 2;
-    m.object["ops"].array[0].object["dilation"] = d;
-  });
+  auto b = edit_manifest(conv, [](Json& m) { m["ops"][0]["dilation"] = 2; });
   EXPECT_EQ(load_error(b), "bad.wdtm: ops[0].dilation: unknown key (this runtime does not understand it)");
-  b = edit_manifest(mlp, [](Json& m) { m.object["extras"] = Json{}; });
+  b = edit_manifest(mlp, [](Json& m) { m["extras"] = nullptr; });
   EXPECT_EQ(load_error(b), "bad.wdtm: manifest.extras: unknown key (this runtime does not understand it)");
 }
 
 TEST_F(BadFile, TensorShapeDisagreesWithOp) {
   // fc1.weight is [32, 19]; declaring it [19, 32] keeps the byte count but breaks the Linear.
-  auto b = edit_manifest(mlp, [](Json& m) { std::swap(tensor_entry(m, "fc1.weight").object["shape"].array[0].number,
-                                                      tensor_entry(m, "fc1.weight").object["shape"].array[1].number); });
+  auto b = edit_manifest(mlp, [](Json& m) { Json& shape = tensor_entry(m, "fc1.weight")["shape"];
+                                            shape = Json::array({shape[1], shape[0]}); });
   EXPECT_EQ(load_error(b),
             "bad.wdtm: ops[1] (Linear).weight: shape mismatch: tensor 'fc1.weight' is [19,32], the op needs [out,19]");
-  b = edit_manifest(mlp, [](Json& m) { tensor_entry(m, "fc1.bias").object["shape"].array[0].number = 31; });
+  b = edit_manifest(mlp, [](Json& m) { tensor_entry(m, "fc1.bias")["shape"][0] = 31; });
   EXPECT_EQ(load_error(b),
             "bad.wdtm: ops[1] (Linear).bias: shape mismatch: tensor 'fc1.bias' is [31], the op needs [32]");
-  b = edit_manifest(mlp, [](Json& m) { tensor_entry(m, "fc1.weight").object["offset"].number = 1e8; });
+  b = edit_manifest(mlp, [](Json& m) { tensor_entry(m, "fc1.weight")["offset"] = 100000000; });
   EXPECT_NE(load_error(b).find("bad.wdtm: tensors[fc1.weight]: shape [32,19] at offset 100000000 runs past"),
             std::string::npos);
 }
 
 TEST_F(BadFile, NonFiniteWeights) {
   WdtmContainer c = parse_wdtm_container(mlp, "fixture");
-  const Json m = detail::parse_json(c.manifest, "fixture");
+  const Json m = Json::parse(c.manifest);
   std::size_t off = 0;
-  for (const auto& t : m.find("tensors")->array)
-    if (t.find("name")->string == "fc2.weight") off = static_cast<std::size_t>(t.find("offset")->number);
+  for (const auto& t : m.at("tensors"))
+    if (t.at("name") == "fc2.weight") off = t.at("offset").get<std::size_t>();
   for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
     std::string d = c.data;
     std::memcpy(d.data() + off + 4 * 7, &bad, 4);
@@ -341,32 +336,121 @@ TEST_F(BadFile, NonFiniteWeights) {
 }
 
 TEST_F(BadFile, GraphErrors) {
-  auto b = edit_manifest(mlp, [](Json& m) { std::swap(m.object["ops"].array[0], m.object["ops"].array[1]); });
+  auto b = edit_manifest(mlp, [](Json& m) { std::swap(m["ops"][0], m["ops"][1]); });
   EXPECT_EQ(load_error(b), "bad.wdtm: ops[0] (Linear).inputs[0]: value 'concat0' is not defined before use");
-  b = edit_manifest(mlp, [](Json& m) { m.object["outputs"].array[0].string = "nothing"; });
+  b = edit_manifest(mlp, [](Json& m) { m["outputs"][0] = "nothing"; });
   EXPECT_EQ(load_error(b), "bad.wdtm: outputs[0]: value 'nothing' is not defined before use");
   b = edit_manifest(mlp, [](Json& m) {
     Json t = tensor_entry(m, "fc1.bias");
-    t.object["name"].string = "spare";
-    m.object["tensors"].array.push_back(t);
+    t["name"] = "spare";
+    m["tensors"].push_back(t);
   });
   EXPECT_EQ(load_error(b), "bad.wdtm: tensors[spare]: not used by any op or input");
-  b = edit_manifest(mlp, [](Json& m) { m.object["ops"].array[1].object["weight"].string = "nope"; });
+  b = edit_manifest(mlp, [](Json& m) { m["ops"][1]["weight"] = "nope"; });
   EXPECT_EQ(load_error(b), "bad.wdtm: ops[1] (Linear).weight: tensor 'nope' not found in tensors");
-  b = edit_manifest(conv, [](Json& m) { m.object["ops"].array[0].object["inputs"].array[0].string = "vec"; });
+  b = edit_manifest(conv, [](Json& m) { m["ops"][0]["inputs"][0] = "vec"; });
   EXPECT_EQ(load_error(b), "bad.wdtm: ops[0] (Conv2d).inputs[0]: value 'vec' has shape [5], Conv2d needs [C,H,W]");
   std::string gru = read_file(nn_data("gru_ac.wdtm"));
-  b = edit_manifest(gru, [](Json& m) { m.object["states"].array[0].object["update"].string = "actor"; });
+  b = edit_manifest(gru, [](Json& m) { m["states"][0]["update"] = "actor"; });
   EXPECT_EQ(load_error(b), "bad.wdtm: states[0].update: value 'actor' has shape [3], the state has size 16");
 }
 
 TEST_F(BadFile, BadJson) {
   WdtmContainer c = parse_wdtm_container(mlp, "fixture");
-  EXPECT_EQ(load_error(write_wdtm_container("{\"format\":", c.data)),
-            "bad.wdtm: manifest: invalid JSON: unexpected end of text at byte 10");
-  EXPECT_EQ(load_error(write_wdtm_container("[1,2]", c.data)), "bad.wdtm: manifest: expected a JSON object");
-  std::string deep(200, '[');
-  EXPECT_EQ(load_error(write_wdtm_container(deep, c.data)).rfind("bad.wdtm: manifest: invalid JSON: nesting", 0), 0u);
+  auto bad = [&](const std::string& manifest) { return load_error(write_wdtm_container(manifest, c.data)); };
+  // The text is 10 bytes long: the parser runs out at offset 10.
+  EXPECT_EQ(bad("{\"format\":"),
+            "bad.wdtm: manifest: invalid JSON: syntax error while parsing value - unexpected end of input; "
+            "expected '[', '{', or a literal at byte 10");
+  EXPECT_EQ(bad("[1,2]"), "bad.wdtm: manifest: expected a JSON object");
+  EXPECT_EQ(bad(std::string(200, '[')), "bad.wdtm: manifest: invalid JSON: nesting deeper than 64");
+  // Each of these is one line, starts with the file and names the problem with its byte offset.
+  for (const char* text : {"{\"format\":\"wdtm\",}", "{\"format\":\"wdtm\"} x", "{/*c*/}", "{\"a\":01}",
+                           "{\"a\":\"\x01\"}", "{\"a\":\"\\q\"}", "{\"a\":tru}", "{'a':1}", ""}) {
+    const std::string msg = bad(text);
+    EXPECT_EQ(msg.rfind("bad.wdtm: manifest: invalid JSON: ", 0), 0u) << text << " -> " << msg;
+    EXPECT_NE(msg.find(" at byte "), std::string::npos) << text << " -> " << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+  // Invalid UTF-8 (a lone continuation byte) and an unpaired surrogate escape are rejected.
+  EXPECT_EQ(bad("{\"a\":\"\x80\"}").rfind("bad.wdtm: manifest: invalid JSON: ", 0), 0u);
+  EXPECT_EQ(bad("{\"a\":\"\\ud800\"}").rfind("bad.wdtm: manifest: invalid JSON: ", 0), 0u);
+  // A number that overflows a double is an error, not inf.
+  EXPECT_EQ(bad("{\"a\":1e999}"), "bad.wdtm: manifest: invalid JSON: number overflow parsing '1e999'");
+}
+
+TEST_F(BadFile, DuplicateKeysAreRejectedAtEveryLevel) {
+  // nlohmann alone would keep the last value; the loader must refuse instead, so that a file
+  // never means different things to different readers.
+  WdtmContainer c = parse_wdtm_container(mlp, "fixture");
+  const std::size_t brace = c.manifest.find('{');
+  std::string m = c.manifest;
+  m.insert(brace + 1, "\"format\":\"wdtm\",");
+  EXPECT_EQ(load_error(write_wdtm_container(m, c.data)), "bad.wdtm: manifest: invalid JSON: duplicate key 'format'");
+  // Inside metadata too, which is otherwise free-form.
+  auto b = edit_manifest(mlp, [](Json& j) { j["metadata"] = Json::object({{"k", Json::object({{"x", 1}})}}); });
+  c = parse_wdtm_container(b, "fixture");
+  m = c.manifest;
+  const std::size_t x = m.find("{\"x\":1}");
+  ASSERT_NE(x, std::string::npos) << m;
+  m.replace(x, 7, "{\"x\":1,\"x\":2}");
+  EXPECT_EQ(load_error(write_wdtm_container(m, c.data)), "bad.wdtm: manifest: invalid JSON: duplicate key 'x'");
+  // The same key in two sibling objects is fine.
+  m.replace(m.find("{\"x\":1,\"x\":2}"), 13, "[{\"x\":1},{\"x\":2}]");
+  EXPECT_EQ(load_error(write_wdtm_container(m, c.data)), "<loaded>");
+}
+
+TEST_F(BadFile, NestingLimitIsExactly64) {
+  // The manifest object and metadata are 2 levels; 62 arrays inside make 64 (accepted), 63 make 65.
+  auto nested = [&](int arrays) {
+    return edit_manifest(mlp, [arrays](Json& j) {
+      Json v = Json::array();
+      for (int i = 1; i < arrays; ++i) v = Json::array({v});
+      j["metadata"] = Json::object({{"deep", v}});
+    });
+  };
+  auto ok = load_model_from_bytes(nested(62), "deep.wdtm");
+  EXPECT_EQ(ok->metadata_json(), "{\"deep\":" + std::string(62, '[') + std::string(62, ']') + "}");
+  EXPECT_EQ(load_error(nested(63)), "bad.wdtm: manifest: invalid JSON: nesting deeper than 64");
+}
+
+TEST_F(BadFile, WrongTypesAndIntegerRanges) {
+  auto offset_is = [&](const Json& v) {
+    return load_error(edit_manifest(mlp, [&](Json& j) { tensor_entry(j, "fc1.weight")["offset"] = v; }));
+  };
+  const std::string range = "bad.wdtm: tensors[fc1.weight].offset: expected an integer in [0, 1073741824]";
+  EXPECT_EQ(offset_is(-4), range);
+  EXPECT_EQ(offset_is(2.5), range);
+  EXPECT_EQ(offset_is("0"), range);
+  EXPECT_EQ(offset_is(nullptr), range);
+  EXPECT_EQ(offset_is(std::uint64_t{1} << 63), range);
+  EXPECT_EQ(offset_is(Json::parse("1e300")), range);
+  EXPECT_EQ(offset_is((std::int64_t{1} << 30) + 4), range);
+  // An integral float is still an integer, as with the old reader (writers may emit "0.0").
+  Json m = Json::parse(parse_wdtm_container(mlp, "fixture").manifest);
+  const double real = tensor_entry(m, "fc1.weight")["offset"].get<double>();
+  EXPECT_EQ(offset_is(real), "<loaded>");
+  auto b = edit_manifest(mlp, [](Json& j) { j["ops"][1]["weight"] = 7; });
+  EXPECT_EQ(load_error(b), "bad.wdtm: ops[1] (Linear).weight: expected a non-empty string");
+  b = edit_manifest(mlp, [](Json& j) { j["ops"] = Json::object(); });
+  EXPECT_EQ(load_error(b), "bad.wdtm: ops: expected an array");
+  b = edit_manifest(mlp, [](Json& j) { j["format"] = "WDTM"; });
+  EXPECT_EQ(load_error(b), "bad.wdtm: manifest.format: expected \"wdtm\"");
+  b = edit_manifest(mlp, [](Json& j) { j["metadata"] = Json::array(); });
+  EXPECT_EQ(load_error(b), "bad.wdtm: manifest.metadata: expected a JSON object");
+  b = edit_manifest(mlp, [](Json& j) { j.erase("ops"); });
+  EXPECT_EQ(load_error(b), "bad.wdtm: manifest.ops: missing");
+}
+
+TEST_F(BadFile, MetadataIsKeptAsCompactSortedJson) {
+  auto b = edit_manifest(mlp, [](Json& j) {
+    j["metadata"] = Json::parse(R"({"z": [1, 2.5, "t\u00e9"], "a": {"n": null, "b": true}})");
+  });
+  EXPECT_EQ(load_model_from_bytes(b, "meta.wdtm")->metadata_json(),
+            "{\"a\":{\"b\":true,\"n\":null},\"z\":[1,2.5,\"t\u00e9\"]}");
+  // Unknown keys are allowed inside metadata (and only there).
+  b = edit_manifest(mlp, [](Json& j) { j["metadata"] = Json::object({{"anything", 1}}); });
+  EXPECT_EQ(load_error(b), "<loaded>");
 }
 
 }  // namespace

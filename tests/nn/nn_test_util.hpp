@@ -1,12 +1,13 @@
 #pragma once
 // Shared helpers of the nn tests: golden fixtures (tests/data/nn, written by
 // tools/train_py/wdt_train/make_golden.py) and replaying them through an Evaluator.
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "nn/json.hpp"
 #include "wdt/core/file_io.hpp"
 #include "wdt/nn/model.hpp"
 
@@ -14,21 +15,20 @@ namespace wdt::test {
 
 inline std::string nn_data(const std::string& name) { return std::string(WDT_TEST_DATA) + "/nn/" + name; }
 
-inline std::vector<float> floats(const detail::Json& a) {
+inline std::vector<float> floats(const nlohmann::json& a) {
   std::vector<float> v;
-  for (const auto& x : a.array) v.push_back(static_cast<float>(x.number));
+  for (const auto& x : a) v.push_back(x.get<float>());
   return v;
 }
 
-inline detail::Json golden(const std::string& arch) {
-  const std::string path = nn_data(arch + ".golden.json");
-  return detail::parse_json(read_file(path), path);
+inline nlohmann::json golden(const std::string& arch) {
+  return nlohmann::json::parse(read_file(nn_data(arch + ".golden.json")));
 }
 
 /// Largest |C++ - PyTorch| over every step's outputs and hidden states. With per_agent, each
 /// agent runs alone (batch 1) instead of all together, which must give the same numbers.
-inline double replay_error(const std::shared_ptr<const Model>& model, const detail::Json& g, bool per_agent = false) {
-  const int batch = static_cast<int>(g.find("batch")->number);
+inline double replay_error(const std::shared_ptr<const Model>& model, const nlohmann::json& g, bool per_agent = false) {
+  const int batch = g.at("batch").get<int>();
   const int lanes = per_agent ? batch : 1;
   const int b_eval = per_agent ? 1 : batch;
   Evaluator ev(model, b_eval);
@@ -39,15 +39,15 @@ inline double replay_error(const std::shared_ptr<const Model>& model, const deta
     for (std::size_t i = 0; i < got.size(); ++i)
       err = std::max(err, static_cast<double>(std::fabs(got[i] - want[at + i])));
   };
-  for (const auto& step : g.find("steps")->array) {
-    for (const auto& a : step.find("reset")->array) {
-      const int agent = static_cast<int>(a.number);
+  for (const auto& step : g.at("steps")) {
+    for (const auto& a : step.at("reset")) {
+      const int agent = a.get<int>();
       if (per_agent) states[static_cast<std::size_t>(agent)].reset();
       else states[0].reset(agent);
     }
     for (int l = 0; l < lanes; ++l) {
       std::map<std::string, std::vector<float>> in;
-      for (const auto& [name, v] : step.find("inputs")->object) {
+      for (const auto& [name, v] : step.at("inputs").items()) {
         std::vector<float> all = floats(v);
         const std::size_t n = all.size() / static_cast<std::size_t>(lanes);
         in[name].assign(all.begin() + static_cast<std::ptrdiff_t>(n * static_cast<std::size_t>(l)),
@@ -55,11 +55,11 @@ inline double replay_error(const std::shared_ptr<const Model>& model, const deta
       }
       ModelState& st = states[static_cast<std::size_t>(l)];
       auto out = ev.forward(in, st);
-      for (const auto& [name, v] : step.find("outputs")->object) {
+      for (const auto& [name, v] : step.at("outputs").items()) {
         const std::vector<float>& got = out.at(name);
         compare(got, floats(v), got.size() * static_cast<std::size_t>(l));
       }
-      for (const auto& [name, v] : step.find("states")->object) {
+      for (const auto& [name, v] : step.at("states").items()) {
         const int s = model->state_index(name);
         if (s < 0) return 1e30;
         std::vector<float> got(st.slot(s), st.slot(s) + st.slot_size(s) * st.batch());
