@@ -6,6 +6,8 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
+#include <limits>
 #include <memory>
 
 #include "python/registry.hpp"
@@ -13,6 +15,7 @@
 #include "wdt/core/thread_pool.hpp"
 #include "wdt/rf/field_builder.hpp"
 #include "wdt/sim/episode_image.hpp"
+#include "wdt/sim/sensors.hpp"
 #include "wdt/sim/vec_env.hpp"
 
 namespace py = pybind11;
@@ -81,7 +84,40 @@ WDT_PY_PART(sim) {
                                   : (f.at(g).outage ? std::int8_t{3} : static_cast<std::int8_t>(f.at(g).link_state));
           }
         return a;
-      }, "int8 [H, W] copy: 0 LOS, 1 1-NLOS, 2 2+-NLOS, 3 outage, -1 not traced");
+      }, "int8 [H, W] copy: 0 LOS, 1 1-NLOS, 2 2+-NLOS, 3 outage, -1 not traced")
+      .def_property_readonly("grid", [](const WirelessField& f) {
+        const GridSpec& gs = f.spec();
+        return py::make_tuple(gs.origin.x(), gs.origin.y(), gs.cell, gs.width, gs.height);
+      }, "(origin x m, origin y m, cell m, width, height): cell (ix, iy) is centred at origin + (i + 0.5) cell")
+      .def("snr_ascent", [](const WirelessField& f) {
+        const GridSpec& gs = f.spec();
+        py::array_t<float> a({gs.height, gs.width});
+        auto r = a.mutable_unchecked<2>();
+        for (int iy = 0; iy < gs.height; ++iy)
+          for (int ix = 0; ix < gs.width; ++ix) {
+            const GridIndex g{ix, iy};
+            r(iy, ix) = f.has(g) ? f.snr_ascent(g) : std::numeric_limits<float>::quiet_NaN();
+          }
+        return a;
+      }, "float32 [H, W] copy: the SNR steepest-ascent direction nu_t (world azimuth, rad); NaN where none or not traced")
+      .def("channel", [](const WirelessField& f, int ix, int iy) {
+        const GridIndex g{ix, iy};
+        if (!f.has(g)) throw Error("", "cell", "(" + std::to_string(ix) + ", " + std::to_string(iy) + ") is not traced");
+        const wdt::Channel& ch = f.at(g);
+        py::list paths;
+        for (int i = 0; i < std::min<int>(ch.n_paths, kMaxPaths); ++i) {
+          const wdt::Path& q = ch.paths[static_cast<std::size_t>(i)];
+          paths.append(py::make_tuple(q.snr_db, q.aoa, q.aod, static_cast<int>(q.interactions)));
+        }
+        py::dict d;
+        d["paths"] = paths;
+        d["link_state"] = static_cast<int>(ch.link_state);
+        d["outage"] = ch.outage;
+        d["total_snr_db"] = ch.total_snr_db;
+        return d;
+      }, py::arg("ix"), py::arg("iy"),
+         "Channel of a traced cell: dict paths = [(snr dB, aoa world rad, aod world rad, interactions)] strongest "
+         "first, link_state, outage, total_snr_db");
 
   m.def("load_or_trace_field", [](const FloorPlan& plan, int target_index, const std::filesystem::path& cache_dir,
                                   int rays, int max_depth, bool diffraction, std::size_t threads) {
@@ -112,6 +148,33 @@ WDT_PY_PART(sim) {
       .def_readwrite("snr_db", &WirelessNoise::snr_db)
       .def_readwrite("angle_los", &WirelessNoise::angle_los)
       .def_readwrite("angle_nlos", &WirelessNoise::angle_nlos);
+  m.def("observe_wireless", [](const WirelessField& field, double x, double y, double phi, const WirelessNoise& noise,
+                               std::uint64_t seed, int count) {
+    if (count < 1) throw Error("", "count", "must be >= 1");
+    py::array_t<float> feat({count, kWirelessFeatures});
+    py::array_t<float> mask({count, kMaxPaths});
+    py::array_t<float> total(std::vector<py::ssize_t>{count});
+    float* fp = feat.mutable_data();
+    float* mp = mask.mutable_data();
+    float* tp = total.mutable_data();
+    {
+      py::gil_scoped_release release;
+      wdt::Rng rng(seed);
+      const Pose2 pose{x, y, phi};
+      for (int i = 0; i < count; ++i) {
+        const wdt::WirelessObservation o = wdt::observe_wireless(field, pose, noise, rng);
+        const auto k = static_cast<std::size_t>(i);
+        std::copy(o.features.begin(), o.features.end(), fp + k * kWirelessFeatures);
+        std::copy(o.mask.begin(), o.mask.end(), mp + k * kMaxPaths);
+        tp[k] = o.total_snr_db;
+      }
+    }
+    return py::make_tuple(feat, mask, total);
+  }, py::arg("field"), py::arg("x"), py::arg("y"), py::arg("phi"), py::arg("noise") = WirelessNoise{},
+     py::arg("seed") = 0, py::arg("count") = 1,
+     "count draws of the simulator's wireless measurement (wdt/sim/sensors.hpp) at the true pose (x m, y m, phi "
+     "rad, world), one Rng(seed) in sequence: (features float32 [count, 15], mask [count, 5], total_snr [count]).");
+
   py::class_<SimConfig>(m, "SimConfig", "Simulator settings (wdt/sim/config.hpp); defaults as DESIGN.md 3.5.")
       .def(py::init<>())
       .def_readwrite("actuation", &SimConfig::actuation)

@@ -305,6 +305,9 @@ def fig4_totals(pirl_csv: str | Path, nprl_csv: str | Path, out_json: str | Path
                     "solved": sum(int(a[t]["solved"]) for t in common)},
            "nprl": {"log": str(nprl_csv), "episodes": [int(v) for v in tb], "total": int(tb.sum()),
                     "solved": sum(int(b[t]["solved"]) for t in common)}}
+    for m in ("A", "I"):  # the maps of the paper's per-task panels
+        res[f"map_{m}"] = {"pirl": [a.get(f"{m}{i}", {}).get("episodes") for i in range(1, 11)],
+                           "nprl": [b.get(f"{m}{i}", {}).get("episodes") for i in range(1, 11)]}
     Path(out_json).parent.mkdir(parents=True, exist_ok=True)
     Path(out_json).write_text(json.dumps(res, indent=2) + "\n")
     return res
