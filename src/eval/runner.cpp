@@ -96,8 +96,10 @@ BenchResult run_benchmark(const BenchConfig& config) {
   }
   // 2. Tasks: fields (traced with the whole pool, one after another, or read from the cache).
   std::vector<TaskData> tasks;
+  const auto stopping = [&] { return config.stop != nullptr && config.stop->load(); };
   for (const auto& plan : plans) {
     for (int id : config.targets) {
+      if (stopping()) break;  // Ctrl-C while tracing: report what exists (nothing ran yet)
       const auto& targets = plan->spec.targets;
       auto it = std::find_if(targets.begin(), targets.end(), [&](const Target& t) { return t.id == id; });
       if (it == targets.end()) throw Error(plan->spec.file.string(), "targets", "no target with id " + std::to_string(id));
@@ -120,6 +122,7 @@ BenchResult run_benchmark(const BenchConfig& config) {
   // 3. Geodesic fields and fewest actions, one task per worker.
   FewestActionsCache fewest_cache(config.cache_dir / "fewest_actions");
   pool.parallel_for(tasks.size(), [&](std::size_t i) {
+    if (stopping()) return;
     TaskData& t = tasks[i];
     t.geometry = make_task_geometry(*t.plan, t.target_index);
     const auto r = fewest_cache.get(t.plan->grid, t.plan->spec.start,
@@ -129,6 +132,12 @@ BenchResult run_benchmark(const BenchConfig& config) {
     t.info.fewest_actions = std::max(1, r->count);
     t.fewest_plan = std::make_shared<const std::vector<Action>>(r->actions);
   });
+  if (stopping()) {
+    for (const MethodSpec& m : config.methods) result.methods.push_back(m.name);
+    result.interrupted = true;
+    result.prepare_seconds = seconds_since(t0);
+    return result;
+  }
   for (const auto& t : tasks) result.tasks.push_back(t.info);
 
   // 4. Methods.

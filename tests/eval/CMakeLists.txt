@@ -3,6 +3,7 @@ wdt_add_test(eval_map_list_test SOURCES map_list_test.cpp DEPS wdt::eval LABEL u
 wdt_add_test(eval_bench_regression_test SOURCES bench_regression_test.cpp DEPS wdt::eval LABEL regression)
 if(TARGET wdt_bench)
   add_test(NAME wdt_bench_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wdt_bench_cli_test.sh
-           $<TARGET_FILE:wdt_bench> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wdt_bench_cli)
+           $<TARGET_FILE:wdt_bench> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wdt_bench_cli
+           $<$<TARGET_EXISTS:wdt_lcm_echo>:$<TARGET_FILE:wdt_lcm_echo>>)
   set_tests_properties(wdt_bench_cli PROPERTIES LABELS integration)
 endif()

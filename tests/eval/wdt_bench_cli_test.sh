@@ -2,7 +2,7 @@
 # wdt_bench end to end: bad command lines give one-line errors and exit 2; a tiny run writes every
 # report, reports a missing model as missing, and prints Tables I and II.
 set -u
-BENCH="$1"; SRC="$2"; WORK="$3"
+BENCH="$1"; SRC="$2"; WORK="$3"; ECHO="${4:-}"
 rm -rf "$WORK"; mkdir -p "$WORK"
 fail=0
 expect_error() {  # expect_error <fragment> <args...>
@@ -33,5 +33,28 @@ grep -q "Table II" "$WORK/run.txt" || { echo "FAIL: Table II not printed"; fail=
 grep -q "no_such_model.*missing" "$WORK/run/table1.md" || { echo "FAIL: missing model not reported"; fail=1; }
 [[ $(wc -l <"$WORK/run/episodes.csv") -eq 2 ]] || { echo "FAIL: episodes.csv rows"; fail=1; }
 ls "$WORK/run" | grep -q "\.tmp\." && { echo "FAIL: temporary files left"; fail=1; }
+# Telemetry of a real run, to a file:// log, decoded by wdt_lcm_echo: one WDT_EPISODE per episode.
+if [[ -n "$ECHO" ]]; then
+  "$BENCH" --maps P --targets 1,4 --seeds 2 --methods oracle --out "$WORK/lcm" --maps-dir "$SRC/maps" \
+    --models-dir "$SRC/models" --cache-dir "$WORK/cache" --quiet --no-pictures --lcm-step-every 5 \
+    --lcm "file://$WORK/run.lcmlog?mode=w" >/dev/null 2>&1 || { echo "FAIL: telemetry run"; fail=1; }
+  "$ECHO" --lcm "file://$WORK/run.lcmlog?mode=r" --quiet >"$WORK/echo.txt" 2>&1
+  episodes=$(($(wc -l <"$WORK/lcm/episodes.csv") - 1))
+  grep -q "episode=$episodes " "$WORK/echo.txt" || { echo "FAIL: want $episodes episode messages:"; tail -n 2 "$WORK/echo.txt"; fail=1; }
+  grep -Eq "progress=[1-9]" "$WORK/echo.txt" || { echo "FAIL: no progress messages"; fail=1; }
+  grep -Eq "step=[1-9]" "$WORK/echo.txt" || { echo "FAIL: no step messages"; fail=1; }
+fi
+
+# Ctrl-C: stops cleanly, exit 130, and the tables of what finished are written and marked.
+"$BENCH" --maps P..U --seeds 20 --out "$WORK/int" --maps-dir "$SRC/maps" --models-dir "$SRC/models" \
+  --cache-dir "$WORK/cache" --no-lcm --quiet --no-pictures >/dev/null 2>"$WORK/int.err" &
+pid=$!
+sleep 4
+kill -INT $pid
+wait $pid
+rc=$?
+[[ $rc -eq 130 ]] || { echo "FAIL: Ctrl-C exit $rc, want 130"; cat "$WORK/int.err"; fail=1; }
+grep -q "Interrupted" "$WORK/int/table1.md" 2>/dev/null || { echo "FAIL: interrupted run left no marked table1.md"; fail=1; }
+
 [[ $fail -eq 0 ]] && echo "wdt_bench CLI: all checks passed"
 exit $fail
