@@ -96,6 +96,10 @@ def test_pick_positions_deepest_cell_per_state():
     assert p[2][2] == 1 and (p[2][0], p[2][1]) != (8, 5)  # the hole leaves no interior cell
     assert np.isfinite(ascent[p[2][1], p[2][0]]) and link[p[2][1], p[2][0]] == 2
     assert 2 not in interpret.pick_positions(link, np.full(link.shape, np.nan, np.float32))
+    ex = np.zeros(link.shape, bool)
+    ex[4, 3] = True         # excluding the LOS centre moves the pick off it, depth drops to 2
+    q = interpret.pick_positions(link, ascent, exclude=ex)[0]
+    assert q[2] == 2 and (q[0], q[1]) != (3, 4) and not ex[q[1], q[0]]
 
 
 def test_load_policy_wdtm_equals_checkpoint(tmp_path):
@@ -185,6 +189,7 @@ def test_interpret_tiny_end_to_end(tmp_path):
         assert 0.0 <= p["mean_dev_from_aoa_deg"]["sampled"] <= 180.0
         assert p["most_sensitive_feature"] in interpret.FEATURES
     assert js["positions"][2]["nu_t_world_deg"] is not None
+    assert all(p["tx_distance_m"] >= 3.0 for p in js["positions"])
 
 
 def interpret_target_index(plan, tid):

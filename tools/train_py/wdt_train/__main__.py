@@ -77,9 +77,11 @@ def main(argv=None) -> int:
     i.add_argument("--target", type=int, default=7, help="target id whose field has all three link states")
     i.add_argument("--out", default="docs/images", help="folder for fig6*.png and fig6.json")
     i.add_argument("--samples", type=int, default=1000, help="noisy wireless draws per position")
-    i.add_argument("--phi-deg", type=float, default=0.0, help="robot heading (world, deg) at the positions")
+    i.add_argument("--phi-deg", type=float, default=None,
+                   help="robot heading (world, deg) at the positions (default: uniform, one per draw)")
     i.add_argument("--field-cache", default=".cache/wdt/fields", help="on-disk cache of traced fields")
     i.add_argument("--seed", type=int, default=1)
+    i.add_argument("--min-tx-distance", type=float, default=3.0, help="skip cells nearer the Tx than this (m)")
     i.add_argument("--fig4-logs", nargs=2, metavar=("PIRL_CSV", "NPRL_CSV"),
                    help="also write <out>/fig4.json: training episodes per category, PIRL vs NPRL")
 
@@ -111,7 +113,8 @@ def main(argv=None) -> int:
 
         torch.set_num_threads(1)  # the shared 2-core box (see README, Threads)
         summary = interpret.run(a.model, a.map, a.target, a.out, field_cache=a.field_cache, samples=a.samples,
-                                phi=math.radians(a.phi_deg), seed=a.seed)
+                                phi=None if a.phi_deg is None else math.radians(a.phi_deg), seed=a.seed,
+                                min_tx_distance=a.min_tx_distance)
         print(interpret.format_summary(summary))
         if a.fig4_logs:
             print(interpret.fig4_totals(a.fig4_logs[0], a.fig4_logs[1], f"{a.out}/fig4.json"))

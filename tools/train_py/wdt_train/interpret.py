@@ -6,7 +6,8 @@ link-state region, see pick_positions) the simulator's wireless measurement is d
 times (wdt._native.observe_wireless: the C++ noise model of wdt/sim/sensors.hpp, SNR 1 dB, angles
 2 deg on LOS paths / 4 deg on NLOS paths). Each draw goes through the policy as the first decision
 of an episode (fresh hidden state, pose (0, 0, 0), prev (-1, 0)) with the robot facing `phi`
-(world). Outputs, into `out`:
+(world), or, by default (phi None), a heading drawn uniformly per draw: the trained policies'
+choices depend strongly on the heading, so one fixed heading shows one slice of the behaviour. Outputs, into `out`:
 
 - fig6{a,b,c}_<state>.png: histograms of the world-frame moving direction phi + heading(k), k
   sampled from the softmax and k = argmax, against the strongest path's noise-free AoA (world) and
@@ -135,17 +136,21 @@ def _erode_depth(region: np.ndarray, max_depth: int = 20) -> np.ndarray:
     return depth
 
 
-def pick_positions(link: np.ndarray, ascent: np.ndarray) -> dict[int, tuple[int, int, int]]:
+def pick_positions(link: np.ndarray, ascent: np.ndarray,
+                   exclude: np.ndarray | None = None) -> dict[int, tuple[int, int, int]]:
     """Link state -> (ix, iy, depth): the cell of that state farthest (Chebyshev, in cells) from any
     cell of another state, outage or untraced cell; ties go to the cell nearest the region's
     centroid, then the lowest row-major index (deterministic). A 2+-NLOS cell must also have a
-    defined nu_t. States absent from the field are missing from the result."""
+    defined nu_t. Cells where `exclude` (bool [H, W]) is set count as outside every region. States
+    absent from the field are missing from the result."""
     out = {}
     h, w = link.shape
     for s in (0, 1, 2):
         region = link == s
         if s == 2:
             region &= np.isfinite(ascent)
+        if exclude is not None:
+            region &= ~exclude
         if not region.any():
             continue
         depth = _erode_depth(region)
@@ -206,8 +211,8 @@ def _plot_grad(path: Path, title: str, g: np.ndarray) -> None:
 
 
 def run(model: str | Path, map_file: str | Path, target_id: int, out: str | Path,
-        field_cache: str = ".cache/wdt/fields", samples: int = 1000, phi: float = 0.0,
-        seed: int = 1, tracer_rays: int | None = None) -> dict:
+        field_cache: str = ".cache/wdt/fields", samples: int = 1000, phi: float | None = None,
+        seed: int = 1, tracer_rays: int | None = None, min_tx_distance: float = 3.0) -> dict:
     """The whole experiment (module docstring); returns the summary written to <out>/fig6.json."""
     import matplotlib
 
@@ -225,7 +230,14 @@ def run(model: str | Path, map_file: str | Path, target_id: int, out: str | Path
     link = np.asarray(field.link_state())
     ascent = np.asarray(field.snr_ascent())
     ox, oy, cell, _, _ = field.grid
-    picks = pick_positions(link, ascent)
+    # Cells near the Tx are excluded: there an episode is all but over (success radius 0.5 m), and
+    # the LOS region's deepest cell would otherwise sit next to the Tx.
+    h, w = link.shape
+    cx = ox + (np.arange(w) + 0.5) * cell
+    cy = oy + (np.arange(h) + 0.5) * cell
+    tx = field.tx
+    near = np.hypot(cx[None, :] - tx[0], cy[:, None] - tx[1]) < float(min_tx_distance)
+    picks = pick_positions(link, ascent, exclude=near)
     missing = [STATE_NAMES[s] for s in (0, 1, 2) if s not in picks]
     if missing:
         raise ValueError(f"{map_file}: target {target_id}: the field has no {', '.join(missing)} cell; pick another --target")
@@ -235,7 +247,8 @@ def run(model: str | Path, map_file: str | Path, target_id: int, out: str | Path
     scales = _input_scales(net)
     gen = torch.Generator().manual_seed(int(seed))
     summary = {"model": str(model), "policy": cfg.get("policy"), "map": str(map_file), "target": int(target_id),
-               "samples": int(samples), "phi_deg": math.degrees(phi), "seed": int(seed),
+               "samples": int(samples), "phi_deg": None if phi is None else math.degrees(phi), "seed": int(seed),
+               "min_tx_distance_m": float(min_tx_distance), "tx_xy_m": [float(field.tx[0]), float(field.tx[1])],
                "gradient": "mean |d log pi(argmax | o) / d x_norm|, x_norm = raw * scale (angles / pi, SNR / 50 dB)",
                "features": FEATURES, "positions": []}
     for s, (ix, iy, depth) in sorted(picks.items()):
@@ -244,21 +257,31 @@ def run(model: str | Path, map_file: str | Path, target_id: int, out: str | Path
         aoa = float(ch["paths"][0][1])
         nu = float(ascent[iy, ix])
         nu_opt = nu if np.isfinite(nu) else None
-        feats, mask, total = n.observe_wireless(field, x, y, phi, n.WirelessNoise(),
-                                                (int(seed) * 1000003 + s) & 0xFFFFFFFFFFFFFFFF, int(samples))
+        base_seed = (int(seed) * 1000003 + s) & 0xFFFFFFFFFFFFFFFF
+        if phi is None:
+            # A heading per draw, uniform: the robot may reach the cell facing any way.
+            phis = np.random.default_rng(base_seed).uniform(-np.pi, np.pi, int(samples))
+            draws = [n.observe_wireless(field, x, y, float(p), n.WirelessNoise(), base_seed + 1 + i, 1)
+                     for i, p in enumerate(phis)]
+            feats, mask, total = (np.concatenate([d[j] for d in draws]) for j in range(3))
+        else:
+            phis = np.full(int(samples), float(phi))
+            feats, mask, total = n.observe_wireless(field, x, y, float(phi), n.WirelessNoise(), base_seed, int(samples))
         obs = first_decision_obs(feats, mask, total)
         with torch.no_grad():
             logits = net(obs, net.initial_state(int(samples)))[0]
         probs = torch.softmax(logits, dim=-1)
         k_s = torch.multinomial(probs, 1, generator=gen).squeeze(1)
         k_a = logits.argmax(dim=-1)
-        d_s = wrap(phi + heading_of_bin(k_s.numpy()).astype(np.float64))
-        d_a = wrap(phi + heading_of_bin(k_a.numpy()).astype(np.float64))
+        d_s = wrap(phis + heading_of_bin(k_s.numpy()).astype(np.float64))
+        d_a = wrap(phis + heading_of_bin(k_a.numpy()).astype(np.float64))
         grads = input_gradients(net, obs, k_a, scales).mean(axis=0)
         letter_h, letter_g = "abc"[s], "def"[s]
         title = (f"{cfg.get('policy', '?')} {Path(map_file).stem}{target_id} {STATE_NAMES[s]} cell ({ix}, {iy}) "
-                 f"= ({x:.2f}, {y:.2f}) m, {samples} draws")
-        _plot_hist(out / f"fig6{letter_h}_{STATE_KEYS[s]}.png", title, phi, d_s, d_a, aoa, nu_opt, HEADING_BINS)
+                 f"= ({x:.2f}, {y:.2f}) m, {samples} draws, "
+                 + ("heading uniform" if phi is None else f"heading {math.degrees(phi):.0f} deg"))
+        _plot_hist(out / f"fig6{letter_h}_{STATE_KEYS[s]}.png", title, 0.0 if phi is None else phi, d_s, d_a, aoa,
+                   nu_opt, HEADING_BINS)
         _plot_grad(out / f"fig6{letter_g}_{STATE_KEYS[s]}_grad.png", f"{cfg.get('policy', '?')} {STATE_NAMES[s]}: input sensitivity", grads)
 
         def dev(d, ref):
@@ -267,12 +290,13 @@ def run(model: str | Path, map_file: str | Path, target_id: int, out: str | Path
         top = int(np.argmax(grads))
         summary["positions"].append({
             "link_state": STATE_NAMES[s], "cell": [ix, iy], "xy_m": [x, y], "region_depth_cells": depth,
+            "tx_distance_m": float(math.hypot(x - field.tx[0], y - field.tx[1])),
             "n_paths": len(ch["paths"]), "total_snr_db": float(ch["total_snr_db"]),
             "aoa1_world_deg": math.degrees(aoa), "nu_t_world_deg": None if nu_opt is None else math.degrees(nu),
             "mean_dev_from_aoa_deg": {"sampled": dev(d_s, aoa), "argmax": dev(d_a, aoa)},
             "mean_dev_from_nu_deg": {"sampled": dev(d_s, nu_opt), "argmax": dev(d_a, nu_opt)},
-            "argmax_mode_world_deg": float(np.degrees(wrap(phi + heading_of_bin(int(torch.mode(k_a).values))))),
-            "argmax_share_of_mode": float((k_a == torch.mode(k_a).values).float().mean()),
+            "argmax_world_circular_mean_deg": float(np.degrees(np.arctan2(np.sin(d_a).mean(), np.cos(d_a).mean()))),
+            "argmax_world_resultant_length": float(np.hypot(np.sin(d_a).mean(), np.cos(d_a).mean())),
             "uniform_expected_dev_deg": 90.0,
             "most_sensitive_feature": FEATURES[top],
             "gradient": {f: float(v) for f, v in zip(FEATURES, grads)},
