@@ -137,11 +137,11 @@ else:
 
 
 @pytest.mark.skipif(native is None, reason=REASON or "no native")
-def test_observe_wireless_noise_statistics():
+def test_observe_wireless_noise_statistics(tmp_path):
     """The binding draws the C++ noise model: at a LOS cell, AoA_1 spread 2 deg, SNR spread 1 dB."""
     plan = native.load_floor_plan(str(ROOT / "maps" / "A.yaml"))
     cache = ROOT / ".cache" / "wdt" / "fields"
-    field = native.load_or_trace_field(plan, 0, str(cache) if cache.exists() else "")
+    field = native.load_or_trace_field(plan, 0, str(cache) if cache.exists() else str(tmp_path))
     link = np.asarray(field.link_state())
     ys, xs = np.nonzero(link == 0)
     ix, iy = int(xs[len(xs) // 2]), int(ys[len(ys) // 2])
