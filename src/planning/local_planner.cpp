@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 
 #include "planning/map_cost.hpp"
@@ -21,6 +22,9 @@ void LocalPlanner::reset() {
   collision_pending_ = false;
   have_subgoal_ = false;
   path_.clear();
+  path_at_ = 0;
+  since_plan_ = 0;
+  last_turn_ = 0;
 }
 
 bool LocalPlanner::hard_obstacle(const MapView& map, int ix, int iy) const {
@@ -40,7 +44,55 @@ bool LocalPlanner::blocked(const MapView& map, int ix, int iy) const {
   return false;
 }
 
+bool LocalPlanner::snap_goal(const MapView& map, const Vec2& pos, Vec2& goal) const {
+  const GridIndex g = spec_.cell_of(goal);
+  const int r = static_cast<int>(std::ceil(options_.goal_snap_radius / spec_.cell));
+  double best = std::numeric_limits<double>::infinity();
+  bool found = false;
+  Vec2 out = goal;
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const GridIndex c{g.ix + dx, g.iy + dy};
+      if (!spec_.contains(c)) continue;
+      const Vec2 centre = spec_.center(c);
+      const double d = (centre - goal).norm();
+      if (d > options_.goal_snap_radius + 1e-9 || blocked(map, c.ix, c.iy)) continue;
+      // Nearest to the subgoal; among equals (within a tenth of a cell) nearest to the robot.
+      const double key = d + 0.1 * spec_.cell * std::min(1.0, (centre - pos).norm() / (options_.goal_snap_radius + spec_.cell));
+      if (key < best) {
+        best = key;
+        out = centre;
+        found = true;
+      }
+    }
+  }
+  if (found) goal = out;
+  return found;
+}
+
+bool LocalPlanner::reuse_path(const MapView& map, GridIndex start, GridIndex goal) {
+  if (path_.size() < 2 || path_.back() != goal || since_plan_ + 1 >= options_.replan_every) return false;
+  // The robot's cell must be on the rest of the path (a small look-ahead window from the last one).
+  std::size_t at = path_.size();
+  for (std::size_t i = path_at_; i < path_.size() && i < path_at_ + 6; ++i) {
+    if (path_[i] == start) {
+      at = i;
+      break;
+    }
+  }
+  if (at >= path_.size() - 1) return false;
+  for (std::size_t i = at + 1; i + 1 < path_.size(); ++i)
+    if (blocked(map, path_[i].ix, path_[i].iy)) return false;
+  if (hard_obstacle(map, goal.ix, goal.iy)) return false;
+  path_at_ = at;
+  ++since_plan_;
+  return true;
+}
+
 bool LocalPlanner::plan(const MapView& map, GridIndex start, GridIndex goal) {
+  ++plans_;
+  since_plan_ = 0;
+  path_at_ = 0;
   const std::size_t n = spec_.size();
   if (g_.size() != n) {
     g_.assign(n, 0.0f);
@@ -117,20 +169,26 @@ bool LocalPlanner::line_free(const MapView& map, const Vec2& a, const Vec2& b, G
   return true;
 }
 
-PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map, const Vec2& subgoal) {
+PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map, const Vec2& subgoal_in) {
   if (!(map.spec == spec_)) {
     spec_ = map.spec;
     overlay_.assign(spec_.size(), 0);
     inflate_offsets_ = detail::inflation_offsets(options_.inflation_radius, spec_.cell);
     g_.clear();
   }
-  if (!have_subgoal_ || (subgoal - last_subgoal_).norm() > options_.goal_tolerance) {
+  if (!have_subgoal_ || (subgoal_in - last_subgoal_).norm() > options_.goal_tolerance) {
     collisions_ = 0;  // a new subgoal gets a fresh collision budget
     have_subgoal_ = true;
-    last_subgoal_ = subgoal;
+    last_subgoal_ = subgoal_in;
   }
   PlannerDecision out;
   const Vec2 pos = pose.position();
+  Vec2 subgoal = subgoal_in;
+  if (options_.goal_snap_radius > 0.0) {
+    const GridIndex g = spec_.cell_of(subgoal);
+    if (spec_.contains(g) && blocked(map, g.ix, g.iy) && !snap_goal(map, pos, subgoal)) subgoal = subgoal_in;
+  }
+  planned_goal_ = subgoal;
   if ((subgoal - pos).norm() <= options_.goal_tolerance) {
     out.status = PlannerStatus::kReached;
     return out;
@@ -139,18 +197,20 @@ PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map,
   if (collisions_ >= options_.max_collisions) return out;
   const GridIndex start = spec_.cell_of(pos), goal = spec_.cell_of(subgoal);
   if (!spec_.contains(start) || !spec_.contains(goal) || hard_obstacle(map, goal.ix, goal.iy)) return out;
-  if (!plan(map, start, goal)) return out;
+  if (!reuse_path(map, start, goal) && !plan(map, start, goal)) return out;
 
   // Path length and the waypoint: the farthest path point within the lookahead that the robot
   // sees along free cells (the subgoal itself for the last cell).
+  // A reused path is read from the robot's cell on it (path_at_), a fresh one from its start.
+  const std::size_t base = path_at_;
   double length = 0.0;
-  for (std::size_t i = 1; i < path_.size(); ++i)
+  for (std::size_t i = base + 1; i < path_.size(); ++i)
     length += spec_.cell * std::hypot(path_[i].ix - path_[i - 1].ix, path_[i].iy - path_[i - 1].iy);
   Vec2 wp = subgoal;
-  if (path_.size() > 1) {
-    for (std::size_t i = path_.size() - 1; i >= 1; --i) {
+  if (path_.size() > base + 1) {
+    for (std::size_t i = path_.size() - 1; i >= base + 1; --i) {
       const Vec2 pt = i + 1 == path_.size() ? subgoal : spec_.center(path_[i]);
-      if (i > 1 && ((pt - pos).norm() > options_.lookahead || !line_free(map, pos, pt, start))) continue;
+      if (i > base + 1 && ((pt - pos).norm() > options_.lookahead || !line_free(map, pos, pt, start))) continue;
       wp = pt;
       break;
     }
@@ -158,7 +218,11 @@ PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map,
   const double err = angle_diff(azimuth(Vec2(wp - pos)), pose.phi);
   out.status = PlannerStatus::kAct;
   out.path_length = length;
-  if (std::abs(err) > 0.5 * kTurnStep) {
+  // Hysteresis: reversing the previous turn needs a full turn step of error, else heading noise
+  // rocks the robot left-right around the +-5 deg band.
+  const double left_band = last_turn_ < 0 ? kTurnStep : 0.5 * kTurnStep;
+  const double right_band = last_turn_ > 0 ? kTurnStep : 0.5 * kTurnStep;
+  if (err > left_band || err < -right_band) {
     out.action = err > 0.0 ? Action::kLeft : Action::kRight;
   } else if (collision_pending_) {
     // The same forward just failed: turn instead, toward the waypoint's side.
@@ -167,6 +231,7 @@ PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map,
     out.action = Action::kForward;
   }
   collision_pending_ = false;
+  last_turn_ = out.action == Action::kLeft ? 1 : (out.action == Action::kRight ? -1 : 0);
   return out;
 }
 

@@ -18,6 +18,13 @@ struct LocalPlannerOptions {
   double goal_tolerance = 0.25;      ///< m; "reached" when the position is this close
   double lookahead = 1.0;            ///< m; farthest path point steered at (line of sight)
   int max_collisions = 6;            ///< collisions per subgoal before "blocked"
+  /// m; a subgoal whose cell is blocked (obstacle or inflated) is moved to the nearest free cell
+  /// within this radius (nearest to the subgoal, then to the robot); 0: such a subgoal is blocked.
+  double goal_snap_radius = 0.0;
+  /// Calls between forced A* re-plans. In between, the last path is reused while the subgoal is the
+  /// same, the robot's cell is on it and none of its remaining cells has become blocked; 1 re-plans
+  /// on every call.
+  int replan_every = 1;
 };
 
 enum class PlannerStatus : std::uint8_t {
@@ -41,7 +48,8 @@ class LocalPlanner {
 
   /// Plans from the estimated pose to the subgoal (both odometry frame, m) on the map and returns
   /// the next action: turn toward the next waypoint while the heading error exceeds half a turn
-  /// step (5 deg), else forward. Re-plans on every call (see docs for the cost).
+  /// step (5 deg; a full step to reverse the previous turn), else forward. Re-plans as
+  /// options.replan_every says.
   PlannerDecision next_action(const Pose2& pose, const MapView& map, const Vec2& subgoal);
 
   /// The robot's forward from `pose` failed (collision flag): marks the first map cell ahead of
@@ -50,8 +58,12 @@ class LocalPlanner {
   /// next_action() call; ignored before the first.
   void report_collision(const Pose2& pose);
 
-  /// Cells of the last A* path, start first.
+  /// Cells of the last A* path, start first (a reused path keeps its original start).
   const std::vector<GridIndex>& path() const { return path_; }
+  /// A* searches run since construction (for profiling and tests).
+  std::int64_t plans() const { return plans_; }
+  /// The subgoal actually planned to by the last next_action (after snapping), odometry frame.
+  const Vec2& planned_goal() const { return planned_goal_; }
   const LocalPlannerOptions& options() const { return options_; }
 
  private:
@@ -59,6 +71,8 @@ class LocalPlanner {
   bool hard_obstacle(const MapView& map, int ix, int iy) const;
   bool plan(const MapView& map, GridIndex start, GridIndex goal);
   bool line_free(const MapView& map, const Vec2& a, const Vec2& b, GridIndex start) const;
+  bool snap_goal(const MapView& map, const Vec2& pos, Vec2& goal) const;
+  bool reuse_path(const MapView& map, GridIndex start, GridIndex goal);
 
   LocalPlannerOptions options_;
   GridSpec spec_;
@@ -69,6 +83,11 @@ class LocalPlanner {
   bool have_subgoal_ = false;
   Vec2 last_subgoal_{0.0, 0.0};
   std::vector<GridIndex> path_;
+  std::size_t path_at_ = 0;        ///< index of the robot's cell in path_ at the last call
+  int since_plan_ = 0;             ///< calls since the last A* search
+  int last_turn_ = 0;              ///< +1 the last action was kLeft, -1 kRight, 0 forward
+  std::int64_t plans_ = 0;
+  Vec2 planned_goal_{0.0, 0.0};
   // A* scratch, reused between calls.
   std::vector<float> g_;
   std::vector<std::int32_t> parent_;

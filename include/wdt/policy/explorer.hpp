@@ -13,9 +13,16 @@ namespace wdt {
 /// The robot's map as a planning view (mapping must be on).
 MapView robot_map_view(const RobotView& view);
 
+/// Local-planner options the navigators walk with: a subgoal in an (inflated) obstacle moves to
+/// the nearest free cell within 0.5 m, and A* re-plans only when the path is invalidated or every
+/// 6 calls (docs/planning.md "Local planner": the map changes little per step).
+LocalPlannerOptions navigator_planner_options();
+
 /// Walks primitive actions toward a goal with the local planner; counts steps per goal.
 class GoalWalker {
  public:
+  GoalWalker() : planner_(navigator_planner_options()) {}
+  explicit GoalWalker(const LocalPlannerOptions& options) : planner_(options) {}
   void reset() {
     planner_.reset();
     goal_.reset();
@@ -46,11 +53,15 @@ class FrontierExplorer {
   /// Next exploration action.
   Action next(RobotView& view);
   GoalWalker& walker() { return walker_; }
+  /// Frontier searches run since the last reset (for profiling and tests).
+  int frontier_searches() const { return searches_; }
 
  private:
   GoalWalker walker_;
   Rng rng_;
-  int replan_every_ = 12;
+  int replan_every_ = 12;  ///< primitive actions between checks that the goal is still a frontier
+  int searches_ = 0;
+  bool excursion_ = false;  ///< the goal is a random excursion, not a frontier
 };
 
 }  // namespace wdt

@@ -25,6 +25,7 @@ struct WanOptions {
   int max_steps_per_subgoal = 12;
   int loop_visits = 15;            ///< visits of one cell that trigger the escape ([5])
   int escape_steps = 20;           ///< primitive actions of exploration after an escape
+  int switch_after = 3;            ///< consecutive contrary predictions that switch follow / explore
 };
 
 class WanNavigator final : public Navigator {
@@ -47,8 +48,13 @@ class WanNavigator final : public Navigator {
   std::vector<float*> output_ptrs_;
   GoalWalker aoa_walker_;
   FrontierExplorer explorer_;
-  std::map<std::pair<int, int>, int> visits_;
+  std::map<std::pair<int, int>, int> visits_;  ///< entries per 0.25 m cell (odometry frame)
+  std::pair<int, int> last_cell_{0, 0};
+  bool have_cell_ = false;
   int escape_left_ = 0;
+  bool following_ = false;  ///< AoA following (predicted LOS / 1-NLOS) vs exploration
+  bool have_mode_ = false;
+  int streak_ = 0;          ///< consecutive predictions contrary to the current mode
 };
 
 }  // namespace wdt
