@@ -10,8 +10,9 @@
 namespace wdt {
 
 struct VslamOptions {
-  int look_every = 4;      ///< primitive actions between camera frames while exploring
-  int look_every_goto = 6; ///< while going to a sighted target
+  int look_every = 8;      ///< primitive actions between camera frames while exploring (also
+                           ///< after every 30 deg of turning since the last frame)
+  int look_every_goto = 8; ///< while going to a sighted target (every 2 within 1.5 m of it)
 };
 
 class VslamNavigator final : public Navigator {
@@ -25,12 +26,14 @@ class VslamNavigator final : public Navigator {
   const std::optional<Vec2>& target_estimate() const { return target_; }
 
  private:
+  void sighting(RobotView& view);  ///< one camera frame; updates the target estimate if seen
   std::string name_ = "vslam";
   VslamOptions options_;
   FrontierExplorer explorer_;
   GoalWalker goto_;
   std::optional<Vec2> target_;
-  int since_look_ = 1 << 20;
+  int since_look_ = 0;
+  double last_look_phi_ = 0.0;  ///< estimated heading at the last frame, rad
   int spin_left_ = 0;
 };
 
