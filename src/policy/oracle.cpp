@@ -12,23 +12,28 @@ void OracleNavigator::reset(const TaskContext& context, RobotView& view) {
   ctx_ = context;
   const World& w = view.privileged();
   const FloorPlan& plan = *context.task->plan;
+  std::vector<Action> actions;
   if (context.fewest_plan) {
-    plan_ = *context.fewest_plan;
+    actions = *context.fewest_plan;
   } else {
     const auto r = fewest_actions(plan.grid, w.true_pose(), context.task->target().position);
     if (!r) throw Error(plan.spec.file.string(), "targets", "the oracle finds no path to the target");
-    plan_ = r->actions;
+    actions = r->actions;
   }
-  poses_ = {w.true_pose()};
-  path_ = {w.true_pose().position()};
-  for (Action a : plan_) {
-    poses_.push_back(apply_action(poses_.back(), a, w.config().forward_step, w.config().turn_step));
-    if (a == Action::kForward) path_.push_back(poses_.back().position());
-  }
-  // Aim past the target so the last stretch is tracked too.
+  follow(std::move(actions), w.true_pose(), w.config());
   next_ = 0;
   progress_ = 0;
   on_plan_ = true;
+}
+
+void OracleNavigator::follow(std::vector<Action> plan, const Pose2& from, const SimConfig& config) {
+  plan_ = std::move(plan);
+  poses_ = {from};
+  path_ = {from.position()};
+  for (Action a : plan_) {
+    poses_.push_back(apply_action(poses_.back(), a, config.forward_step, config.turn_step));
+    if (a == Action::kForward) path_.push_back(poses_.back().position());
+  }
 }
 
 NavCommand OracleNavigator::act(RobotView& view) {
@@ -82,13 +87,7 @@ NavCommand OracleNavigator::act(RobotView& view) {
   if (++blocked_ >= 2) {
     blocked_ = 0;
     if (const auto r = fewest_actions(grid, p, ctx_.task->target().position)) {
-      plan_ = r->actions;
-      poses_ = {p};
-      path_ = {p.position()};
-      for (Action a : plan_) {
-        poses_.push_back(apply_action(poses_.back(), a, w.config().forward_step, w.config().turn_step));
-        if (a == Action::kForward) path_.push_back(poses_.back().position());
-      }
+      follow(r->actions, p, w.config());
       next_ = 0;
       progress_ = 0;
       on_plan_ = true;

@@ -17,6 +17,8 @@ class OracleNavigator final : public Navigator {
   NavCommand act(RobotView& view) override;
 
  private:
+  /// Makes `plan` from pose `from` the plan to follow (noise-free poses and path).
+  void follow(std::vector<Action> plan, const Pose2& from, const SimConfig& config);
   std::string name_ = "oracle";
   TaskContext ctx_;
   std::vector<Action> plan_;      ///< fewest-actions sequence from the start
