@@ -20,20 +20,28 @@ PolicyInputs policy_inputs(const World& world) {
   return in;
 }
 
+std::vector<int> bind_input_groups(const Model& model, std::span<const InputGroupSpec> groups, const std::string& file) {
+  std::string names;
+  for (const auto& g : groups) names += (names.empty() ? "" : ", ") + std::string(g.name);
+  if (model.inputs().size() != groups.size()) throw Error(file, "inputs", "expected exactly the input groups " + names);
+  std::vector<int> slots;
+  for (const auto& g : groups) {
+    const int idx = model.input_index(g.name);
+    if (idx < 0) throw Error(file, "inputs", std::string("missing input group '") + g.name + "' (expected " + names + ")");
+    if (model.inputs()[static_cast<std::size_t>(idx)].size != g.size)
+      throw Error(file, std::string("inputs.") + g.name, "expected " + std::to_string(g.size) + " features");
+    slots.push_back(idx);
+  }
+  return slots;
+}
+
 LearnedPolicy load_learned_policy(const std::filesystem::path& file) {
   LearnedPolicy p;
   p.model = load_model(file);
   const std::string src = file.string();
-  static constexpr const char* kNames[5] = {"wireless", "mask", "total_snr", "pose", "prev"};
-  static constexpr int kSizes[5] = {15, 5, 1, 3, 2};
-  if (p.model->inputs().size() != 5) throw Error(src, "inputs", "a policy needs exactly the 5 groups wireless, mask, total_snr, pose, prev");
-  for (int i = 0; i < 5; ++i) {
-    const int idx = p.model->input_index(kNames[i]);
-    if (idx < 0) throw Error(src, "inputs", std::string("missing input group '") + kNames[i] + "'");
-    if (p.model->inputs()[static_cast<std::size_t>(idx)].size != kSizes[i])
-      throw Error(src, std::string("inputs.") + kNames[i], "expected " + std::to_string(kSizes[i]) + " features");
-    p.input_slot[static_cast<std::size_t>(i)] = idx;
-  }
+  static constexpr InputGroupSpec kGroups[5] = {{"wireless", 15}, {"mask", 5}, {"total_snr", 1}, {"pose", 3}, {"prev", 2}};
+  const std::vector<int> slots = bind_input_groups(*p.model, kGroups, src);
+  std::copy(slots.begin(), slots.end(), p.input_slot.begin());
   try {
     const auto meta = nlohmann::json::parse(p.model->metadata_json());
     p.heading_bins = meta.value("heading_bins", 24);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "wdt/core/error.hpp"
+#include "wdt/policy/learned.hpp"
 
 namespace wdt {
 
@@ -11,16 +12,9 @@ LinkStateClassifier load_link_state_classifier(const std::filesystem::path& file
   LinkStateClassifier c;
   c.model = load_model(file);
   const std::string src = file.string();
-  static constexpr const char* kNames[3] = {"wireless", "mask", "total_snr"};
-  static constexpr int kSizes[3] = {15, 5, 1};
-  if (c.model->inputs().size() != 3) throw Error(src, "inputs", "the classifier needs exactly wireless, mask, total_snr");
-  for (int i = 0; i < 3; ++i) {
-    const int idx = c.model->input_index(kNames[i]);
-    if (idx < 0) throw Error(src, "inputs", std::string("missing input group '") + kNames[i] + "'");
-    if (c.model->inputs()[static_cast<std::size_t>(idx)].size != kSizes[i])
-      throw Error(src, std::string("inputs.") + kNames[i], "expected " + std::to_string(kSizes[i]) + " features");
-    c.input_slot[static_cast<std::size_t>(i)] = idx;
-  }
+  static constexpr InputGroupSpec kGroups[3] = {{"wireless", 15}, {"mask", 5}, {"total_snr", 1}};
+  const std::vector<int> slots = bind_input_groups(*c.model, kGroups, src);
+  std::copy(slots.begin(), slots.end(), c.input_slot.begin());
   c.logits_output = c.model->output_index("logits");
   if (c.logits_output < 0 || c.model->outputs()[static_cast<std::size_t>(c.logits_output)].size != 3)
     throw Error(src, "outputs", "needs an output 'logits' of 3 classes");

@@ -7,6 +7,8 @@
 /// argmax is executed as a decision step (the local planner walks a subgoal along it).
 #include <array>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "wdt/nn/model.hpp"
 #include "wdt/policy/navigator.hpp"
@@ -23,6 +25,16 @@ struct PolicyInputs {
 };
 /// Reads the robot's senses from a world, as VecEnv does for its observation rows.
 PolicyInputs policy_inputs(const World& world);
+
+/// One observation group a navigator feeds a model: its name and feature count.
+struct InputGroupSpec {
+  const char* name;
+  int size;
+};
+/// Checks that `model` (read from `file`) has exactly these input groups with these sizes and
+/// returns, per group in the given order, its index among the model's inputs. Throws Error naming
+/// the file and the group otherwise.
+std::vector<int> bind_input_groups(const Model& model, std::span<const InputGroupSpec> groups, const std::string& file);
 
 /// A loaded policy: the model plus what the navigator needs from its metadata.
 struct LearnedPolicy {
