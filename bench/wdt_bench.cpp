@@ -12,6 +12,7 @@
 #include <memory>
 #include <sstream>
 
+#include "wdt/core/cli.hpp"
 #include "wdt/core/error.hpp"
 #include "wdt/core/log.hpp"
 #include "wdt/eval/map_list.hpp"
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  try {
+  return wdt::run_tool("wdt_bench", [&] {
     cfg.maps = wdt::parse_map_list(maps);
     cfg.targets = wdt::parse_target_list(targets);
     if (cfg.seeds < 1) throw wdt::Error("", "--seeds", "must be at least 1");
@@ -143,11 +144,5 @@ int main(int argc, char** argv) {
                  result.fields_cached, result.run_seconds > 0 ? static_cast<double>(result.records.size()) / result.run_seconds : 0.0,
                  out.c_str());
     return result.interrupted ? 130 : 0;
-  } catch (const wdt::Error& e) {
-    std::fprintf(stderr, "wdt_bench: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "wdt_bench: error: %s\n", e.what());
-    return 2;
-  }
+  });
 }

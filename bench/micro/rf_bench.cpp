@@ -75,17 +75,7 @@ void BM_RawIntersect1(benchmark::State& state) {
     const auto& [o, d] = rays[i++ & (rays.size() - 1)];
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    RTCRayHit rh{};
-    rh.ray.org_x = static_cast<float>(o.x());
-    rh.ray.org_y = static_cast<float>(o.y());
-    rh.ray.org_z = static_cast<float>(o.z());
-    rh.ray.dir_x = static_cast<float>(d.x());
-    rh.ray.dir_y = static_cast<float>(d.y());
-    rh.ray.dir_z = static_cast<float>(d.z());
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = 1e30f;
-    rh.ray.mask = 0xFFFFFFFFu;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    RTCRayHit rh = wdt::detail::make_ray_hit(o, d, 0.0f, 1e30f);
     rtcIntersect1(rtc, &ctx, &rh);
     hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID ? 1 : 0;
   }

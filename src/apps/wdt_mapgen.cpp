@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "wdt/core/cli.hpp"
 #include "wdt/core/error.hpp"
 #include "wdt/mapgen/generator.hpp"
 #include "wdt/mapgen/map_writer.hpp"
@@ -74,7 +75,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "wdt_mapgen: error: %s\n", e.what());
     return 2;
   }
-  try {
+  return wdt::run_tool("wdt_mapgen", [&] {
     const int modes = (maps.empty() ? 0 : 1) + (topology.empty() ? 0 : 1) + (check.empty() ? 0 : 1);
     if (modes != 1) throw wdt::Error("give exactly one of --maps LIST, --topology NAME (with --seed), --check DIR");
     if (!check.empty()) {
@@ -93,8 +94,5 @@ int main(int argc, char** argv) {
     const wdt::GeneratedMap m = wdt::generate_map(seed, *t, name, "");
     print_written(m, wdt::write_map_files(m, out));
     return 0;
-  } catch (const wdt::Error& e) {
-    std::fprintf(stderr, "wdt_mapgen: error: %s\n", e.what());
-    return 2;
-  }
+  });
 }

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "wdt/core/cli.hpp"
 #include "wdt/core/error.hpp"
 #include "wdt/core/file_io.hpp"
 #include "wdt/core/rng.hpp"
@@ -176,13 +177,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const wdt::Error& e) {
-    std::fprintf(stderr, "wdt_targets: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "wdt_targets: error: %s\n", e.what());
-    return 2;
-  }
+  return wdt::run_tool("wdt_targets", [&] { return run(argc, argv); });
 }

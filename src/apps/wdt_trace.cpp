@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "wdt/core/cli.hpp"
 #include "wdt/core/error.hpp"
 #include "wdt/core/progress.hpp"
 #include "wdt/core/thread_pool.hpp"
@@ -109,13 +110,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const wdt::Error& e) {
-    std::fprintf(stderr, "wdt_trace: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "wdt_trace: error: %s\n", e.what());
-    return 2;
-  }
+  return wdt::run_tool("wdt_trace", [&] { return run(argc, argv); });
 }

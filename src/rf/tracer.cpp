@@ -52,21 +52,7 @@ inline RawHit raw_intersect(RTCScene scene, const Vec3& o, const Vec3& d, double
                             double tfar) {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  RTCRayHit rh;
-  rh.ray.org_x = static_cast<float>(o.x());
-  rh.ray.org_y = static_cast<float>(o.y());
-  rh.ray.org_z = static_cast<float>(o.z());
-  rh.ray.dir_x = static_cast<float>(d.x());
-  rh.ray.dir_y = static_cast<float>(d.y());
-  rh.ray.dir_z = static_cast<float>(d.z());
-  rh.ray.tnear = static_cast<float>(tnear);
-  rh.ray.tfar = static_cast<float>(tfar);
-  rh.ray.time = 0.0f;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = detail::make_ray_hit(o, d, static_cast<float>(tnear), static_cast<float>(tfar));
   rtcIntersect1(scene, &ctx, &rh);
   RawHit out;
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return out;
@@ -79,19 +65,7 @@ inline RawHit raw_intersect(RTCScene scene, const Vec3& o, const Vec3& d, double
 inline bool raw_occluded(RTCScene scene, const Vec3& o, const Vec3& d, double tnear, double tfar) {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  RTCRay ray;
-  ray.org_x = static_cast<float>(o.x());
-  ray.org_y = static_cast<float>(o.y());
-  ray.org_z = static_cast<float>(o.z());
-  ray.dir_x = static_cast<float>(d.x());
-  ray.dir_y = static_cast<float>(d.y());
-  ray.dir_z = static_cast<float>(d.z());
-  ray.tnear = static_cast<float>(tnear);
-  ray.tfar = static_cast<float>(tfar);
-  ray.time = 0.0f;
-  ray.mask = 0xFFFFFFFFu;
-  ray.id = 0;
-  ray.flags = 0;
+  RTCRay ray = detail::make_ray(o, d, static_cast<float>(tnear), static_cast<float>(tfar));
   rtcOccluded1(scene, &ctx, &ray);
   return ray.tfar < 0.0f;
 }

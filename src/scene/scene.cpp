@@ -76,18 +76,8 @@ std::uint64_t Scene::content_hash() const { return impl_->hash; }
 RayHit Scene::intersect(const Vec3& origin, const Vec3& dir, double tnear, double tfar) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  RTCRayHit rh;
-  std::memset(&rh, 0, sizeof rh);
-  rh.ray.org_x = static_cast<float>(origin.x());
-  rh.ray.org_y = static_cast<float>(origin.y());
-  rh.ray.org_z = static_cast<float>(origin.z());
-  rh.ray.dir_x = static_cast<float>(dir.x());
-  rh.ray.dir_y = static_cast<float>(dir.y());
-  rh.ray.dir_z = static_cast<float>(dir.z());
-  rh.ray.tnear = static_cast<float>(tnear);
-  rh.ray.tfar = tfar >= 1e30 ? std::numeric_limits<float>::infinity() : static_cast<float>(tfar);
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  const float far = tfar >= 1e30 ? std::numeric_limits<float>::infinity() : static_cast<float>(tfar);
+  RTCRayHit rh = detail::make_ray_hit(origin, dir, static_cast<float>(tnear), far);
   rtcIntersect1(impl_->rtc, &ctx, &rh);
   RayHit out;
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return out;
@@ -102,17 +92,8 @@ RayHit Scene::intersect(const Vec3& origin, const Vec3& dir, double tnear, doubl
 bool Scene::occluded(const Vec3& origin, const Vec3& dir, double tnear, double tfar) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  RTCRay ray;
-  std::memset(&ray, 0, sizeof ray);
-  ray.org_x = static_cast<float>(origin.x());
-  ray.org_y = static_cast<float>(origin.y());
-  ray.org_z = static_cast<float>(origin.z());
-  ray.dir_x = static_cast<float>(dir.x());
-  ray.dir_y = static_cast<float>(dir.y());
-  ray.dir_z = static_cast<float>(dir.z());
-  ray.tnear = static_cast<float>(tnear);
-  ray.tfar = tfar >= 1e30 ? std::numeric_limits<float>::infinity() : static_cast<float>(tfar);
-  ray.mask = 0xFFFFFFFFu;
+  const float far = tfar >= 1e30 ? std::numeric_limits<float>::infinity() : static_cast<float>(tfar);
+  RTCRay ray = detail::make_ray(origin, dir, static_cast<float>(tnear), far);
   rtcOccluded1(impl_->rtc, &ctx, &ray);
   // Embree sets tfar to -inf when the ray is occluded.
   return ray.tfar < 0.0f;
