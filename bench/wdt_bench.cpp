@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
     in.command = command;
     in.interrupted = result.interrupted;
     const auto metrics = wdt::write_reports(out, in);
-    if (!no_pictures && !result.interrupted) wdt::write_trajectory_pictures(out, cfg, result);
+    if (!no_pictures && !result.interrupted) wdt::write_trajectory_pictures(out, result);
     std::cout << "\n" << wdt::table1_markdown(in, metrics) << "\n" << wdt::table2_markdown(in, metrics);
     std::fprintf(stderr,
                  "wdt_bench: %zu episodes in %.1f s (+ %.1f s preparing: %d fields traced, %d from cache), %.1f episodes/s; "

@@ -64,13 +64,12 @@ MethodSpec resolve_method(const std::string& name, const std::filesystem::path& 
 
 namespace {
 
+/// A task as the run prepares it: what the report sees (info: plan, field, category, fewest
+/// actions) plus what only the episodes need.
 struct TaskData {
-  std::shared_ptr<const FloorPlan> plan;
-  std::shared_ptr<const WirelessField> field;
+  TaskInfo info;
   std::shared_ptr<const TaskGeometry> geometry;
   std::shared_ptr<const std::vector<Action>> fewest_plan;
-  int target_index = 0;
-  TaskInfo info;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -104,17 +103,19 @@ BenchResult run_benchmark(const BenchConfig& config) {
       auto it = std::find_if(targets.begin(), targets.end(), [&](const Target& t) { return t.id == id; });
       if (it == targets.end()) throw Error(plan->spec.file.string(), "targets", "no target with id " + std::to_string(id));
       TaskData t;
-      t.plan = plan;
-      t.target_index = static_cast<int>(it - targets.begin());
-      t.info = {plan->spec.name, id, static_cast<int>(it->category), 0};
+      t.info.map = plan->spec.name;
+      t.info.target_id = id;
+      t.info.category = static_cast<int>(it->category);
+      t.info.plan = plan;
+      t.info.target_index = static_cast<int>(it - targets.begin());
       bool cached = false;
-      t.field = std::make_shared<const WirelessField>(
+      t.info.field = std::make_shared<const WirelessField>(
           load_or_trace_field(*plan, it->position, config.tracer, config.cache_dir / "fields", pool, nullptr, &cached));
       (cached ? result.fields_cached : result.fields_traced) += 1;
       if (it->category == TargetCategory::kCandidate) {
         // An unclassified target (a user's map) gets its category from the field at the start.
-        const GridIndex s = t.field->spec().cell_of(plan->spec.start.position());
-        t.info.category = t.field->has(s) ? static_cast<int>(t.field->at(s).link_state) : 2;
+        const GridIndex s = t.info.field->spec().cell_of(plan->spec.start.position());
+        t.info.category = t.info.field->has(s) ? static_cast<int>(t.info.field->at(s).link_state) : 2;
       }
       tasks.push_back(std::move(t));
     }
@@ -124,10 +125,11 @@ BenchResult run_benchmark(const BenchConfig& config) {
   pool.parallel_for(tasks.size(), [&](std::size_t i) {
     if (stopping()) return;
     TaskData& t = tasks[i];
-    t.geometry = make_task_geometry(*t.plan, t.target_index);
-    const auto r = fewest_cache.get(t.plan->grid, t.plan->spec.start,
-                                    t.plan->spec.targets[static_cast<std::size_t>(t.target_index)].position);
-    if (!r) throw Error(t.plan->spec.file.string(), "targets", "target " + std::to_string(t.info.target_id) +
+    const FloorPlan& plan = *t.info.plan;
+    t.geometry = make_task_geometry(plan, t.info.target_index);
+    const auto r = fewest_cache.get(plan.grid, plan.spec.start,
+                                    plan.spec.targets[static_cast<std::size_t>(t.info.target_index)].position);
+    if (!r) throw Error(plan.spec.file.string(), "targets", "target " + std::to_string(t.info.target_id) +
                                                                   " cannot be reached by primitive actions");
     t.info.fewest_actions = std::max(1, r->count);
     t.fewest_plan = std::make_shared<const std::vector<Action>>(r->actions);
@@ -171,7 +173,7 @@ BenchResult run_benchmark(const BenchConfig& config) {
     sim.mapping = sim.mapping || nav->needs_map();
     World world(sim);
     world.set_record_trajectory(config.record_paths);
-    Task task{t.plan, t.field, t.target_index, derive_seed({method.name, t.info.map, t.info.target_id, seed})};
+    Task task{t.info.plan, t.info.field, t.info.target_index, derive_seed({method.name, t.info.map, t.info.target_id, seed})};
     world.reset(task, t.geometry);
     RobotView view(world);
     TaskContext ctx{&task, t.geometry, t.fewest_plan};
@@ -235,33 +237,28 @@ BenchResult run_benchmark(const BenchConfig& config) {
   return result;
 }
 
-void write_trajectory_pictures(const std::filesystem::path& dir, const BenchConfig& config, const BenchResult& result) {
+void write_trajectory_pictures(const std::filesystem::path& dir, const BenchResult& result) {
   static const std::array<std::uint8_t, 3> kColours[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40},
                                                          {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127}};
-  for (const std::string& m : config.maps) {
-    const FloorPlan plan = load_floor_plan(resolve_map(m, config.maps_dir));
-    for (int id : config.targets) {
-      auto it = std::find_if(plan.spec.targets.begin(), plan.spec.targets.end(), [&](const Target& t) { return t.id == id; });
-      if (it == plan.spec.targets.end()) continue;
-      std::vector<TrajectoryLayer> layers;
-      for (std::size_t k = 0; k < result.methods.size(); ++k) {
-        for (const EpisodeRecord& r : result.records) {
-          if (r.key.method != result.methods[k] || r.key.map != plan.spec.name || r.key.target_id != id || r.key.seed != 0) continue;
-          TrajectoryLayer layer;
-          layer.poses = r.true_path;
-          layer.colour = kColours[k % 8];
-          layer.label = r.key.method + (r.success ? "" : " (failed)");
-          layers.push_back(std::move(layer));
-        }
+  for (const TaskInfo& task : result.tasks) {
+    std::vector<TrajectoryLayer> layers;
+    for (std::size_t k = 0; k < result.methods.size(); ++k) {
+      for (const EpisodeRecord& r : result.records) {
+        if (r.key.method != result.methods[k] || r.key.map != task.map || r.key.target_id != task.target_id ||
+            r.key.seed != 0)
+          continue;
+        TrajectoryLayer layer;
+        layer.poses = r.true_path;
+        layer.colour = kColours[k % 8];
+        layer.label = r.key.method + (r.success ? "" : " (failed)");
+        layers.push_back(std::move(layer));
       }
-      if (layers.empty()) continue;
-      bool cached = false;
-      ThreadPool pool(1);
-      // Fields are cached by now; drawing the link states needs them.
-      const WirelessField field = load_or_trace_field(plan, it->position, config.tracer, config.cache_dir / "fields", pool, nullptr, &cached);
-      write_episode_image(dir / "trajectories" / (plan.spec.name + std::to_string(id) + ".png"), plan.grid, &field,
-                          plan.spec.start, it->position, layers);
     }
+    if (layers.empty()) continue;
+    const FloorPlan& plan = *task.plan;
+    write_episode_image(dir / "trajectories" / (task.map + std::to_string(task.target_id) + ".png"), plan.grid,
+                        task.field.get(), plan.spec.start,
+                        plan.spec.targets[static_cast<std::size_t>(task.target_index)].position, layers);
   }
 }
 

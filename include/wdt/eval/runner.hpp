@@ -13,6 +13,8 @@
 
 #include "wdt/eval/records.hpp"
 #include "wdt/policy/navigator.hpp"
+#include "wdt/rf/field.hpp"
+#include "wdt/scene/map_file.hpp"
 #include "wdt/rf/tracer.hpp"
 #include "wdt/sim/config.hpp"
 
@@ -61,6 +63,9 @@ struct TaskInfo {
   int target_id = 0;
   int category = 0;
   int fewest_actions = 0;
+  std::shared_ptr<const FloorPlan> plan;        ///< as loaded for the run (shared, immutable)
+  std::shared_ptr<const WirelessField> field;   ///< the target's field
+  int target_index = 0;                         ///< into plan->spec.targets
 };
 
 struct BenchResult {
@@ -83,9 +88,8 @@ struct BenchWorld;
 BenchResult run_benchmark(const BenchConfig& config);
 
 /// Writes one picture per task with every method's seed-0 trajectory over the map into dir
-/// (trajectories/<map><target>.png). Needs record_paths.
-void write_trajectory_pictures(const std::filesystem::path& dir, const BenchConfig& config,
-                               const BenchResult& result);
+/// (trajectories/<map><target>.png), from the plans and fields the run loaded. Needs record_paths.
+void write_trajectory_pictures(const std::filesystem::path& dir, const BenchResult& result);
 
 /// Order-independent digest of the records (method, map, target, seed, success, actions and the
 /// final true pose bits), for determinism checks.
