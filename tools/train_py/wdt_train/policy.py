@@ -131,20 +131,7 @@ class GruActorCritic(nn.Module):
         "logits" and "value"."""
         if inputs is not None or normalisation is not None:
             raise ValueError("GruActorCritic carries its own groups and normalisation")
-        g = wdtm.WdtmGraph()
-        names = [
-            g.input(n, size, getattr(self, f"offset_{n}"), getattr(self, f"scale_{n}")) for n, size in self.groups.items()
-        ]
-        x = g.concat(names, out="obs")
-        for i, layer in enumerate(self.mlp):
-            x = g.activation(self.activation, g.linear(x, layer, out=f"mlp.{i}", prefix=f"mlp.{i}"), out=f"mlp.{i}.act")
-        h = g.state("h", self.hidden_size)
-        h_next = g.gru_cell(x, h, self.gru, out="h_next", prefix="gru")
-        g.update("h", h_next)
-        g.linear(h_next, self.actor, out="logits", prefix="actor")
-        g.linear(h_next, self.critic, out="value", prefix="critic")
-        g.output("logits", "value")
-        return g
+        return wdtm.actor_critic_graph(self, self.hidden_size, actor_out="logits", critic_out="value")
 
 
 def export_policy(net: GruActorCritic, path: str | Path, policy: str, config: Mapping[str, Any],

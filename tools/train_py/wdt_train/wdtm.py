@@ -344,6 +344,25 @@ class WdtmGraph:
         return pack(manifest, b"".join(chunks))
 
 
+def actor_critic_graph(net: Any, hidden_size: int, actor_out: str, critic_out: str) -> WdtmGraph:
+    """The graph of a recurrent actor-critic module: named input groups with their normalisation
+    (attributes groups, offset_<name>, scale_<name>) -> concat -> mlp layers with `activation`
+    -> GRUCell `gru` (state "h") -> heads `actor` and `critic`, exported as `actor_out` and
+    `critic_out`. Shared by RecurrentActorCritic and the trainer's policy network."""
+    g = WdtmGraph()
+    names = [g.input(n, size, getattr(net, f"offset_{n}"), getattr(net, f"scale_{n}")) for n, size in net.groups.items()]
+    x = g.concat(names, out="obs")
+    for i, layer in enumerate(net.mlp):
+        x = g.activation(net.activation, g.linear(x, layer, out=f"mlp.{i}", prefix=f"mlp.{i}"), out=f"mlp.{i}.act")
+    h = g.state("h", hidden_size)
+    h_next = g.gru_cell(x, h, net.gru, out="h_next", prefix="gru")
+    g.update("h", h_next)
+    g.linear(h_next, net.actor, out=actor_out, prefix="actor")
+    g.linear(h_next, net.critic, out=critic_out, prefix="critic")
+    g.output(actor_out, critic_out)
+    return g
+
+
 def _git_revision() -> str | None:
     try:
         return subprocess.run(
@@ -480,18 +499,4 @@ if torch is not None:
                 raise ValueError(f"inputs {dict(inputs)} differ from the module's groups {self.groups}")
             if normalisation is not None:
                 raise ValueError("RecurrentActorCritic carries its normalisation; pass it to the constructor")
-            g = WdtmGraph()
-            names = [
-                g.input(n, size, getattr(self, f"offset_{n}"), getattr(self, f"scale_{n}"))
-                for n, size in self.groups.items()
-            ]
-            x = g.concat(names, out="obs")
-            for i, layer in enumerate(self.mlp):
-                x = g.activation(self.activation, g.linear(x, layer, out=f"mlp.{i}", prefix=f"mlp.{i}"), out=f"mlp.{i}.act")
-            h = g.state("h", self.gru_size)
-            h_next = g.gru_cell(x, h, self.gru, out="h_next", prefix="gru")
-            g.update("h", h_next)
-            g.linear(h_next, self.actor, out="actor", prefix="actor")
-            g.linear(h_next, self.critic, out="critic", prefix="critic")
-            g.output("actor", "critic")
-            return g
+            return actor_critic_graph(self, self.gru_size, actor_out="actor", critic_out="critic")
