@@ -1,7 +1,6 @@
 #include "wdt/eval/metrics.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -14,17 +13,6 @@ const char* category_label(int category) {
     case 2: return "2+-NLOS";
     default: return "?";
   }
-}
-
-double episode_npl(const EpisodeRecord& r) {
-  assert(r.fewest_actions > 0);
-  return static_cast<double>(r.actions) / static_cast<double>(r.fewest_actions);
-}
-
-double episode_spl(const EpisodeRecord& r) {
-  if (!r.success) return 0.0;
-  const double l = r.fewest_actions, p = r.actions;
-  return l / std::max(p, l);
 }
 
 GroupMetrics group_metrics(const std::vector<const EpisodeRecord*>& episodes) {

@@ -71,13 +71,8 @@ wdt_lcm::episode_t to_lcm(const EpisodeRecord& record, std::int64_t utime) {
   out.success = record.success;
   out.actions = record.actions;
   out.fewest_actions = record.fewest_actions;
-  out.npl = record.fewest_actions > 0
-                ? static_cast<double>(record.actions) / record.fewest_actions
-                : std::numeric_limits<double>::quiet_NaN();
-  const int denom = std::max(record.actions, record.fewest_actions);
-  out.spl = !record.success ? 0.0
-            : denom > 0     ? static_cast<double>(record.fewest_actions) / denom
-                            : 1.0;  // succeeded without moving: the shortest path was taken
+  out.npl = episode_npl(record);
+  out.spl = episode_spl(record);
   out.collisions = record.collisions;
   out.final_distance = record.final_distance;
   out.wall_seconds = record.wall_seconds;
@@ -106,11 +101,11 @@ wdt_lcm::step_t to_lcm(const StepState& state, std::int64_t utime) {
   out.true_pose = to_lcm_pose(state.true_pose);
   out.estimated_pose = to_lcm_pose(state.estimated_pose);
   out.action = to_int8(state.action);
-  // StepState::wireless is [5 SNR dB | 5 AoA rad | 5 AoD rad].
+  // StepState::wireless is the observation's layout: [5 AoA rad | 5 AoD rad | 5 SNR dB].
   for (int i = 0; i < 5; ++i) {
-    out.snr_db[i] = state.wireless[static_cast<std::size_t>(i)];
-    out.aoa_rad[i] = state.wireless[static_cast<std::size_t>(5 + i)];
-    out.aod_rad[i] = state.wireless[static_cast<std::size_t>(10 + i)];
+    out.aoa_rad[i] = state.wireless[static_cast<std::size_t>(i)];
+    out.aod_rad[i] = state.wireless[static_cast<std::size_t>(5 + i)];
+    out.snr_db[i] = state.wireless[static_cast<std::size_t>(10 + i)];
   }
   out.n_paths = to_int8(state.n_paths);
   out.link_state = to_int8(state.link_state);

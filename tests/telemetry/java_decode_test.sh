@@ -16,12 +16,12 @@ cat "$tmp/java.out"
 
 # 2 episodes x (steps 0 and 3 of 6) + 2 episodes + 2 progress = 8 messages, in publish order.
 cat >"$tmp/want" <<'WANT'
-step seed=0 step=0 y=0.000 snr1=100.0 aoa1=600.0 aod1=1100.0 link=0
-step seed=0 step=3 y=1.500 snr1=103.0 aoa1=603.0 aod1=1103.0 link=0
+step seed=0 step=0 y=0.000 snr1=1100.0 aoa1=100.0 aod1=600.0 link=0
+step seed=0 step=3 y=1.500 snr1=1103.0 aoa1=103.0 aod1=603.0 link=0
 episode m0 P1 seed=0 actions=10 npl=1.2500 drift=0.5000 length=7.0000
 progress 1/2 elapsed=0.500
-step seed=1 step=0 y=0.000 snr1=100.0 aoa1=600.0 aod1=1100.0 link=1
-step seed=1 step=3 y=1.500 snr1=103.0 aoa1=603.0 aod1=1103.0 link=1
+step seed=1 step=0 y=0.000 snr1=1100.0 aoa1=100.0 aod1=600.0 link=1
+step seed=1 step=3 y=1.500 snr1=1103.0 aoa1=103.0 aod1=603.0 link=1
 episode m1 P2 seed=1 actions=11 npl=1.3750 drift=0.5000 length=7.0000
 progress 2/2 elapsed=1.000
 events 8

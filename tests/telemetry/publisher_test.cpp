@@ -110,9 +110,9 @@ void expect_step(const wdt_lcm::step_t& m, int i, int s) {
   EXPECT_DOUBLE_EQ(m.estimated_pose.phi, 0.01 * s + 0.02);
   EXPECT_EQ(m.action, s % 3);
   for (int k = 0; k < 5; ++k) {
-    EXPECT_EQ(m.snr_db[k], static_cast<float>(100 * k + s));
-    EXPECT_EQ(m.aoa_rad[k], static_cast<float>(100 * (5 + k) + s));
-    EXPECT_EQ(m.aod_rad[k], static_cast<float>(100 * (10 + k) + s));
+    EXPECT_EQ(m.aoa_rad[k], static_cast<float>(100 * k + s));
+    EXPECT_EQ(m.aod_rad[k], static_cast<float>(100 * (5 + k) + s));
+    EXPECT_EQ(m.snr_db[k], static_cast<float>(100 * (10 + k) + s));
   }
   EXPECT_EQ(m.n_paths, s % 6);
   EXPECT_EQ(m.link_state, (i + s) % 3);

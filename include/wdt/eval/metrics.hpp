@@ -35,10 +35,7 @@ struct MethodMetrics {
   std::map<std::string, GroupMetrics> by_map;
 };
 
-/// NPL of one episode: actions / fewest_actions (failures count the actions they took).
-double episode_npl(const EpisodeRecord& r);
-/// SPL term of one episode: S * l / max(p, l) with l = fewest actions, p = actions taken.
-double episode_spl(const EpisodeRecord& r);
+// episode_npl and episode_spl (per episode) are in records.hpp.
 
 /// Group metrics of a set of episodes (any mix of tasks; NPL std is over the seeds present).
 GroupMetrics group_metrics(const std::vector<const EpisodeRecord*>& episodes);

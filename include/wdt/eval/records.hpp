@@ -3,7 +3,9 @@
 /// per-step states for telemetry, and run progress. Plain data, shared by eval (metrics, reports)
 /// and telemetry (LCM). Poses are world frame (m, rad); the estimate is in the odometry frame
 /// anchored at the true start pose, so both are directly comparable.
+#include <algorithm>
 #include <array>
+#include <limits>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -35,6 +37,20 @@ struct EpisodeRecord {
   std::vector<Pose2> estimated_path;  ///< odometry estimates, same length
 };
 
+/// NPL of one episode (docs/metrics.md): actions / fewest_actions; a failure counts the actions it
+/// took. NaN when fewest_actions is 0 (the runner never records that).
+inline double episode_npl(const EpisodeRecord& r) {
+  return r.fewest_actions > 0 ? static_cast<double>(r.actions) / r.fewest_actions
+                              : std::numeric_limits<double>::quiet_NaN();
+}
+/// SPL term of one episode: S * l / max(p, l), l = fewest actions, p = actions taken (1 for a
+/// success that needed no action).
+inline double episode_spl(const EpisodeRecord& r) {
+  if (!r.success) return 0.0;
+  const int denom = std::max(r.actions, r.fewest_actions);
+  return denom > 0 ? static_cast<double>(r.fewest_actions) / denom : 1.0;
+}
+
 /// One primitive step, for live telemetry.
 struct StepState {
   EpisodeKey key;
@@ -42,7 +58,7 @@ struct StepState {
   Pose2 true_pose;                    ///< after the action
   Pose2 estimated_pose;               ///< after the action
   int action = 0;                     ///< 0 F, 1 L, 2 R
-  std::array<float, 15> wireless{};   ///< 5 SNR dB, 5 AoA (rad, robot frame), 5 AoD (rad, world)
+  std::array<float, 15> wireless{};   ///< as WirelessObservation::features: 5 AoA (rad, robot frame), 5 AoD (rad, world), 5 SNR (dB)
   int n_paths = 0;                    ///< valid paths among the 5
   int link_state = 2;                 ///< true link state at the true pose (0, 1, 2)
   bool outage = false;
