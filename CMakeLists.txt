@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(wdt VERSION 0.1.0 LANGUAGES C CXX)
 
 # WDT: wireless digital twin for indoor robot navigation.
-# One library in modules that depend downward only (see DESIGN.md section 2):
+# One library in modules that depend downward only (see README.md, Layout):
 #   core -> geometry -> scene -> rf -> sim/mapping/planning -> policy -> eval -> telemetry
 # Each module is its own static library so a broken module never blocks another's tests.
 

@@ -1,4 +1,4 @@
-# wdt_bench: the evaluation benchmark (DESIGN.md 1). Telemetry is linked when the module exists.
+# wdt_bench: the evaluation benchmark (README.md). Telemetry is linked when the module exists.
 wdt_missing_dep(missing wdt::eval)
 if(NOT missing)
   add_executable(wdt_bench ${CMAKE_CURRENT_LIST_DIR}/wdt_bench.cpp)

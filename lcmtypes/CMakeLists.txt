@@ -1,4 +1,4 @@
-# LCM message types (DESIGN.md section 8). Each file <name>.lcm holds one struct wdt_lcm.<name>.
+# LCM message types (docs/telemetry.md). Each file <name>.lcm holds one struct wdt_lcm.<name>.
 #  - wdt_lcmtypes_cpp: header-only INTERFACE target with the lcm-gen --cpp headers
 #    (#include "wdt_lcm/step_t.hpp"), generated into the build folder.
 #  - wdt_lcmtypes_jar: ${PROJECT_BINARY_DIR}/lcmtypes/wdt_lcmtypes.jar, the classes lcm-spy needs to

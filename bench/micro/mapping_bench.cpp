@@ -1,4 +1,4 @@
-// Mapping and planning costs per environment step (DESIGN.md 9: the env step with mapping must
+// Mapping and planning costs per environment step (bench/: the env step with mapping must
 // reach 20k steps/s/core, so mapping + planning must stay well under 50 us per step).
 #include <benchmark/benchmark.h>
 

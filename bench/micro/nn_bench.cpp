@@ -1,4 +1,4 @@
-// One learned-policy step in the C++ runtime (DESIGN.md section 9: >= 10x PyTorch at batch 1).
+// One learned-policy step in the C++ runtime (bench/: >= 10x PyTorch at batch 1).
 // The policy is the standard recurrent actor-critic: obs (15 wireless + 3 pose, normalised) ->
 // concat -> Linear 64 tanh -> Linear 64 tanh -> GRUCell 64 -> actor 3, critic 1.
 // With WDT_NN_BENCH_MODEL=<file.wdtm> the given file is timed instead (bench_nn.py does this so

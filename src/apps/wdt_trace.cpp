@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 int run(int argc, char** argv) {
-  CLI::App app{"Trace the wireless field of a map (DESIGN.md 3.3-3.4) and write PNG views."};
+  CLI::App app{"Trace the wireless field of a map (docs/physics.md) and write PNG views."};
   std::string map;
   std::string maps_dir = "maps";
   int target = 0;

@@ -175,7 +175,7 @@ WDT_PY_PART(sim) {
      "count draws of the simulator's wireless measurement (wdt/sim/sensors.hpp) at the true pose (x m, y m, phi "
      "rad, world), one Rng(seed) in sequence: (features float32 [count, 15], mask [count, 5], total_snr [count]).");
 
-  py::class_<SimConfig>(m, "SimConfig", "Simulator settings (wdt/sim/config.hpp); defaults as DESIGN.md 3.5.")
+  py::class_<SimConfig>(m, "SimConfig", "Simulator settings (wdt/sim/config.hpp); defaults in docs/simulator.md.")
       .def(py::init<>())
       .def_readwrite("actuation", &SimConfig::actuation)
       .def_readwrite("odometry", &SimConfig::odometry)

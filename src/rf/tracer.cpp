@@ -606,7 +606,7 @@ bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath
       ++j;
     }
   }
-  // Polarisation-tracked interaction loss (vertical dipole at the Tx, DESIGN.md 3.2).
+  // Polarisation-tracked interaction loss (vertical dipole at the Tx, docs/physics.md).
   const double power = path_field(path, faces, eta, config.radio.frequency_hz).squaredNorm();
   if (!(power > 0.0)) return false;
   path.interaction_loss_db = -10.0 * std::log10(power);

@@ -1,4 +1,4 @@
-// Closed-form checks of the material and link-budget formulas (DESIGN.md 3.1-3.3).
+// Closed-form checks of the material and link-budget formulas (docs/physics.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-/// Error policy (DESIGN.md section 10, docs/errors.md):
+/// Error policy (docs/errors.md):
 ///  - programmer bugs -> assert (on in RelWithDebInfo builds);
 ///  - bad files, bad arguments, bad configuration -> throw wdt::Error, whose what() is one line
 ///    naming the file (when there is one), the field and the problem;

@@ -1,5 +1,5 @@
 #pragma once
-/// The benchmark runner: tasks x seeds x navigators on a thread pool (DESIGN.md 1, 9). Fields are
+/// The benchmark runner: tasks x seeds x navigators on a thread pool (README.md). Fields are
 /// traced on first use and cached on disk; the fewest-actions denominators likewise. Results are
 /// identical for any thread count: every episode's randomness comes from
 /// derive_seed({method, map, target, seed}) and records are returned in a fixed order.

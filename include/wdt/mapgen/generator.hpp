@@ -1,5 +1,5 @@
 #pragma once
-/// The floor-plan generator (DESIGN.md section 4): a deterministic function of (seed, topology)
+/// The floor-plan generator (maps/README.md): a deterministic function of (seed, topology)
 /// that lays out an indoor floor of about 18-26 m per side (rooms, corridors, doorways,
 /// furniture blocks, walls with materials, floor and ceiling slabs) and picks a start pose and
 /// candidate targets. All layout coordinates are integer millimetres in the world frame

@@ -13,7 +13,7 @@ struct DepthScan {
   std::vector<double> angles;       ///< rad, relative to the robot heading, CCW positive
   std::vector<double> ranges;       ///< m, in [0, max_range]
   std::vector<std::uint8_t> hit;    ///< 1 if beam i hit a surface, 0 if it saw nothing (no-hit)
-  double max_range = 3.2;           ///< m, the sensor's range (DESIGN.md 3.5)
+  double max_range = 3.2;           ///< m, the sensor's range (docs/simulator.md)
 
   std::size_t size() const { return angles.size(); }
   /// Appends one beam; a no-hit beam stores max_range whatever range is passed.

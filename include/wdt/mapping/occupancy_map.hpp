@@ -1,5 +1,5 @@
 #pragma once
-/// The map the robot builds (DESIGN.md 3.6): an OctoMap occupancy tree fed by depth fans, in the
+/// The map the robot builds (docs/simulator.md): an OctoMap occupancy tree fed by depth fans, in the
 /// robot's odometry frame, projected into the paper's 2-channel M x M grid at d = 0.25 m.
 ///
 /// Projected layout (the `float* out` form): out[c * M * M + iy * M + ix], channel c = 0 obstacle

@@ -1,5 +1,5 @@
 #pragma once
-/// The learned-model runtime (DESIGN.md section 7): networks trained in PyTorch, exported by
+/// The learned-model runtime (docs/wdtm_format.md): networks trained in PyTorch, exported by
 /// tools/train_py/wdt_train/wdtm.py as `.wdtm` files (docs/wdtm_format.md), evaluated here in
 /// float32 with Eigen. No LibTorch/ONNX.
 ///

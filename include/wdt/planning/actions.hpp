@@ -1,5 +1,5 @@
 #pragma once
-/// The robot's primitive actions and their noise-free kinematics (DESIGN.md 3.5).
+/// The robot's primitive actions and their noise-free kinematics (docs/simulator.md).
 ///
 /// Sign convention (stated once, used everywhere): headings are counter-clockwise from +x;
 /// kLeft turns by +10 deg (counter-clockwise), kRight by -10 deg (clockwise), kForward moves

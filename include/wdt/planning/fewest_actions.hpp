@@ -1,6 +1,6 @@
 #pragma once
 /// Fewest primitive actions from a start pose to the goal disk on the true floor grid: the
-/// denominator of NPL (DESIGN.md 6). The exact definition and its approximation are in
+/// denominator of NPL (docs/metrics.md). The exact definition and its approximation are in
 /// docs/planning.md "Fewest actions".
 #include <cstdint>
 #include <filesystem>

@@ -1,5 +1,5 @@
 #pragma once
-/// Navigators (DESIGN.md 5): one interface, reset -> act -> command, for the oracle, WAN, V-SLAM
+/// Navigators: one interface, reset -> act -> command, for the oracle, WAN, V-SLAM
 /// and learned policies. A navigator sees the robot only through a RobotView: its own senses
 /// (noisy wireless paths, odometry estimate, collision flag, its own map, the camera on request).
 /// Only the oracle, a sanity bound, reads the true state (RobotView::privileged()).

@@ -1,6 +1,6 @@
 #pragma once
-/// What a receiver sees: the N strongest detected propagation paths and the link state
-/// (DESIGN.md 3.3). Angles are world-frame azimuths in radians (CCW from +x); the robot's sensor
+/// What a receiver sees: the N strongest detected propagation paths and the link state.
+/// Angles are world-frame azimuths in radians (CCW from +x); the robot's sensor
 /// model rotates AoA into its own frame.
 #include <array>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 /// The wireless field: the channel at every free floor-grid cell for one (map, transmitter) pair,
-/// the digital twin's product (DESIGN.md 3.4). Immutable once built; share between threads.
+/// the digital twin's product. Immutable once built; share between threads.
 #include <cstdint>
 #include <filesystem>
 #include <memory>

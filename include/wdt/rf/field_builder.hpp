@@ -1,5 +1,5 @@
 #pragma once
-/// Building, caching and summarising wireless fields (DESIGN.md 3.4, docs/physics.md).
+/// Building, caching and summarising wireless fields (docs/physics.md).
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -37,7 +37,7 @@ WirelessField trace_field(const Tracer& tracer, const FloorGrid& grid, const Vec
 /// no neighbour is stronger. Ties keep the first in the order E, NE, N, NW, W, SW, S, SE.
 void compute_snr_ascent(WirelessField& field);
 
-/// Summary statistics of a field (DESIGN.md 3.4).
+/// Summary statistics of a field.
 struct FieldStats {
   std::size_t cells = 0;                ///< traced cells
   std::size_t los = 0, nlos1 = 0, nlos2 = 0;  ///< detected link states (outage not included)

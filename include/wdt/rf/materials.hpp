@@ -1,5 +1,5 @@
 #pragma once
-/// Electromagnetic material model (DESIGN.md 3.2, docs/physics.md): ITU-R P.2040-3 complex
+/// Electromagnetic material model (docs/physics.md): ITU-R P.2040-3 complex
 /// relative permittivity per Material, Fresnel reflection coefficients of a half-space and of a
 /// slab, and the power loss of one specular reflection for a given field polarisation.
 /// All angles in radians, frequencies in Hz, lengths in metres, losses in dB (positive = loss).
@@ -17,7 +17,7 @@ struct P2040Params {
   double a = 1, b = 0, c = 0, d = 0;
 };
 
-/// The table of DESIGN.md 3.2 (ITU-R P.2040-3 Table 3).
+/// ITU-R P.2040-3 Table 3.
 P2040Params p2040_params(Material m);
 
 /// Complex relative permittivity eta = eps' - j 17.98 sigma / f_GHz at frequency_hz.

@@ -1,12 +1,12 @@
 #pragma once
-/// Radio link budget (DESIGN.md 3.1) and the ITU-R P.526 knife-edge diffraction loss (3.3).
+/// Radio link budget and the ITU-R P.526 knife-edge diffraction loss.
 /// Powers in dBm, gains and losses in dB (losses positive), distances in metres, Hz.
 
 namespace wdt {
 
 inline constexpr double kSpeedOfLight = 299792458.0;  ///< m/s
 
-/// Radio settings: defaults of the paper's predecessor work (DESIGN.md 3.1).
+/// Radio settings: defaults of the paper's predecessor work.
 struct RadioConfig {
   double frequency_hz = 28e9;      ///< carrier
   double bandwidth_hz = 400e6;     ///< receiver bandwidth

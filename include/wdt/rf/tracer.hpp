@@ -1,5 +1,5 @@
 #pragma once
-/// The ray tracer (DESIGN.md 3.3, docs/physics.md): LOS, specular reflections up to max_depth,
+/// The ray tracer (docs/physics.md): LOS, specular reflections up to max_depth,
 /// transmission through wall slabs (up to max_transmissions per path) and first-order diffraction at vertical wedge edges (ITU-R P.526 knife-edge loss), on the
 /// scene's triangles through Embree. Candidate interaction sequences come from shooting-and-
 /// bouncing rays (Fibonacci sphere) with reception spheres around each receiver; every candidate
@@ -32,7 +32,7 @@ struct TracerConfig {
   bool diffraction = true;        ///< first-order diffraction at vertical wedge edges
   /// Transmission through slabs (wall boxes: enter one face, leave the parallel opposite face)
   /// with the P.2040 slab coefficient; each penetration is one interaction. On by default (see
-  /// docs/physics.md: DESIGN.md had it off).
+  /// docs/physics.md).
   bool transmission = true;
   /// Maximum penetrations per path (0..6; max_depth + max_transmissions <= 6 when on).
   int max_transmissions = 2;

@@ -1,5 +1,5 @@
 #pragma once
-/// Surface materials of the ITU-R P.2040 table (DESIGN.md 3.2). The scene stores one per
+/// Surface materials of the ITU-R P.2040 table. The scene stores one per
 /// triangle; the rf module turns them into complex permittivities at the carrier.
 #include <cstdint>
 #include <optional>

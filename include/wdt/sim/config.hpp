@@ -1,5 +1,5 @@
 #pragma once
-/// Simulator settings (DESIGN.md 3.5, 3.6): plain structs with the documented defaults. Units:
+/// Simulator settings (docs/simulator.md): plain structs with the documented defaults. Units:
 /// metres, radians, dB. Every sigma may be zero (noise off).
 #include "wdt/geometry/types.hpp"
 #include "wdt/mapping/occupancy_map.hpp"
@@ -22,7 +22,7 @@ struct WirelessNoise {
   double angle_nlos = deg2rad(4.0);///< rad, on AoA and AoD of an NLOS path
 };
 
-/// Horizontal depth fan (DESIGN.md 3.5): beams evenly spread over the field of view, both edges
+/// Horizontal depth fan (docs/simulator.md): beams evenly spread over the field of view, both edges
 /// included, leaving the robot at height `height` above the floor.
 struct DepthConfig {
   int beams = 64;

@@ -1,5 +1,5 @@
 #pragma once
-/// The robot's sensors (DESIGN.md 3.5): wireless measurement, horizontal depth fan, RGB camera
+/// The robot's sensors (docs/simulator.md): wireless measurement, horizontal depth fan, RGB camera
 /// and the camera's target detector. Pure functions of immutable inputs plus an Rng where noisy.
 #include <array>
 #include <cstdint>

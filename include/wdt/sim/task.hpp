@@ -1,5 +1,5 @@
 #pragma once
-/// A navigation task (DESIGN.md 4): a floor plan, the wireless field of its target's transmitter,
+/// A navigation task (docs/simulator.md): a floor plan, the wireless field of its target's transmitter,
 /// which target, and the seed that fixes every random draw of the episode.
 #include <cstdint>
 #include <memory>

@@ -1,5 +1,5 @@
 #pragma once
-/// N worlds stepped together on a thread pool (DESIGN.md 2, "batched rollout" as MuJoCo's).
+/// N worlds stepped together on a thread pool (README.md, Layout, "batched rollout" as MuJoCo's).
 /// Every output lives in preallocated float32/uint8/int32 arrays owned by the environment, so the
 /// bindings hand them to numpy without copying. Results are bit-identical for any thread count:
 /// world i only reads its own inputs and writes its own rows.

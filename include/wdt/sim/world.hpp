@@ -1,5 +1,5 @@
 #pragma once
-/// One episode of the robot in the twin (DESIGN.md 3.5): true pose, noisy actuation, odometry,
+/// One episode of the robot in the twin (docs/simulator.md): true pose, noisy actuation, odometry,
 /// sensors, success and horizon, and the per-step reward ingredients. Mutable; one per thread.
 /// Frames: the true pose is in the world frame; the odometry frame is the world frame as the robot
 /// believes it (its estimate starts at the task's known start pose and then drifts).

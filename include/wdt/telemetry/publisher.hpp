@@ -1,5 +1,5 @@
 #pragma once
-/// Live telemetry of a benchmark run over LCM (DESIGN.md section 8, docs/telemetry.md).
+/// Live telemetry of a benchmark run over LCM (docs/telemetry.md).
 /// Three channels carry the wdt_lcm types generated from lcmtypes/*.lcm: run progress, every
 /// episode's summary, and rate-limited per-step state. LCM itself stays in src/telemetry.
 #include <atomic>

@@ -1,5 +1,5 @@
 """Times one policy step in PyTorch and, on the same weights, in the C++ runtime (nn_bench), and
-prints the ratio (DESIGN.md section 9: C++ >= 10x faster at batch 1).
+prints the ratio (bench/: C++ >= 10x faster at batch 1).
 
     python -m wdt_train.bench_nn [--cpp build/h-nn/bench/micro/nn_bench] [--batches 1 64]
 

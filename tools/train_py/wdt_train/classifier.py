@@ -1,4 +1,4 @@
-"""`python -m wdt_train classifier`: the WAN baseline's link-state classifier (DESIGN.md 5).
+"""`python -m wdt_train classifier`: the WAN baseline's link-state classifier (docs/results.md).
 
 Dataset: for every task (map, target) of the training maps (default A..O) N envs walk with
 headings drawn uniformly from the 24 bins (decision steps through VecEnv, so the observations
