@@ -28,6 +28,11 @@ cv::Scalar colour(Material m) {  // BGR
     case Material::kGlass: return {235, 190, 60};
     case Material::kCeilingBoard: return {230, 230, 230};
     case Material::kMetal: return {90, 60, 40};
+    case Material::kDrywallPartition: return {150, 175, 190};
+    case Material::kSingleGlazing:
+    case Material::kDoubleGlazing: return {235, 190, 60};
+    case Material::kWoodDoor: return {40, 90, 140};
+    case Material::kWoodShell: return {60, 115, 160};
   }
   return {0, 0, 0};
 }

@@ -14,6 +14,12 @@ P2040Params p2040_params(Material m) {
     case Material::kGlass: return {6.31, 0.0, 0.0036, 1.3394};
     case Material::kCeilingBoard: return {1.48, 0.0, 0.0011, 1.075};
     case Material::kMetal: return {1.0, 0.0, 1e7, 0.0};
+    // Assemblies: the parameters of their main layer (the stack model is in material_assembly()).
+    case Material::kDrywallPartition: return p2040_params(Material::kPlasterboard);
+    case Material::kSingleGlazing:
+    case Material::kDoubleGlazing: return p2040_params(Material::kGlass);
+    case Material::kWoodDoor:
+    case Material::kWoodShell: return p2040_params(Material::kWood);
   }
   assert(false && "unknown material");
   return {};

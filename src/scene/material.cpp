@@ -5,7 +5,9 @@
 namespace wdt {
 namespace {
 constexpr std::array<std::string_view, kMaterialCount> kNames = {
-    "concrete", "brick", "plasterboard", "wood", "glass", "ceiling_board", "metal"};
+    "concrete",          "brick",          "plasterboard",   "wood",
+    "glass",             "ceiling_board",  "metal",          "drywall_partition",
+    "single_glazing",    "double_glazing", "wood_door",      "wood_shell"};
 }
 
 std::string_view material_name(Material m) { return kNames.at(static_cast<std::size_t>(m)); }

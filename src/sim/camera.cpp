@@ -18,6 +18,11 @@ std::array<std::uint8_t, 3> material_colour(Material m) {
     case Material::kGlass: return {120, 175, 200};
     case Material::kCeilingBoard: return {240, 240, 235};
     case Material::kMetal: return {185, 190, 200};
+    case Material::kDrywallPartition: return {225, 220, 205};
+    case Material::kSingleGlazing:
+    case Material::kDoubleGlazing: return {120, 175, 200};
+    case Material::kWoodDoor: return {135, 90, 50};
+    case Material::kWoodShell: return {150, 105, 60};
   }
   return {128, 128, 128};
 }
