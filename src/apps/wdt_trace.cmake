@@ -1,3 +1,3 @@
-wdt_add_app(wdt_trace SOURCES ${CMAKE_CURRENT_LIST_DIR}/wdt_trace.cpp DEPS wdt::rf)
+wdt_add_app(wdt_trace SOURCES ${CMAKE_CURRENT_LIST_DIR}/wdt_trace.cpp DEPS wdt::rf wdt::eval)
 # GCC 12 reports a false -Wnull-dereference inside CLI11's string splitting (inlined at -O2).
 set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/wdt_trace.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

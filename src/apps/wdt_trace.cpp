@@ -13,13 +13,72 @@
 #include "wdt/core/cli.hpp"
 #include "wdt/core/error.hpp"
 #include "wdt/core/progress.hpp"
+#include "wdt/core/file_io.hpp"
 #include "wdt/core/thread_pool.hpp"
+#include "wdt/eval/map_list.hpp"
 #include "wdt/rf/field_builder.hpp"
 #include "wdt/rf/field_images.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
+
+std::string pct(std::size_t part, std::size_t whole) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", whole > 0 ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0);
+  return b;
+}
+std::string num(double v, const char* fmt = "%.1f") {
+  if (!std::isfinite(v)) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, fmt, v);
+  return b;
+}
+std::string stats_row(const std::string& label, const wdt::FieldStats& st, int fields) {
+  return "| " + label + " | " + std::to_string(fields) + " | " + std::to_string(st.cells) + " | " +
+         pct(st.los, st.cells) + " | " + pct(st.nlos1, st.cells) + " | " + pct(st.nlos2, st.cells) + " | " +
+         pct(st.outage, st.cells) + " | " + num(st.mean_drop_nlos1_to_nlos2_db) + " | " +
+         num(100.0 * st.adjacent_within_3db) + " | " + num(st.mean_detected_paths, "%.2f") + " |\n";
+}
+
+/// --stats: one row per map (its targets' fields pooled), pooled rows for the train and test
+/// splits, and the predecessor's demo map for reference; printed and optionally written (--table).
+int run_stats(const std::string& list, const std::string& maps_dir, const wdt::TracerConfig& cfg,
+              const fs::path& cache_dir, wdt::ThreadPool& pool, const std::string& table) {
+  const std::vector<std::string> names = wdt::parse_map_list(list);
+  std::string out =
+      "| Map | fields | cells | LOS % | 1-NLOS % | 2+-NLOS % | outage % | drop 1-NLOS -> 2+-NLOS (dB) | "
+      "adjacent LOS/1-NLOS within 3 dB (%) | detected paths per cell |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::vector<wdt::FieldStats> train, test, all;
+  for (const std::string& name : names) {
+    const fs::path file = wdt::resolve_map(name, maps_dir);
+    const wdt::FloorPlan plan = wdt::load_floor_plan(file, wdt::LoadOptions{false});
+    if (plan.spec.targets.empty()) throw wdt::Error(file.string(), "targets", "the map has no targets");
+    std::vector<wdt::FieldStats> parts;
+    wdt::Progress progress("stats " + plan.spec.name, plan.spec.targets.size(), "fields");
+    for (const wdt::Target& t : plan.spec.targets) {
+      const wdt::WirelessField field = wdt::load_or_trace_field(plan, t.position, cfg, cache_dir, pool);
+      parts.push_back(wdt::field_stats(field));
+      progress.tick();
+    }
+    progress.finish();
+    const wdt::FieldStats st = wdt::pool_field_stats(parts);
+    out += stats_row(plan.spec.name, st, static_cast<int>(parts.size()));
+    (plan.spec.split == "train" ? train : plan.spec.split == "test" ? test : all).push_back(st);
+    std::fflush(stdout);
+  }
+  auto fields_of = [](const std::vector<wdt::FieldStats>& v, int per) { return static_cast<int>(v.size()) * per; };
+  if (!train.empty()) out += stats_row("**train (pooled)**", wdt::pool_field_stats(train), fields_of(train, 10));
+  if (!test.empty()) out += stats_row("**test (pooled)**", wdt::pool_field_stats(test), fields_of(test, 10));
+  out += "| predecessor's demo map (reference) | 1 | 5071 | 65 | 23 | 7 | 5 | - | - | - |\n";
+  std::fputs(out.c_str(), stdout);
+  if (!table.empty()) {
+    wdt::write_file_atomic(table, out);
+    std::printf("wrote %s\n", table.c_str());
+  }
+  return 0;
+}
 
 int run(int argc, char** argv) {
   CLI::App app{"Trace the wireless field of a map (docs/physics.md) and write PNG views."};
@@ -33,7 +92,12 @@ int run(int argc, char** argv) {
   wdt::TracerConfig cfg;
   bool no_diffraction = false;
   bool no_transmission = false;
-  app.add_option("map", map, "map name (A..U) or path to a map .yaml")->required();
+  bool stats = false;
+  std::string table;
+  app.add_option("map", map, "map name (A..U) or path to a map .yaml; with --stats a list (A..U, P,Q, test)")
+      ->required();
+  app.add_flag("--stats", stats, "statistics table: one row per map over all its targets' fields");
+  app.add_option("--table", table, "with --stats: also write the markdown table to this file");
   app.add_option("--maps-dir", maps_dir, "folder of map files")->capture_default_str();
   app.add_option("--target", target, "target id (1-based; default 1)");
   app.add_flag("--all", all, "trace every target of the map");
@@ -55,6 +119,12 @@ int run(int argc, char** argv) {
   cfg.transmission = !no_transmission;
   cfg.validate();
   if (all && target != 0) throw wdt::Error("--target and --all exclude each other");
+  if (stats) {
+    if (target != 0 || all) throw wdt::Error("--stats covers every target; drop --target / --all");
+    const fs::path stats_cache = cache == "none" ? fs::path() : cache.empty() ? fs::path(".cache/wdt/fields") : fs::path(cache);
+    wdt::ThreadPool pool(threads);
+    return run_stats(map, maps_dir, cfg, stats_cache, pool, table);
+  }
 
   const fs::path file = wdt::resolve_map(map, maps_dir);
   const wdt::FloorPlan plan = wdt::load_floor_plan(file, wdt::LoadOptions{false});

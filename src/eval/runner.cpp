@@ -198,6 +198,20 @@ BenchResult run_benchmark(const BenchConfig& config) {
         for (float m : world.wireless().mask) state.n_paths += m > 0 ? 1 : 0;
         state.link_state = world.link_state();
         state.outage = world.wireless().outage;
+        const WirelessField& field = *task.field;
+        const GridIndex cell = field.spec().cell_of(world.true_pose().position());
+        state.reflections.fill(0);
+        state.transmissions.fill(0);
+        state.diffractions.fill(0);
+        if (field.has(cell)) {
+          const Channel& ch = field.at(cell);
+          for (int i = 0; i < std::min<int>(ch.n_paths, 5); ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            state.reflections[k] = ch.paths[k].reflections;
+            state.transmissions[k] = ch.paths[k].transmissions;
+            state.diffractions[k] = ch.paths[k].diffractions;
+          }
+        }
         config.on_step(state);
       }
     }

@@ -107,17 +107,33 @@ WDT_PY_PART(sim) {
         py::list paths;
         for (int i = 0; i < std::min<int>(ch.n_paths, kMaxPaths); ++i) {
           const wdt::Path& q = ch.paths[static_cast<std::size_t>(i)];
-          paths.append(py::make_tuple(q.snr_db, q.aoa, q.aod, static_cast<int>(q.interactions)));
+          py::dict pd;
+          pd["snr_db"] = q.snr_db;
+          pd["aoa"] = q.aoa;
+          pd["aod"] = q.aod;
+          pd["delay_s"] = q.delay_s;
+          pd["length_m"] = q.length_m;
+          pd["interactions"] = static_cast<int>(q.interactions);
+          pd["reflections"] = static_cast<int>(q.reflections);
+          pd["transmissions"] = static_cast<int>(q.transmissions);
+          pd["diffractions"] = static_cast<int>(q.diffractions);
+          py::list seq;
+          static constexpr const char* kNames[] = {"reflection", "diffraction", "transmission"};
+          for (int k = 0; k < q.interactions && k < 8; ++k) seq.append(kNames[static_cast<int>(q.kind(k))]);
+          pd["sequence"] = seq;
+          paths.append(pd);
         }
         py::dict d;
         d["paths"] = paths;
         d["link_state"] = static_cast<int>(ch.link_state);
         d["outage"] = ch.outage;
         d["total_snr_db"] = ch.total_snr_db;
+        d["n_detected"] = static_cast<int>(ch.n_detected);
         return d;
       }, py::arg("ix"), py::arg("iy"),
-         "Channel of a traced cell: dict paths = [(snr dB, aoa world rad, aod world rad, interactions)] strongest "
-         "first, link_state, outage, total_snr_db");
+         "Channel of a traced cell: dict paths = [dict(snr_db, aoa, aod (world rad), delay_s, length_m, "
+         "interactions, reflections, transmissions, diffractions, sequence=[kind from the Tx ...])] strongest "
+         "first, link_state, outage, total_snr_db, n_detected (all detected paths)");
 
   m.def("load_or_trace_field", [](const FloorPlan& plan, int target_index, const std::filesystem::path& cache_dir,
                                   int rays, int max_depth, bool diffraction, std::size_t threads) {

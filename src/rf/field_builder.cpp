@@ -94,6 +94,7 @@ FieldStats field_stats(const WirelessField& field) {
     if (!field.has(g)) continue;
     ++st.cells;
     const Channel& c = field.at(g);
+    st.detected_paths += c.n_detected;
     if (c.outage) {
       ++st.outage;
       continue;
@@ -107,7 +108,10 @@ FieldStats field_stats(const WirelessField& field) {
     }
   }
   const std::size_t detected = st.cells - st.outage;
+  st.snr_sum_db = sum;
   st.mean_total_snr_db = detected > 0 ? sum / static_cast<double>(detected) : std::nan("");
+  st.mean_detected_paths =
+      st.cells > 0 ? static_cast<double>(st.detected_paths) / static_cast<double>(st.cells) : std::nan("");
   if (detected == 0) st.max_total_snr_db = std::nan("");
   if (n1.empty() || n2.empty()) {
     st.mean_drop_nlos1_to_nlos2_db = std::nan("");
@@ -126,6 +130,8 @@ FieldStats field_stats(const WirelessField& field) {
       }
       drop += field.at(a).total_snr_db - field.at(*nearest).total_snr_db;
     }
+    st.drop_cells = n1.size();
+    st.drop_sum_db = drop;
     st.mean_drop_nlos1_to_nlos2_db = drop / static_cast<double>(n1.size());
   }
   std::size_t within = 0;
@@ -143,9 +149,36 @@ FieldStats field_stats(const WirelessField& field) {
       }
     }
   }
+  st.adjacent_within = within;
   st.adjacent_within_3db = st.adjacent_pairs > 0
                                ? static_cast<double>(within) / static_cast<double>(st.adjacent_pairs)
                                : std::nan("");
+  return st;
+}
+
+FieldStats pool_field_stats(const std::vector<FieldStats>& parts) {
+  FieldStats st;
+  st.max_total_snr_db = -std::numeric_limits<double>::infinity();
+  for (const FieldStats& p : parts) {
+    st.cells += p.cells;
+    st.los += p.los;
+    st.nlos1 += p.nlos1;
+    st.nlos2 += p.nlos2;
+    st.outage += p.outage;
+    st.adjacent_pairs += p.adjacent_pairs;
+    st.adjacent_within += p.adjacent_within;
+    st.drop_cells += p.drop_cells;
+    st.drop_sum_db += p.drop_sum_db;
+    st.detected_paths += p.detected_paths;
+    st.snr_sum_db += p.snr_sum_db;
+    if (p.cells > p.outage) st.max_total_snr_db = std::max(st.max_total_snr_db, p.max_total_snr_db);
+  }
+  auto ratio = [](double a, std::size_t b) { return b > 0 ? a / static_cast<double>(b) : std::nan(""); };
+  st.mean_drop_nlos1_to_nlos2_db = ratio(st.drop_sum_db, st.drop_cells);
+  st.adjacent_within_3db = ratio(static_cast<double>(st.adjacent_within), st.adjacent_pairs);
+  st.mean_detected_paths = ratio(static_cast<double>(st.detected_paths), st.cells);
+  st.mean_total_snr_db = ratio(st.snr_sum_db, st.cells - st.outage);
+  if (st.cells == st.outage) st.max_total_snr_db = std::nan("");
   return st;
 }
 
@@ -248,6 +281,7 @@ void save_field(const std::filesystem::path& file, const WirelessField& field, s
     w.put(static_cast<std::uint8_t>(c.link_state));
     w.put(static_cast<std::uint8_t>(c.outage ? 1 : 0));
     w.put(c.total_snr_db);
+    w.put(c.n_detected);
     for (int i = 0; i < c.n_paths; ++i) {
       const Path& p = c.paths[static_cast<std::size_t>(i)];
       w.put(p.snr_db);
@@ -256,6 +290,9 @@ void save_field(const std::filesystem::path& file, const WirelessField& field, s
       w.put(p.delay_s);
       w.put(p.length_m);
       w.put(p.interactions);
+      w.put(p.reflections);
+      w.put(p.transmissions);
+      w.put(p.diffractions);
       w.put(p.kinds);
     }
   }
@@ -312,15 +349,21 @@ std::optional<WirelessField> load_field(const std::filesystem::path& file, std::
   if (!r.raw(f.traced().data(), n)) return fail("truncated");
   for (Channel& c : f.channels()) {
     std::uint8_t ls = 0, out = 0;
-    if (!r.get(c.n_paths) || !r.get(ls) || !r.get(out) || !r.get(c.total_snr_db)) return fail("truncated");
-    if (c.n_paths > kMaxPaths || ls > 2 || out > 1) return fail("bad channel record");
+    if (!r.get(c.n_paths) || !r.get(ls) || !r.get(out) || !r.get(c.total_snr_db) ||
+        !r.get(c.n_detected))
+      return fail("truncated");
+    if (c.n_paths > kMaxPaths || ls > 2 || out > 1 || c.n_detected < c.n_paths)
+      return fail("bad channel record");
     c.link_state = static_cast<LinkState>(ls);
     c.outage = out != 0;
     for (int i = 0; i < c.n_paths; ++i) {
       Path& p = c.paths[static_cast<std::size_t>(i)];
       if (!r.get(p.snr_db) || !r.get(p.aoa) || !r.get(p.aod) || !r.get(p.delay_s) ||
-          !r.get(p.length_m) || !r.get(p.interactions) || !r.get(p.kinds))
+          !r.get(p.length_m) || !r.get(p.interactions) || !r.get(p.reflections) ||
+          !r.get(p.transmissions) || !r.get(p.diffractions) || !r.get(p.kinds))
         return fail("truncated");
+      if (p.reflections + p.transmissions + p.diffractions != p.interactions)
+        return fail("bad path record");
     }
   }
   if (!r.raw(f.ascent().data(), n * sizeof(float))) return fail("truncated");

@@ -825,16 +825,12 @@ Channel make_channel(std::vector<TracedPath> paths, const RadioConfig& radio) {
       q.aod = static_cast<float>(p.aod);
       q.delay_s = static_cast<float>(p.delay_s);
       q.length_m = static_cast<float>(p.length_m);
-      q.interactions = static_cast<std::uint8_t>(p.n_interactions);
-      std::uint8_t kinds = 0;
-      for (int i = 0; i < p.n_interactions && i < 8; ++i)
-        if (p.kinds[static_cast<std::size_t>(i)] == Interaction::kDiffraction)
-          kinds = static_cast<std::uint8_t>(kinds | (1u << i));
-      q.kinds = kinds;
+      set_path_kinds(q, p.kinds.data(), p.n_interactions);
     }
     ++detected;
   }
   ch.n_paths = static_cast<std::uint8_t>(std::min({detected, radio.max_paths, kMaxPaths}));
+  ch.n_detected = static_cast<std::uint16_t>(std::min(detected, 65535));
   ch.outage = detected == 0;
   if (ch.outage) {
     ch.link_state = LinkState::kNlos2;

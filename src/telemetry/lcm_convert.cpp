@@ -110,6 +110,11 @@ wdt_lcm::step_t to_lcm(const StepState& state, std::int64_t utime) {
   out.n_paths = to_int8(state.n_paths);
   out.link_state = to_int8(state.link_state);
   out.outage = state.outage;
+  for (std::size_t i = 0; i < 5; ++i) {
+    out.reflections[i] = to_int8(state.reflections[i]);
+    out.transmissions[i] = to_int8(state.transmissions[i]);
+    out.diffractions[i] = to_int8(state.diffractions[i]);
+  }
   return out;
 }
 

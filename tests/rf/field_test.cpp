@@ -48,7 +48,7 @@ bool same_bits(const WirelessField& a, const WirelessField& b) {
   for (std::size_t i = 0; i < a.channels().size(); ++i) {
     const Channel& x = a.channels()[i];
     const Channel& y = b.channels()[i];
-    if (x.n_paths != y.n_paths || x.link_state != y.link_state || x.outage != y.outage ||
+    if (x.n_paths != y.n_paths || x.n_detected != y.n_detected || x.link_state != y.link_state || x.outage != y.outage ||
         std::memcmp(&x.total_snr_db, &y.total_snr_db, sizeof(float)) != 0)
       return false;
     for (int k = 0; k < x.n_paths; ++k) {
@@ -172,6 +172,7 @@ void set(WirelessField& f, int ix, int iy, float snr, LinkState ls) {
   c.link_state = ls;
   c.outage = false;
   c.n_paths = 1;
+  c.n_detected = static_cast<std::uint16_t>(1 + ix % 3);  // 1, 2, 3, 1, 2, 3
 }
 
 TEST(Field, SnrAscent) {
@@ -213,6 +214,20 @@ TEST(Field, Statistics) {
   EXPECT_NEAR(st.adjacent_within_3db, 1.0 / 3.0, 1e-12);
   EXPECT_NEAR(st.mean_total_snr_db, (50 + 48 + 40 + 36 + 20 + 10) / 6.0, 1e-9);
   EXPECT_NEAR(st.max_total_snr_db, 50.0, 1e-9);
+  // Detected paths 1+2+3+1+2+3 (+0 for the outage cell) over 7 traced cells.
+  EXPECT_NEAR(st.mean_detected_paths, 12.0 / 7.0, 1e-12);
+  // Pooling a field with itself and with a second hand field equals the hand-computed union.
+  WirelessField g = hand_field(2, 1);
+  set(g, 0, 0, 30.0f, LinkState::kNlos1);   // nearest 2+-NLOS: cell 1 -> drop 30 - 29 = 1
+  set(g, 1, 0, 29.0f, LinkState::kNlos2);
+  const FieldStats pooled = pool_field_stats({st, field_stats(g)});
+  EXPECT_EQ(pooled.cells, 9u);
+  EXPECT_EQ(pooled.nlos1, 3u);
+  EXPECT_EQ(pooled.outage, 1u);
+  EXPECT_NEAR(pooled.mean_drop_nlos1_to_nlos2_db, (20.0 + 16.0 + 1.0) / 3.0, 1e-9);
+  EXPECT_EQ(pooled.adjacent_pairs, 3u);  // g has no LOS/1-NLOS pair
+  EXPECT_NEAR(pooled.mean_detected_paths, (12.0 + 1.0 + 2.0) / 9.0, 1e-12);
+  EXPECT_NEAR(pooled.max_total_snr_db, 50.0, 1e-9);
 }
 
 }  // namespace

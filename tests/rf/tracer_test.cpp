@@ -383,5 +383,43 @@ TEST(Transmission, PenetrationThenReflection) {
   EXPECT_EQ(find_kinds(paths, {Interaction::kReflection}), nullptr);
 }
 
+TEST(Channel, PathsRecordTheirKinds) {
+  // Same scene as PenetrationThenReflection: the channel keeps, per path, what it went through.
+  TriangleMesh mesh;
+  mesh.add_box(Vec3(-10, 4, -5), Vec3(20, 4.2, 8), Material::kMetal);
+  mesh.add_box(Vec3(3, -20, -5), Vec3(3.1, 3.9, 8), Material::kPlasterboard);
+  const Scene scene(std::move(mesh));
+  TracerConfig cfg;
+  cfg.diffraction = false;
+  cfg.radio.detection_snr_db = -200.0;  // keep every path, however weak
+  const auto paths = Tracer(scene, cfg).trace(Vec3(0, 0, 1.5), Vec3(7, 0, 1.5));
+  cfg.radio.max_paths = kMaxPaths;
+  const Channel ch = make_channel(paths, cfg.radio);
+  EXPECT_EQ(ch.n_detected, paths.size());
+  bool seen_tr = false, seen_t = false;
+  for (int i = 0; i < ch.n_paths; ++i) {
+    const Path& p = ch.paths[static_cast<std::size_t>(i)];
+    EXPECT_EQ(p.reflections + p.transmissions + p.diffractions, p.interactions);
+    if (p.interactions == 2 && p.kind(0) == Interaction::kTransmission && p.kind(1) == Interaction::kReflection) {
+      EXPECT_EQ(p.transmissions, 1);
+      EXPECT_EQ(p.reflections, 1);
+      seen_tr = true;
+    }
+    if (p.interactions == 1 && p.kind(0) == Interaction::kTransmission) seen_t = p.transmissions == 1;
+  }
+  EXPECT_TRUE(seen_tr);
+  EXPECT_TRUE(seen_t);
+  // The packing itself: a reflection, a diffraction, two transmissions.
+  Path q;
+  const Interaction seq[] = {Interaction::kReflection, Interaction::kDiffraction, Interaction::kTransmission,
+                             Interaction::kTransmission};
+  set_path_kinds(q, seq, 4);
+  EXPECT_EQ(q.interactions, 4);
+  EXPECT_EQ(q.reflections, 1);
+  EXPECT_EQ(q.diffractions, 1);
+  EXPECT_EQ(q.transmissions, 2);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(q.kind(i), seq[i]);
+}
+
 }  // namespace
 }  // namespace wdt

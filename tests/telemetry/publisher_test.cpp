@@ -117,6 +117,11 @@ void expect_step(const wdt_lcm::step_t& m, int i, int s) {
   EXPECT_EQ(m.n_paths, s % 6);
   EXPECT_EQ(m.link_state, (i + s) % 3);
   EXPECT_EQ(m.outage != 0, s % 7 == 0);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(m.reflections[k], (k + s) % 4);
+    EXPECT_EQ(m.transmissions[k], (k + 2 * s) % 3);
+    EXPECT_EQ(m.diffractions[k], (k + i) % 2);
+  }
 }
 
 // ---- URL and options ---------------------------------------------------------------------------

@@ -39,6 +39,11 @@ inline StepState make_step(int i, int s) {
   st.n_paths = s % 6;
   st.link_state = (i + s) % 3;
   st.outage = s % 7 == 0;
+  for (std::size_t k = 0; k < 5; ++k) {
+    st.reflections[k] = static_cast<std::uint8_t>((k + s) % 4);
+    st.transmissions[k] = static_cast<std::uint8_t>((k + 2 * s) % 3);
+    st.diffractions[k] = static_cast<std::uint8_t>((k + i) % 2);
+  }
   return st;
 }
 

@@ -62,6 +62,9 @@ struct StepState {
   int n_paths = 0;                    ///< valid paths among the 5
   int link_state = 2;                 ///< true link state at the true pose (0, 1, 2)
   bool outage = false;
+  /// What each of the true channel's strongest paths at the true cell went through (the paths the
+  /// observation's features are drawn from, in the same order).
+  std::array<std::uint8_t, 5> reflections{}, transmissions{}, diffractions{};
 };
 
 /// Progress of a whole run.

@@ -49,11 +49,21 @@ struct FieldStats {
   double adjacent_within_3db = 0.0;     ///< share of those pairs with |delta total SNR| <= 3 dB
   double mean_total_snr_db = 0.0;       ///< over non-outage cells
   double max_total_snr_db = 0.0;        ///< over non-outage cells
+  double mean_detected_paths = 0.0;     ///< Channel::n_detected averaged over traced cells
+  // Sums behind the means, so that the statistics of several fields can be pooled exactly.
+  std::size_t drop_cells = 0;           ///< 1-NLOS cells in the drop mean
+  double drop_sum_db = 0.0;
+  std::size_t adjacent_within = 0;      ///< pairs within 3 dB
+  std::size_t detected_paths = 0;       ///< sum of Channel::n_detected
+  double snr_sum_db = 0.0;              ///< sum of total SNR over non-outage cells
 };
 FieldStats field_stats(const WirelessField& field);
+/// Statistics of several fields (e.g. a map's ten targets) as if they were one: counts and sums
+/// added, means recomputed from the sums, max of the maxima.
+FieldStats pool_field_stats(const std::vector<FieldStats>& parts);
 
 /// Version of the cache file layout (bump on any change of layout or of tracer physics).
-inline constexpr std::uint32_t kFieldCacheVersion = 2;
+inline constexpr std::uint32_t kFieldCacheVersion = 3;  // 3: path kinds and counts, n_detected
 
 /// Cache key: scene content hash, Tx position, rx height, every tracer and radio setting, the
 /// grid spec and which cells are traced, and kFieldCacheVersion.

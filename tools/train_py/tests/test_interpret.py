@@ -147,14 +147,14 @@ def test_observe_wireless_noise_statistics(tmp_path):
     ix, iy = int(xs[len(xs) // 2]), int(ys[len(ys) // 2])
     ox, oy, cell, _, _ = field.grid
     ch = field.channel(ix, iy)
-    assert ch["link_state"] == 0 and ch["paths"][0][3] == 0
+    assert ch["link_state"] == 0 and ch["paths"][0]["interactions"] == 0 and ch["paths"][0]["sequence"] == []
     phi = 0.7
     f, m, t = native.observe_wireless(field, ox + (ix + 0.5) * cell, oy + (iy + 0.5) * cell, phi,
                                       native.WirelessNoise(), 5, 4000)
     assert f.shape == (4000, 15) and m.shape == (4000, 5) and t.shape == (4000,)
-    d = interpret.wrap(f[:, 0] - (ch["paths"][0][1] - phi))
+    d = interpret.wrap(f[:, 0] - (ch["paths"][0]["aoa"] - phi))
     assert abs(np.degrees(d.std()) - 2.0) < 0.15 and abs(np.degrees(d.mean())) < 0.15
-    s = f[:, 10] - ch["paths"][0][0]
+    s = f[:, 10] - ch["paths"][0]["snr_db"]
     assert abs(s.std() - 1.0) < 0.06
     assert abs(t.mean() - ch["total_snr_db"]) < 0.06
 

@@ -254,7 +254,7 @@ def run(model: str | Path, map_file: str | Path, target_id: int, out: str | Path
     for s, (ix, iy, depth) in sorted(picks.items()):
         x, y = ox + (ix + 0.5) * cell, oy + (iy + 0.5) * cell
         ch = field.channel(ix, iy)
-        aoa = float(ch["paths"][0][1])
+        aoa = float(ch["paths"][0]["aoa"])
         nu = float(ascent[iy, ix])
         nu_opt = nu if np.isfinite(nu) else None
         base_seed = (int(seed) * 1000003 + s) & 0xFFFFFFFFFFFFFFFF
