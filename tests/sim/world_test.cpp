@@ -161,8 +161,8 @@ TEST(WorldWireless, ObservationFrameNoiseAndOutage) {
     c.n_paths = 2;
     c.outage = false;
     c.link_state = LinkState::kLos;
-    c.paths[0] = Path{30.0f, static_cast<float>(deg2rad(90.0)), 0.5f, 0, 0, 0, 0, {0, 0}};
-    c.paths[1] = Path{20.0f, static_cast<float>(deg2rad(-170.0)), -1.0f, 0, 0, 2, 0, {0, 0}};
+    c.paths[0] = Path{30.0f, static_cast<float>(deg2rad(90.0)), 0.5f, 0, 0, 0, 0, 0, 0, 0, {0, 0}};
+    c.paths[1] = Path{20.0f, static_cast<float>(deg2rad(-170.0)), -1.0f, 0, 0, 2, 2, 0, 0, 0, {0, 0}};
     c.total_snr_db = 30.5f;
     return c;
   });
