@@ -85,7 +85,7 @@ void BM_FewestActions(benchmark::State& st) {
   const FloorGrid g = test::office_floor();
   const Vec2 target = st.range(0) == 0 ? Vec2(5.0, 6.5) : Vec2(22.0, 22.0);
   for (auto _ : st) {
-    auto r = fewest_actions(g, Pose2{2.0, 2.0, 0.0}, target);
+    auto r = fewest_actions(g, Pose2{2.0, 2.0, 0.0}, target, ActionSteps{});
     benchmark::DoNotOptimize(r);
     st.counters["actions"] = r ? r->count : -1;
     st.counters["states"] = static_cast<double>(r ? r->states : 0);
@@ -105,7 +105,7 @@ void BM_LocalPlannerNextAction(benchmark::State& st) {
   const double d = static_cast<double>(st.range(0)) / 10.0;
   const Pose2 pose{2.0, 2.0, 0.3};
   for (auto _ : st) {
-    auto r = lp.next_action(pose, map.view(), Vec2(2.0 + d * 0.8, 2.0 + d * 0.6));
+    auto r = lp.next_action(pose, map.view(), Vec2(2.0 + d * 0.8, 2.0 + d * 0.6), ActionSteps{});
     benchmark::DoNotOptimize(r);
   }
 }

@@ -31,18 +31,20 @@ MethodSpec resolve_method(const std::string& name, const std::filesystem::path& 
   MethodSpec m;
   m.name = name;
   if (name == "oracle") {
-    m.factory = [] { return std::make_unique<OracleNavigator>(); };
+    m.factory = [](const GroundTruth& truth) { return std::make_unique<OracleNavigator>(truth); };
     return m;
   }
   if (name == "vslam") {
-    m.factory = [] { return std::make_unique<VslamNavigator>(); };
+    m.factory = [](const GroundTruth&) { return std::make_unique<VslamNavigator>(); };
+    m.needs_map = VslamNavigator::kNeedsMap;
     return m;
   }
   if (name == "wan") {
     const auto file = models_dir / "link_state.wdtm";
     try {
       auto classifier = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(file));
-      m.factory = [classifier] { return std::make_unique<WanNavigator>(classifier); };
+      m.factory = [classifier](const GroundTruth&) { return std::make_unique<WanNavigator>(classifier); };
+      m.needs_map = WanNavigator::kNeedsMap;
     } catch (const Error& e) {
       m.missing_reason = std::filesystem::exists(file) ? e.what() : file.string() + " not found";
     }
@@ -55,7 +57,7 @@ MethodSpec resolve_method(const std::string& name, const std::filesystem::path& 
   }
   try {
     auto policy = std::make_shared<const LearnedPolicy>(load_learned_policy(file));
-    m.factory = [name, policy] { return std::make_unique<LearnedNavigator>(name, *policy); };
+    m.factory = [name, policy](const GroundTruth&) { return std::make_unique<LearnedNavigator>(name, *policy); };
   } catch (const Error& e) {
     m.missing_reason = e.what();
   }
@@ -127,8 +129,10 @@ BenchResult run_benchmark(const BenchConfig& config) {
     TaskData& t = tasks[i];
     const FloorPlan& plan = *t.info.plan;
     t.geometry = make_task_geometry(plan, t.info.target_index);
+    // The NPL denominator counts the robot's own actions: the run's step sizes.
     const auto r = fewest_cache.get(plan.grid, plan.spec.start,
-                                    plan.spec.targets[static_cast<std::size_t>(t.info.target_index)].position);
+                                    plan.spec.targets[static_cast<std::size_t>(t.info.target_index)].position,
+                                    config.sim.steps);
     if (!r) throw Error(plan.spec.file.string(), "targets", "target " + std::to_string(t.info.target_id) +
                                                                   " cannot be reached by primitive actions");
     t.info.fewest_actions = std::max(1, r->count);
@@ -168,16 +172,15 @@ BenchResult run_benchmark(const BenchConfig& config) {
     const TaskData& t = tasks[(e % per_method) / static_cast<std::size_t>(config.seeds)];
     const int seed = static_cast<int>(e % static_cast<std::size_t>(config.seeds));
     const auto te = std::chrono::steady_clock::now();
-    std::unique_ptr<Navigator> nav = method.factory();
     SimConfig sim = config.sim;
-    sim.mapping = sim.mapping || nav->needs_map();
+    sim.mapping = sim.mapping || method.needs_map;
     World world(sim);
     world.set_record_trajectory(config.record_paths);
     Task task{t.info.plan, t.info.field, t.info.target_index, derive_seed({method.name, t.info.map, t.info.target_id, seed})};
     world.reset(task, t.geometry);
+    std::unique_ptr<Navigator> nav = method.factory(GroundTruth(world, task, t.geometry, t.fewest_plan));
     RobotView view(world);
-    TaskContext ctx{&task, t.geometry, t.fewest_plan};
-    nav->reset(ctx, view);
+    nav->reset(TaskContext{task.seed}, view);
     EpisodeRecord& r = records[e];
     r.key = {method.name, t.info.map, t.info.target_id, seed};
     r.category = t.info.category;

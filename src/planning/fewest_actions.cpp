@@ -104,8 +104,9 @@ bool cells_may_reach(const FloorGrid& grid, const Vec2& start, const Vec2& targe
 }  // namespace
 
 std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const Pose2& start,
-                                                  const Vec2& target,
+                                                  const Vec2& target, const ActionSteps& steps,
                                                   const FewestActionsOptions& options) {
+  steps.validate("fewest_actions");
   require(options.goal_radius >= 0.0, "", "fewest_actions.goal_radius", "must be >= 0");
   require(options.position_quantum > 0.0, "", "fewest_actions.position_quantum", "must be > 0");
   const double r = options.goal_radius;
@@ -113,10 +114,11 @@ std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const P
   if ((p0 - target).norm() <= r) return FewestActionsResult{0, {}, 1};
   if (!cells_may_reach(grid, p0, target, r)) return std::nullopt;
 
-  // Headings: start.phi + k * 10 deg, exact; unit vectors precomputed.
-  std::array<Vec2, kHeadingCount> dir;
-  for (int k = 0; k < kHeadingCount; ++k) {
-    const double phi = start.phi + k * kTurnStep;
+  // Headings: start.phi + k * turn, exact; unit vectors precomputed.
+  const int headings = steps.heading_count();
+  std::vector<Vec2> dir(static_cast<std::size_t>(headings));
+  for (int k = 0; k < headings; ++k) {
+    const double phi = start.phi + k * steps.turn;
     dir[static_cast<std::size_t>(k)] = Vec2(std::cos(phi), std::sin(phi));
   }
   const double q = options.position_quantum;
@@ -130,7 +132,7 @@ std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const P
   // action changes it by at most 1).
   auto heuristic = [&](double x, double y) {
     const double d = std::hypot(x - target.x(), y - target.y()) - r;
-    return d <= 0.0 ? 0 : static_cast<int>(std::ceil(d / kForwardStep - 1e-9));
+    return d <= 0.0 ? 0 : static_cast<int>(std::ceil(d / steps.forward - 1e-9));
   };
 
   std::vector<Node> nodes;
@@ -174,11 +176,11 @@ std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const P
         double x = nd.x, y = nd.y;
         int h = nd.h;
         if (a == Action::kForward) {
-          x += kForwardStep * dir[nd.h].x();
-          y += kForwardStep * dir[nd.h].y();
+          x += steps.forward * dir[static_cast<std::size_t>(nd.h)].x();
+          y += steps.forward * dir[static_cast<std::size_t>(nd.h)].y();
           if (!grid.segment_free(Vec2(nd.x, nd.y), Vec2(x, y))) continue;
         } else {
-          h = (h + (a == Action::kLeft ? 1 : kHeadingCount - 1)) % kHeadingCount;
+          h = (h + (a == Action::kLeft ? 1 : headings - 1)) % headings;
         }
         const int g = nd.g + 1;
         const auto candidate = static_cast<std::uint32_t>(nodes.size());
@@ -203,10 +205,10 @@ std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const P
 }
 
 bool replay_reaches(const FloorGrid& grid, const Pose2& start, const Vec2& target,
-                    const std::vector<Action>& actions, double goal_radius) {
+                    const std::vector<Action>& actions, const ActionSteps& steps, double goal_radius) {
   Pose2 p = start;
   for (Action a : actions) {
-    const Pose2 n = apply_action(p, a);
+    const Pose2 n = apply_action(p, a, steps);
     if (a == Action::kForward && !grid.segment_free(p.position(), n.position())) return false;
     p = n;
   }
@@ -214,14 +216,14 @@ bool replay_reaches(const FloorGrid& grid, const Pose2& start, const Vec2& targe
 }
 
 std::uint64_t fewest_actions_key(const FloorGrid& grid, const Pose2& start, const Vec2& target,
-                                 const FewestActionsOptions& options) {
+                                 const ActionSteps& steps, const FewestActionsOptions& options) {
   const GridSpec& s = grid.spec();
   const FloorGridOptions& go = grid.options();
   const double nums[] = {s.origin.x(), s.origin.y(), s.cell, static_cast<double>(s.width),
                          static_cast<double>(s.height), go.cell, go.robot_radius, go.robot_height,
                          go.floor_clearance, go.floor_z, start.x, start.y, start.phi, target.x(),
                          target.y(), options.goal_radius, options.position_quantum,
-                         kForwardStep, kTurnStep, 1.0 /* format version */};
+                         steps.forward, steps.turn, 1.0 /* format version */};
   std::uint64_t h = hash64(nums, sizeof(nums), 0x77647466u);
   return hash64(grid.cells().data().data(), grid.cells().data().size() * sizeof(CellState), h);
 }
@@ -269,9 +271,9 @@ std::optional<std::optional<FewestActionsResult>> decode(const std::string& text
 }  // namespace
 
 std::optional<FewestActionsResult> FewestActionsCache::get(const FloorGrid& grid, const Pose2& start,
-                                                           const Vec2& target,
+                                                           const Vec2& target, const ActionSteps& steps,
                                                            const FewestActionsOptions& options) {
-  const std::uint64_t key = fewest_actions_key(grid, start, target, options);
+  const std::uint64_t key = fewest_actions_key(grid, start, target, steps, options);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = memory_.find(key);
@@ -289,14 +291,14 @@ std::optional<FewestActionsResult> FewestActionsCache::get(const FloorGrid& grid
       rec.reset();
     }
     // A reachable record must replay; an "unreachable" one is trusted only if the key matches.
-    if (rec && (!*rec || replay_reaches(grid, start, target, (*rec)->actions, options.goal_radius))) {
+    if (rec && (!*rec || replay_reaches(grid, start, target, (*rec)->actions, steps, options.goal_radius))) {
       std::lock_guard<std::mutex> lock(mutex_);
       ++hits_;
       memory_[key] = *rec;
       return *rec;
     }
   }
-  std::optional<FewestActionsResult> r = fewest_actions(grid, start, target, options);
+  std::optional<FewestActionsResult> r = fewest_actions(grid, start, target, steps, options);
   if (!dir_.empty()) write_file_atomic(file, encode(key, r));
   std::lock_guard<std::mutex> lock(mutex_);
   ++computed_;

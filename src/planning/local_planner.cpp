@@ -169,7 +169,8 @@ bool LocalPlanner::line_free(const MapView& map, const Vec2& a, const Vec2& b, G
   return true;
 }
 
-PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map, const Vec2& subgoal_in) {
+PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map, const Vec2& subgoal_in,
+                                          const ActionSteps& steps) {
   if (!(map.spec == spec_)) {
     spec_ = map.spec;
     overlay_.assign(spec_.size(), 0);
@@ -220,8 +221,8 @@ PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map,
   out.path_length = length;
   // Hysteresis: reversing the previous turn needs a full turn step of error, else heading noise
   // rocks the robot left-right around the +-5 deg band.
-  const double left_band = last_turn_ < 0 ? kTurnStep : 0.5 * kTurnStep;
-  const double right_band = last_turn_ > 0 ? kTurnStep : 0.5 * kTurnStep;
+  const double left_band = last_turn_ < 0 ? steps.turn : 0.5 * steps.turn;
+  const double right_band = last_turn_ > 0 ? steps.turn : 0.5 * steps.turn;
   if (err > left_band || err < -right_band) {
     out.action = err > 0.0 ? Action::kLeft : Action::kRight;
   } else if (collision_pending_) {

@@ -20,7 +20,7 @@ MapView robot_map_view(const RobotView& view) {
 std::optional<Action> GoalWalker::next(RobotView& view) {
   if (!goal_) return std::nullopt;
   if (view.collided()) planner_.report_collision(view.estimated_pose());
-  const PlannerDecision d = planner_.next_action(view.estimated_pose(), robot_map_view(view), *goal_);
+  const PlannerDecision d = planner_.next_action(view.estimated_pose(), robot_map_view(view), *goal_, view.config().steps);
   if (d.status != PlannerStatus::kAct) {
     goal_.reset();
     return std::nullopt;

@@ -8,28 +8,23 @@
 
 namespace wdt {
 
-PolicyInputs policy_inputs(const World& world) {
+PolicyInputs policy_inputs(const RobotView& view) {
   PolicyInputs in;
-  const WirelessObservation& w = world.wireless();
-  std::copy(w.features.begin(), w.features.end(), in.wireless.begin());
-  std::copy(w.mask.begin(), w.mask.end(), in.mask.begin());
-  in.total_snr[0] = w.total_snr_db;
-  const Pose2 p = world.estimated_pose_from_start();
-  in.pose = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.phi)};
-  in.prev = {static_cast<float>(world.last_action()), static_cast<float>(world.last_heading())};
+  write_observation(view.wireless(), view.estimated_pose_from_start(), view.last_action(), view.last_heading(),
+                    in.rows());
   return in;
 }
 
-std::vector<int> bind_input_groups(const Model& model, std::span<const InputGroupSpec> groups, const std::string& file) {
+std::vector<int> bind_input_groups(const Model& model, std::span<const ObsGroupSpec> groups, const std::string& file) {
   std::string names;
   for (const auto& g : groups) names += (names.empty() ? "" : ", ") + std::string(g.name);
   if (model.inputs().size() != groups.size()) throw Error(file, "inputs", "expected exactly the input groups " + names);
   std::vector<int> slots;
   for (const auto& g : groups) {
     const int idx = model.input_index(g.name);
-    if (idx < 0) throw Error(file, "inputs", std::string("missing input group '") + g.name + "' (expected " + names + ")");
+    if (idx < 0) throw Error(file, "inputs", "missing input group '" + std::string(g.name) + "' (expected " + names + ")");
     if (model.inputs()[static_cast<std::size_t>(idx)].size != g.size)
-      throw Error(file, std::string("inputs.") + g.name, "expected " + std::to_string(g.size) + " features");
+      throw Error(file, "inputs." + std::string(g.name), "expected " + std::to_string(g.size) + " features");
     slots.push_back(idx);
   }
   return slots;
@@ -39,8 +34,7 @@ LearnedPolicy load_learned_policy(const std::filesystem::path& file) {
   LearnedPolicy p;
   p.model = load_model(file);
   const std::string src = file.string();
-  static constexpr InputGroupSpec kGroups[5] = {{"wireless", 15}, {"mask", 5}, {"total_snr", 1}, {"pose", 3}, {"prev", 2}};
-  const std::vector<int> slots = bind_input_groups(*p.model, kGroups, src);
+  const std::vector<int> slots = bind_input_groups(*p.model, kObsGroups, src);
   std::copy(slots.begin(), slots.end(), p.input_slot.begin());
   try {
     const auto meta = nlohmann::json::parse(p.model->metadata_json());
@@ -65,14 +59,14 @@ LearnedNavigator::LearnedNavigator(std::string name, LearnedPolicy policy)
 void LearnedNavigator::reset(const TaskContext& /*context*/, RobotView& /*view*/) { state_.reset(); }
 
 NavCommand LearnedNavigator::act(RobotView& view) {
-  const PolicyInputs in = policy_inputs(view.privileged());  // reads only the robot's senses
-  const float* groups[5] = {in.wireless.data(), in.mask.data(), in.total_snr.data(), in.pose.data(), in.prev.data()};
-  std::array<const float*, 5> inputs{};
-  for (std::size_t i = 0; i < 5; ++i) inputs[static_cast<std::size_t>(policy_.input_slot[i])] = groups[i];
+  PolicyInputs in = policy_inputs(view);
+  const ObservationRow groups = in.rows();
+  std::array<const float*, kObsGroupCount> inputs{};
+  for (std::size_t i = 0; i < groups.size(); ++i) inputs[static_cast<std::size_t>(policy_.input_slot[i])] = groups[i];
   evaluator_.step(inputs, state_, output_ptrs_);
   const auto& logits = outputs_[static_cast<std::size_t>(policy_.logits_output)];
   const auto best = std::max_element(logits.begin(), logits.end()) - logits.begin();
-  return NavCommand::toward(wrap_angle(2.0 * kPi * static_cast<double>(best) / policy_.heading_bins));
+  return NavCommand::toward(heading_of_bin(static_cast<int>(best), policy_.heading_bins));
 }
 
 }  // namespace wdt

@@ -8,15 +8,14 @@
 
 namespace wdt {
 
-void OracleNavigator::reset(const TaskContext& context, RobotView& view) {
-  ctx_ = context;
-  const World& w = view.privileged();
-  const FloorPlan& plan = *context.task->plan;
+void OracleNavigator::reset(const TaskContext& /*context*/, RobotView& /*view*/) {
+  const World& w = truth_.world();
+  const FloorPlan& plan = *truth_.task().plan;
   std::vector<Action> actions;
-  if (context.fewest_plan) {
-    actions = *context.fewest_plan;
+  if (truth_.fewest_plan()) {
+    actions = *truth_.fewest_plan();
   } else {
-    const auto r = fewest_actions(plan.grid, w.true_pose(), context.task->target().position);
+    const auto r = fewest_actions(plan.grid, w.true_pose(), truth_.task().target().position, w.config().steps);
     if (!r) throw Error(plan.spec.file.string(), "targets", "the oracle finds no path to the target");
     actions = r->actions;
   }
@@ -31,20 +30,20 @@ void OracleNavigator::follow(std::vector<Action> plan, const Pose2& from, const 
   poses_ = {from};
   path_ = {from.position()};
   for (Action a : plan_) {
-    poses_.push_back(apply_action(poses_.back(), a, config.forward_step, config.turn_step));
+    poses_.push_back(apply_action(poses_.back(), a, config.steps));
     if (a == Action::kForward) path_.push_back(poses_.back().position());
   }
 }
 
-NavCommand OracleNavigator::act(RobotView& view) {
-  const World& w = view.privileged();
+NavCommand OracleNavigator::act(RobotView& /*view*/) {
+  const World& w = truth_.world();
   const Pose2 p = w.true_pose();
   if (on_plan_ && next_ < plan_.size()) {
     const Pose2& want = poses_[next_];
     // Replay while noise keeps the robot close to the planned pose (exactly, without noise).
     const bool near = (want.position() - p.position()).norm() < 0.08 && std::abs(angle_diff(want.phi, p.phi)) < deg2rad(4.0);
     const bool safe = plan_[next_] != Action::kForward ||
-                      ctx_.task->plan->grid.segment_free(p.position(), apply_action(p, Action::kForward, w.config().forward_step).position());
+                      truth_.task().plan->grid.segment_free(p.position(), apply_action(p, Action::kForward, w.config().steps).position());
     if (near && safe) return NavCommand::primitive(plan_[next_++]);
     on_plan_ = false;  // noise moved the robot off the exact plan: track it from here on
   }
@@ -59,7 +58,7 @@ NavCommand OracleNavigator::act(RobotView& view) {
     }
   }
   progress_ = nearest;
-  const FloorGrid& grid = ctx_.task->plan->grid;
+  const FloorGrid& grid = truth_.task().plan->grid;
   std::size_t aim_i = std::min(path_.size() - 1, nearest + 2);
   // Prefer the farthest of the next few points still in straight, collision-free reach.
   for (std::size_t i = std::min(path_.size() - 1, nearest + 12); i > nearest + 2; --i) {
@@ -69,16 +68,16 @@ NavCommand OracleNavigator::act(RobotView& view) {
     }
   }
   Vec2 aim = path_[aim_i];
-  if ((aim - p.position()).norm() < 0.05) aim = ctx_.task->target().position;
+  if ((aim - p.position()).norm() < 0.05) aim = truth_.task().target().position;
   const double err = angle_diff(std::atan2(aim.y() - p.y, aim.x() - p.x), p.phi);
-  const double half_turn = 0.5 * w.config().turn_step;
+  const double half_turn = 0.5 * w.config().steps.turn;
   // Hysteresis: reversing the last turn needs a full turn step of error, or heading noise makes
   // the robot rock left-right around the +-5 deg band.
-  const double left_band = w.last_action() == static_cast<int>(Action::kRight) ? w.config().turn_step : half_turn;
-  const double right_band = w.last_action() == static_cast<int>(Action::kLeft) ? w.config().turn_step : half_turn;
+  const double left_band = w.last_action() == static_cast<int>(Action::kRight) ? w.config().steps.turn : half_turn;
+  const double right_band = w.last_action() == static_cast<int>(Action::kLeft) ? w.config().steps.turn : half_turn;
   if (err > left_band) return NavCommand::primitive(Action::kLeft);
   if (err < -right_band) return NavCommand::primitive(Action::kRight);
-  if (grid.segment_free(p.position(), apply_action(p, Action::kForward, w.config().forward_step).position())) {
+  if (grid.segment_free(p.position(), apply_action(p, Action::kForward, w.config().steps).position())) {
     blocked_ = 0;
     return NavCommand::primitive(Action::kForward);
   }
@@ -86,7 +85,7 @@ NavCommand OracleNavigator::act(RobotView& view) {
   // new plan the same way.
   if (++blocked_ >= 2) {
     blocked_ = 0;
-    if (const auto r = fewest_actions(grid, p, ctx_.task->target().position)) {
+    if (const auto r = fewest_actions(grid, p, truth_.task().target().position, w.config().steps)) {
       follow(r->actions, p, w.config());
       next_ = 0;
       progress_ = 0;

@@ -5,7 +5,7 @@
 namespace wdt {
 
 void VslamNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
-  explorer_.reset(derive_seed({"vslam-explore", static_cast<std::int64_t>(context.task->seed)}));
+  explorer_.reset(derive_seed({"vslam-explore", static_cast<std::int64_t>(context.seed)}));
   goto_.reset();
   target_.reset();
   since_look_ = 0;

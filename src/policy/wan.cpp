@@ -12,8 +12,9 @@ LinkStateClassifier load_link_state_classifier(const std::filesystem::path& file
   LinkStateClassifier c;
   c.model = load_model(file);
   const std::string src = file.string();
-  static constexpr InputGroupSpec kGroups[3] = {{"wireless", 15}, {"mask", 5}, {"total_snr", 1}};
-  const std::vector<int> slots = bind_input_groups(*c.model, kGroups, src);
+  // The observation's first three groups (wireless, mask, total SNR), in their order.
+  const std::vector<int> slots =
+      bind_input_groups(*c.model, std::span(kObsGroups).first<kClassifierGroups>(), src);
   std::copy(slots.begin(), slots.end(), c.input_slot.begin());
   c.logits_output = c.model->output_index("logits");
   if (c.logits_output < 0 || c.model->outputs()[static_cast<std::size_t>(c.logits_output)].size != 3)
@@ -40,9 +41,9 @@ WanNavigator::WanNavigator(std::shared_ptr<const LinkStateClassifier> classifier
 
 int WanNavigator::classify(const WirelessObservation& w) {
   if (w.outage) return 2;
-  const float* groups[3] = {w.features.data(), w.mask.data(), &w.total_snr_db};
-  std::array<const float*, 3> inputs{};
-  for (std::size_t i = 0; i < 3; ++i) inputs[static_cast<std::size_t>(classifier_->input_slot[i])] = groups[i];
+  const std::array<const float*, kClassifierGroups> groups = {w.features.data(), w.mask.data(), &w.total_snr_db};
+  std::array<const float*, kClassifierGroups> inputs{};
+  for (std::size_t i = 0; i < groups.size(); ++i) inputs[static_cast<std::size_t>(classifier_->input_slot[i])] = groups[i];
   evaluator_.step(inputs, state_, output_ptrs_);
   const auto& logits = outputs_[static_cast<std::size_t>(classifier_->logits_output)];
   return static_cast<int>(std::max_element(logits.begin(), logits.end()) - logits.begin());
@@ -50,7 +51,7 @@ int WanNavigator::classify(const WirelessObservation& w) {
 
 void WanNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
   aoa_walker_.reset();
-  explorer_.reset(derive_seed({"wan-explore", static_cast<std::int64_t>(context.task->seed)}));
+  explorer_.reset(derive_seed({"wan-explore", static_cast<std::int64_t>(context.seed)}));
   visits_.clear();
   escape_left_ = 0;
   following_ = false;
@@ -98,8 +99,8 @@ NavCommand WanNavigator::act(RobotView& view) {
       if (!aoa_walker_.has_goal() || aoa_walker_.steps_on_goal() >= options_.max_steps_per_subgoal) {
         // The AoA is measured relative to the true heading; the estimated heading + AoA is the
         // odometry-frame direction. Within one turn step of straight ahead, keep the heading.
-        const double aoa = static_cast<double>(w.features[0]);
-        const double h = p.phi + (std::abs(aoa) <= view.config().turn_step ? 0.0 : aoa);
+        const double aoa = static_cast<double>(w.features[obs::kAoa]);  // the strongest path's
+        const double h = p.phi + (std::abs(aoa) <= view.config().steps.turn ? 0.0 : aoa);
         aoa_walker_.set_goal(Vec2(p.x + options_.subgoal_distance * std::cos(h),
                                   p.y + options_.subgoal_distance * std::sin(h)));
       }

@@ -15,6 +15,7 @@
 #include "wdt/core/thread_pool.hpp"
 #include "wdt/rf/field_builder.hpp"
 #include "wdt/sim/episode_image.hpp"
+#include "wdt/sim/observation.hpp"
 #include "wdt/sim/sensors.hpp"
 #include "wdt/sim/vec_env.hpp"
 
@@ -32,6 +33,21 @@ py::array view(T* data, std::vector<py::ssize_t> shape, py::handle owner) {
     s *= shape[i];
   }
   return py::array_t<T>(shape, strides, data, owner);
+}
+
+/// The view of observation group `name` of a VecEnv: [N, size], or [N] for a one-feature group
+/// (`final`: the rows as the last finished episodes left them).
+py::array obs_view(py::object self, const std::string& name, bool final = false) {
+  auto& e = self.cast<wdt::VecEnv&>();
+  for (std::size_t g = 0; g < wdt::kObsGroups.size(); ++g) {
+    const wdt::ObsGroupSpec& spec = wdt::kObsGroups[g];
+    if (spec.name != name) continue;
+    const auto group = static_cast<wdt::ObsGroup>(g);
+    float* data = final ? e.final_observation(group) : e.observation(group);
+    if (spec.size == 1) return view(data, {e.num_envs()}, self);
+    return view(data, {e.num_envs(), spec.size}, self);
+  }
+  throw wdt::Error("", "observation", "no group '" + name + "'");
 }
 
 }  // namespace
@@ -66,6 +82,21 @@ WDT_PY_PART(sim) {
           for (int ix = 0; ix < gs.width; ++ix) r(iy, ix) = p.grid.free(GridIndex{ix, iy}) ? 1 : 0;
         return a;
       }, "uint8 [H, W] copy: 1 where the floor grid is free (row iy, column ix)");
+
+  m.def("load_map_spec", [](const std::filesystem::path& file) {
+    const wdt::MapSpec spec = wdt::load_map_spec(file);
+    py::list targets;
+    for (const Target& t : spec.targets)
+      targets.append(py::make_tuple(t.id, t.position.x(), t.position.y(), std::string(wdt::category_name(t.category))));
+    py::dict d;
+    d["name"] = spec.name;
+    d["file"] = spec.file;
+    d["split"] = spec.split;
+    d["start"] = py::make_tuple(spec.start.x, spec.start.y, spec.start.phi);
+    d["targets"] = targets;
+    return d;
+  }, py::arg("file"), "Parses and checks a map YAML without its mesh: dict name, file, split, start (x, y, phi), "
+                      "targets = [(id, x m, y m, category)] in file order.");
 
   m.def("load_floor_plan", [](const std::filesystem::path& file) {
     return std::make_shared<FloorPlan>(wdt::load_floor_plan(file));
@@ -180,6 +211,10 @@ WDT_PY_PART(sim) {
       .def_readwrite("actuation", &SimConfig::actuation)
       .def_readwrite("odometry", &SimConfig::odometry)
       .def_readwrite("wireless", &SimConfig::wireless)
+      .def_property("forward_step", [](const SimConfig& c) { return c.steps.forward; }, [](SimConfig& c, double v) { c.steps.forward = v; },
+                    "m per forward action (the fewest-actions count uses the same)")
+      .def_property("turn_step", [](const SimConfig& c) { return c.steps.turn; }, [](SimConfig& c, double v) { c.steps.turn = v; },
+                    "rad per turn; must divide 360 deg into whole headings")
       .def_readwrite("mapping", &SimConfig::mapping)
       .def_property("map_size", [](const SimConfig& c) { return c.map.map_size; }, [](SimConfig& c, int v) { c.map.map_size = v; })
       .def_readwrite("success_radius", &SimConfig::success_radius)
@@ -196,12 +231,44 @@ WDT_PY_PART(sim) {
       }), py::arg("plan"), py::arg("field"), py::arg("target_index"), py::arg("seed") = 0)
       .def_readonly("target_index", &Task::target_index);
 
+  // The observation / reward contract of wdt/sim/observation.hpp: Python builds every index from
+  // these (no literal offsets on the Python side).
   py::list cols;
-  for (const char* c : {"dist_euclid", "dist_geodesic", "link_increase", "aoa_error", "aoa_mask",
-                        "ascent_error", "ascent_mask", "success", "collision", "primitives", "link_state"})
-    cols.append(c);
+  py::dict ing;
+  for (int c = 0; c < kRewardColumns; ++c) {
+    const std::string name(wdt::kRewardColumnNames[static_cast<std::size_t>(c)]);
+    cols.append(name);
+    ing[py::str(name)] = c;
+  }
   m.attr("REWARD_COLUMNS") = cols;
+  m.attr("ING") = ing;
+  py::dict groups;
+  for (const wdt::ObsGroupSpec& g : wdt::kObsGroups) groups[py::str(std::string(g.name))] = g.size;
+  m.attr("OBS_GROUPS") = groups;
+  py::dict layout;
+  for (const wdt::ObsField& f : wdt::kObsFields)
+    layout[py::str(std::string(f.name))] = py::make_tuple(std::string(wdt::obs_group(f.group).name),
+                                                         py::slice(f.offset, f.offset + f.size, 1));
+  m.attr("OBS_LAYOUT") = layout;
+  py::dict units;
+  for (const wdt::ObsField& f : wdt::kObsFields) units[py::str(std::string(f.name))] = std::string(f.unit);
+  m.attr("OBS_UNITS") = units;
+  m.attr("NO_ACTION") = wdt::obs::kNoAction;
   m.attr("WIRELESS_FEATURES") = kWirelessFeatures;
+  m.attr("FORWARD_STEP") = wdt::ActionSteps{}.forward;
+  m.attr("TURN_STEP") = wdt::ActionSteps{}.turn;
+  m.def("heading_of_bin", [](const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& k, int bins) {
+    py::array_t<float> out(std::vector<py::ssize_t>(k.shape(), k.shape() + k.ndim()));
+    const std::int64_t* kp = k.data();
+    float* op = out.mutable_data();
+    for (py::ssize_t i = 0; i < k.size(); ++i) {
+      if (kp[i] < 0 || kp[i] >= bins) throw Error("", "heading bin", std::to_string(kp[i]) + " is outside 0.." + std::to_string(bins - 1));
+      op[i] = wdt::heading_of_bin(static_cast<int>(kp[i]), bins);
+    }
+    return out;
+  }, py::arg("k"), py::arg("bins"),
+     "float32 heading (rad, relative to the estimated heading, in (-pi, pi]) of decision bins k of `bins` "
+     "(wdt/sim/observation.hpp heading_of_bin: the learned navigator's mapping); same shape as k.");
 
   py::class_<VecEnv>(m, "VecEnv",
                      "N worlds stepped together (wdt/sim/vec_env.hpp). Array properties are views over the "
@@ -209,7 +276,10 @@ WDT_PY_PART(sim) {
       .def(py::init([](std::vector<Task> tasks, int num_envs, const SimConfig& config, std::uint64_t seed, std::size_t threads) {
         return std::make_unique<VecEnv>(std::move(tasks), num_envs, config, seed, threads);
       }), py::arg("tasks"), py::arg("num_envs"), py::arg("config") = SimConfig{}, py::arg("seed") = 0, py::arg("threads") = 1)
-      .def("reset", &VecEnv::reset, py::call_guard<py::gil_scoped_release>())
+      .def("reset", py::overload_cast<>(&VecEnv::reset), py::call_guard<py::gil_scoped_release>(),
+           "Restarts every env at episode counter 0 (same seed: same episodes).")
+      .def("reset", py::overload_cast<std::uint64_t>(&VecEnv::reset), py::arg("seed"), py::call_guard<py::gil_scoped_release>(),
+           "Restarts every env at episode counter 0 with another seed.")
       .def("step", [](VecEnv& e, const py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>& a) {
         if (a.size() != e.num_envs()) throw Error("", "actions", "expected " + std::to_string(e.num_envs()) + " actions, got " + std::to_string(a.size()));
         const std::int32_t* p = a.data();
@@ -224,11 +294,16 @@ WDT_PY_PART(sim) {
       }, py::arg("headings"), "One decision step per env: float32 [N] headings (rad) relative to the estimated heading.")
       .def_property_readonly("num_envs", &VecEnv::num_envs)
       .def_property_readonly("map_size", &VecEnv::map_size)
-      .def_property_readonly("wireless", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.wireless(), {e.num_envs(), kWirelessFeatures}, self); })
-      .def_property_readonly("mask", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.mask(), {e.num_envs(), kMaxPaths}, self); })
-      .def_property_readonly("total_snr", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.total_snr(), {e.num_envs()}, self); })
-      .def_property_readonly("pose", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.pose(), {e.num_envs(), 3}, self); })
-      .def_property_readonly("prev", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.prev(), {e.num_envs(), 2}, self); })
+      .def("observation", [](py::object self, const std::string& name) { return obs_view(self, name); }, py::arg("group"),
+           "View of an observation group (wdt.OBS_GROUPS): float32 [N, size] ([N] for a one-feature group).")
+      .def("final_observation", [](py::object self, const std::string& name) { return obs_view(self, name, true); },
+           py::arg("group"),
+           "View of an observation group as the episodes that ended in the last step left it (rows where done).")
+      .def_property_readonly("wireless", [](py::object self) { return obs_view(self, "wireless"); })
+      .def_property_readonly("mask", [](py::object self) { return obs_view(self, "mask"); })
+      .def_property_readonly("total_snr", [](py::object self) { return obs_view(self, "total_snr"); })
+      .def_property_readonly("pose", [](py::object self) { return obs_view(self, "pose"); })
+      .def_property_readonly("prev", [](py::object self) { return obs_view(self, "prev"); })
       .def_property_readonly("map", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.map(), {e.num_envs(), 2, e.map_size(), e.map_size()}, self); })
       .def_property_readonly("reward", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.reward(), {e.num_envs(), static_cast<py::ssize_t>(kRewardColumns)}, self); })
       .def_property_readonly("done", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.done(), {e.num_envs()}, self); })

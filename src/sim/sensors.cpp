@@ -20,11 +20,11 @@ WirelessObservation observe_wireless(const WirelessField& field, const Pose2& tr
     const double aoa = wrap_angle(static_cast<double>(p.aoa) - true_pose.phi + sa * rng.normal());
     const double aod = wrap_angle(static_cast<double>(p.aod) + sa * rng.normal());
     const double snr = static_cast<double>(p.snr_db) + noise.snr_db * rng.normal();
-    const auto k = static_cast<std::size_t>(i);
-    obs.features[k] = static_cast<float>(aoa);
-    obs.features[kMaxPaths + k] = static_cast<float>(aod);
-    obs.features[2 * kMaxPaths + k] = static_cast<float>(snr);
-    obs.mask[k] = 1.0f;
+    // The observation's wireless layout (wdt/sim/observation.hpp).
+    obs.features[static_cast<std::size_t>(obs::kAoa + i)] = static_cast<float>(aoa);
+    obs.features[static_cast<std::size_t>(obs::kAod + i)] = static_cast<float>(aod);
+    obs.features[static_cast<std::size_t>(obs::kSnr + i)] = static_cast<float>(snr);
+    obs.mask[static_cast<std::size_t>(i)] = 1.0f;
   }
   obs.total_snr_db =
       static_cast<float>(static_cast<double>(ch.total_snr_db) + noise.snr_db * rng.normal());

@@ -82,8 +82,7 @@ void SimConfig::validate() const {
   auto nonneg = [](double v, const char* field) {
     require(std::isfinite(v) && v >= 0.0, "", field, "must be a finite value >= 0");
   };
-  require(forward_step > 0.0, "", "sim.forward_step", "must be > 0");
-  require(turn_step > 0.0 && turn_step < kPi, "", "sim.turn_step", "must be in (0, pi)");
+  steps.validate("sim");
   nonneg(actuation.forward, "sim.actuation.forward");
   nonneg(actuation.lateral, "sim.actuation.lateral");
   nonneg(actuation.heading, "sim.actuation.heading");

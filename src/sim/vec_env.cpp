@@ -23,11 +23,10 @@ VecEnv::VecEnv(std::vector<Task> tasks, int num_envs, const SimConfig& config, s
   }
   pool_ = std::make_unique<ThreadPool>(threads == 0 ? 1 : threads);
   const auto n = static_cast<std::size_t>(n_);
-  wireless_.assign(n * VecEnvLayout::kWireless, 0.0f);
-  mask_.assign(n * VecEnvLayout::kMask, 0.0f);
-  total_snr_.assign(n, 0.0f);
-  pose_.assign(n * VecEnvLayout::kPose, 0.0f);
-  prev_.assign(n * VecEnvLayout::kPrev, 0.0f);
+  for (std::size_t g = 0; g < obs_.size(); ++g) {
+    obs_[g].assign(n * static_cast<std::size_t>(kObsGroups[g].size), 0.0f);
+    final_obs_[g].assign(obs_[g].size(), 0.0f);
+  }
   const auto m = static_cast<std::size_t>(map_size());
   map_.assign(n * 2 * m * m, 0.0f);
   reward_.assign(n * kRewardColumns, 0.0f);
@@ -59,20 +58,13 @@ void VecEnv::start_episode(int i) {
   worlds_[k]->reset(t, geometry_[ti]);
 }
 
-void VecEnv::write_obs(int i) {
+void VecEnv::write_obs(int i, std::array<std::vector<float>, kObsGroupCount>& to) {
   const auto k = static_cast<std::size_t>(i);
   const World& w = *worlds_[k];
-  const WirelessObservation& o = w.wireless();
-  std::copy(o.features.begin(), o.features.end(), wireless_.begin() + static_cast<long>(k * VecEnvLayout::kWireless));
-  std::copy(o.mask.begin(), o.mask.end(), mask_.begin() + static_cast<long>(k * VecEnvLayout::kMask));
-  total_snr_[k] = o.total_snr_db;
-  const Pose2 p = w.estimated_pose_from_start();
-  float* pose = &pose_[k * VecEnvLayout::kPose];
-  pose[0] = static_cast<float>(p.x);
-  pose[1] = static_cast<float>(p.y);
-  pose[2] = static_cast<float>(p.phi);
-  prev_[k * VecEnvLayout::kPrev] = static_cast<float>(w.last_action());
-  prev_[k * VecEnvLayout::kPrev + 1] = static_cast<float>(w.last_heading());
+  ObservationRow row;
+  for (std::size_t g = 0; g < to.size(); ++g)
+    row[g] = to[g].data() + k * static_cast<std::size_t>(kObsGroups[g].size);
+  write_observation(w.wireless(), w.estimated_pose_from_start(), w.last_action(), w.last_heading(), row);
 }
 
 void VecEnv::reset() {
@@ -82,8 +74,13 @@ void VecEnv::reset() {
   std::fill(reward_.begin(), reward_.end(), 0.0f);
   pool_->parallel_for(static_cast<std::size_t>(n_), [this](std::size_t i) {
     start_episode(static_cast<int>(i));
-    write_obs(static_cast<int>(i));
+    write_obs(static_cast<int>(i), obs_);
   });
+}
+
+void VecEnv::reset(std::uint64_t seed) {
+  seed_ = seed;
+  reset();
 }
 
 void VecEnv::finish(int i, const StepResult& r) {
@@ -92,12 +89,13 @@ void VecEnv::finish(int i, const StepResult& r) {
   done_[k] = r.done() ? 1 : 0;
   truncated_[k] = r.truncated ? 1 : 0;
   if (r.done()) {
+    write_obs(i, final_obs_);
     ep_steps_[k] = worlds_[k]->steps();
     ep_success_[k] = r.success ? 1 : 0;
     ++episode_[k];
     start_episode(i);
   }
-  write_obs(i);
+  write_obs(i, obs_);
 }
 
 void VecEnv::step(const std::int32_t* actions) {

@@ -164,12 +164,12 @@ StepResult World::primitive(Action action) {
   switch (action) {
     case Action::kForward: {
       const double c = std::cos(true_pose_.phi), s = std::sin(true_pose_.phi);
-      const double f = config_.forward_step + ef;
+      const double f = config_.steps.forward + ef;
       const Vec2 to(true_pose_.x + c * f - s * el, true_pose_.y + s * f + c * el);
       if (task_.plan->grid.segment_free(true_pose_.position(), to)) {
         true_pose_ = {to.x(), to.y(), wrap_angle(true_pose_.phi + eh)};
         const double ce = std::cos(est_pose_.phi), se = std::sin(est_pose_.phi);
-        const double fe = config_.forward_step + of;
+        const double fe = config_.steps.forward + of;
         est_pose_ = {est_pose_.x + ce * fe - se * ol, est_pose_.y + se * fe + ce * ol,
                      wrap_angle(est_pose_.phi + oh)};
       } else {
@@ -181,8 +181,8 @@ StepResult World::primitive(Action action) {
     case Action::kLeft:
     case Action::kRight: {
       const double sign = action == Action::kLeft ? 1.0 : -1.0;
-      true_pose_.phi = wrap_angle(true_pose_.phi + sign * config_.turn_step + eh);
-      est_pose_.phi = wrap_angle(est_pose_.phi + sign * config_.turn_step + oh);
+      true_pose_.phi = wrap_angle(true_pose_.phi + sign * config_.steps.turn + eh);
+      est_pose_.phi = wrap_angle(est_pose_.phi + sign * config_.steps.turn + oh);
       break;
     }
   }
@@ -204,8 +204,8 @@ StepResult World::step(Action action) {
   require(!done(), "", "world.step", "episode is over; call reset()");
   const Snapshot b = snapshot(*this, *geometry_);
   double rel = 0.0;
-  if (action == Action::kLeft) rel = config_.turn_step;
-  if (action == Action::kRight) rel = -config_.turn_step;
+  if (action == Action::kLeft) rel = config_.steps.turn;
+  if (action == Action::kRight) rel = -config_.steps.turn;
   const double omega = true_pose_.phi + rel;
   StepResult r = primitive(action);
   last_heading_ = rel;
@@ -228,7 +228,7 @@ StepResult World::step_heading(double relative_heading) {
     // On the robot's own map: the shared local planner (its collision overlay lives per episode).
     const MapView view = MapView::from_buffer(map_->spec(), map_out_);
     while (k < config_.decision_max_primitives && !done()) {
-      const PlannerDecision dec = planner_.next_action(est_pose_, view, goal);
+      const PlannerDecision dec = planner_.next_action(est_pose_, view, goal, config_.steps);
       if (dec.status != PlannerStatus::kAct) break;  // reached or blocked
       r = primitive(dec.action);
       ++k;
@@ -243,10 +243,10 @@ StepResult World::step_heading(double relative_heading) {
   // always ends an episode.
   while ((!map_ || k == 0) && k < config_.decision_max_primitives && !done()) {
     const Vec2 d = goal - est_pose_.position();
-    if (d.norm() <= 0.5 * config_.forward_step) break;  // reached
+    if (d.norm() <= 0.5 * config_.steps.forward) break;  // reached
     const double diff = angle_diff(azimuth(d), est_pose_.phi);
     Action act = Action::kForward;
-    if (std::abs(diff) > 0.5 * config_.turn_step) act = diff > 0 ? Action::kLeft : Action::kRight;
+    if (std::abs(diff) > 0.5 * config_.steps.turn) act = diff > 0 ? Action::kLeft : Action::kRight;
     r = primitive(act);
     ++k;
     if (collided_) {

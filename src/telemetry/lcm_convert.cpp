@@ -101,11 +101,11 @@ wdt_lcm::step_t to_lcm(const StepState& state, std::int64_t utime) {
   out.true_pose = to_lcm_pose(state.true_pose);
   out.estimated_pose = to_lcm_pose(state.estimated_pose);
   out.action = to_int8(state.action);
-  // StepState::wireless is the observation's layout: [5 AoA rad | 5 AoD rad | 5 SNR dB].
-  for (int i = 0; i < 5; ++i) {
-    out.aoa_rad[i] = state.wireless[static_cast<std::size_t>(i)];
-    out.aod_rad[i] = state.wireless[static_cast<std::size_t>(5 + i)];
-    out.snr_db[i] = state.wireless[static_cast<std::size_t>(10 + i)];
+  // StepState::wireless is the observation's wireless group (wdt/sim/observation.hpp).
+  for (int i = 0; i < kMaxPaths; ++i) {
+    out.aoa_rad[i] = state.wireless[static_cast<std::size_t>(obs::kAoa + i)];
+    out.aod_rad[i] = state.wireless[static_cast<std::size_t>(obs::kAod + i)];
+    out.snr_db[i] = state.wireless[static_cast<std::size_t>(obs::kSnr + i)];
   }
   out.n_paths = to_int8(state.n_paths);
   out.link_state = to_int8(state.link_state);

@@ -21,12 +21,12 @@ RunResult run(LocalPlanner& lp, const RobotMap& known, const RobotMap& truth, Po
               const Vec2& goal, int max_steps = 400) {
   RunResult r{PlannerStatus::kBlocked, 0, 0, pose};
   for (; r.steps < max_steps; ++r.steps) {
-    const PlannerDecision d = lp.next_action(pose, known.view(), goal);
+    const PlannerDecision d = lp.next_action(pose, known.view(), goal, ActionSteps{});
     if (d.status != PlannerStatus::kAct) {
       r.status = d.status;
       break;
     }
-    const Pose2 next = apply_action(pose, d.action);
+    const Pose2 next = apply_action(pose, d.action, ActionSteps{});
     if (d.action == Action::kForward && truth.obstacle(next.position())) {
       lp.report_collision(pose);
       ++r.collisions;
@@ -75,17 +75,17 @@ TEST(LocalPlanner, TurnsTowardTheWaypointFirst) {
   const RobotMap map(std::vector<std::string>(16, std::string(16, '.')));
   LocalPlanner lp;
   // Subgoal straight to the left (+y) of a robot facing +x: turn left (CCW).
-  PlannerDecision d = lp.next_action(Pose2{2.0, 2.0, 0.0}, map.view(), Vec2(2.0, 3.0));
+  PlannerDecision d = lp.next_action(Pose2{2.0, 2.0, 0.0}, map.view(), Vec2(2.0, 3.0), ActionSteps{});
   EXPECT_EQ(d.status, PlannerStatus::kAct);
   EXPECT_EQ(d.action, Action::kLeft);
-  d = lp.next_action(Pose2{2.0, 2.0, 0.0}, map.view(), Vec2(2.0, 1.0));
+  d = lp.next_action(Pose2{2.0, 2.0, 0.0}, map.view(), Vec2(2.0, 1.0), ActionSteps{});
   EXPECT_EQ(d.action, Action::kRight);
   // Within half a turn step (5 deg) of the waypoint's bearing: forward.
-  d = lp.next_action(Pose2{2.0, 2.0, deg2rad(86.0)}, map.view(), Vec2(2.0, 3.0));
+  d = lp.next_action(Pose2{2.0, 2.0, deg2rad(86.0)}, map.view(), Vec2(2.0, 3.0), ActionSteps{});
   EXPECT_EQ(d.action, Action::kForward);
-  d = lp.next_action(Pose2{2.0, 2.0, deg2rad(84.0)}, map.view(), Vec2(2.0, 3.0));
+  d = lp.next_action(Pose2{2.0, 2.0, deg2rad(84.0)}, map.view(), Vec2(2.0, 3.0), ActionSteps{});
   EXPECT_EQ(d.action, Action::kLeft);
-  d = lp.next_action(Pose2{2.0, 2.0, 0.0}, map.view(), Vec2(2.1, 2.1));
+  d = lp.next_action(Pose2{2.0, 2.0, 0.0}, map.view(), Vec2(2.1, 2.1), ActionSteps{});
   EXPECT_EQ(d.status, PlannerStatus::kReached);
 }
 
@@ -95,12 +95,12 @@ TEST(LocalPlanner, BlockedWhenWalledOff) {
   for (int r = 2; r <= 6; ++r) rows[static_cast<std::size_t>(r)][9] = rows[static_cast<std::size_t>(r)][13] = '#';
   const RobotMap map(rows);  // a closed box around cell (11, 11)
   LocalPlanner lp;
-  const PlannerDecision d = lp.next_action(Pose2{0.625, 0.625, 0.0}, map.view(), Vec2(2.875, 2.875));
+  const PlannerDecision d = lp.next_action(Pose2{0.625, 0.625, 0.0}, map.view(), Vec2(2.875, 2.875), ActionSteps{});
   EXPECT_EQ(d.status, PlannerStatus::kBlocked);
   // A subgoal inside a known obstacle is blocked too; outside the map as well.
-  EXPECT_EQ(lp.next_action(Pose2{0.625, 0.625, 0.0}, map.view(), Vec2(2.375, 2.375)).status,
+  EXPECT_EQ(lp.next_action(Pose2{0.625, 0.625, 0.0}, map.view(), Vec2(2.375, 2.375), ActionSteps{}).status,
             PlannerStatus::kBlocked);
-  EXPECT_EQ(lp.next_action(Pose2{0.625, 0.625, 0.0}, map.view(), Vec2(9.0, 1.0)).status,
+  EXPECT_EQ(lp.next_action(Pose2{0.625, 0.625, 0.0}, map.view(), Vec2(9.0, 1.0), ActionSteps{}).status,
             PlannerStatus::kBlocked);
 }
 
@@ -133,7 +133,7 @@ TEST(LocalPlanner, GivesUpAfterMaxCollisions) {
   EXPECT_LT(r.steps, 2000);
   // reset() forgets the overlay: the next episode plans straight through again.
   lp.reset();
-  EXPECT_EQ(lp.next_action(Pose2{1.125, 1.875, 0.0}, unknown.view(), Vec2(3.375, 1.875)).action,
+  EXPECT_EQ(lp.next_action(Pose2{1.125, 1.875, 0.0}, unknown.view(), Vec2(3.375, 1.875), ActionSteps{}).action,
             Action::kForward);
 }
 

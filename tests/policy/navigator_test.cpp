@@ -14,6 +14,7 @@
 #include "wdt/policy/wan.hpp"
 #include "wdt/rf/field_builder.hpp"
 #include "wdt/scene/map_file.hpp"
+#include "wdt/sim/vec_env.hpp"
 
 namespace wdt {
 namespace {
@@ -38,6 +39,12 @@ const Room& room() {
   return r;
 }
 
+std::unique_ptr<Navigator> make_oracle(const GroundTruth& truth) {
+  return std::make_unique<OracleNavigator>(truth);
+}
+
+float in_prev_heading(VecEnv& env) { return env.prev()[obs::kPrevHeading]; }
+
 SimConfig noise_free() {
   SimConfig c;
   c.actuation = {0, 0, 0};
@@ -46,18 +53,20 @@ SimConfig noise_free() {
   return c;
 }
 
-/// Runs one episode of a navigator; returns the world at the end.
-std::unique_ptr<World> run(Navigator& nav, int target_index, SimConfig cfg, std::uint64_t seed = 1) {
-  cfg.mapping = cfg.mapping || nav.needs_map();
+/// Runs one episode of the navigator `make` builds (as the benchmark runner does: world first,
+/// then the navigator, offered the ground truth); returns the world at the end.
+std::unique_ptr<World> run(const NavigatorFactory& make, bool needs_map, int target_index, SimConfig cfg,
+                           std::uint64_t seed = 1) {
+  cfg.mapping = cfg.mapping || needs_map;
   auto world = std::make_unique<World>(cfg);
   const Task task{room().plan, room().fields[static_cast<std::size_t>(target_index)], target_index, seed};
   auto geometry = make_task_geometry(*task.plan, target_index);
   world->reset(task, geometry);
+  const std::unique_ptr<Navigator> nav = make(GroundTruth(*world, task, geometry));
   RobotView view(*world);
-  TaskContext ctx{&task, geometry, nullptr};
-  nav.reset(ctx, view);
+  nav->reset(TaskContext{task.seed}, view);
   while (!world->done()) {
-    const NavCommand c = nav.act(view);
+    const NavCommand c = nav->act(view);
     if (c.kind == NavCommand::Kind::kPrimitive) world->step(c.action);
     else world->step_heading(c.heading);
   }
@@ -66,10 +75,11 @@ std::unique_ptr<World> run(Navigator& nav, int target_index, SimConfig cfg, std:
 
 TEST(Oracle, NoiseFreeTakesTheFewestActions) {
   for (int t = 0; t < 2; ++t) {
-    OracleNavigator oracle;
-    const auto w = run(oracle, t, noise_free());
+    const auto w = run(make_oracle, false, t, noise_free());
     ASSERT_TRUE(w->success()) << "target " << t;
-    const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start, room().plan->spec.targets[static_cast<std::size_t>(t)].position);
+    const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start,
+                                       room().plan->spec.targets[static_cast<std::size_t>(t)].position,
+                                       SimConfig{}.steps);
     ASSERT_TRUE(fewest);
     EXPECT_EQ(w->steps(), fewest->count);
   }
@@ -77,8 +87,7 @@ TEST(Oracle, NoiseFreeTakesTheFewestActions) {
 
 TEST(Oracle, SucceedsWithNoise) {
   for (std::uint64_t seed = 0; seed < 5; ++seed) {
-    OracleNavigator oracle;
-    const auto w = run(oracle, 0, SimConfig{}, seed);
+    const auto w = run(make_oracle, false, 0, SimConfig{}, seed);
     EXPECT_TRUE(w->success()) << "seed " << seed;
     EXPECT_LT(w->steps(), 80);
   }
@@ -92,16 +101,58 @@ TEST(Learned, ConstantPolicyPicksItsBinAndResetsState) {
   const Task task{room().plan, room().fields[0], 0, 1};
   world.reset(task);
   RobotView view(world);
-  TaskContext ctx{&task, nullptr, nullptr};
-  nav.reset(ctx, view);
+  nav.reset(TaskContext{task.seed}, view);
   const NavCommand c = nav.act(view);
   EXPECT_EQ(c.kind, NavCommand::Kind::kHeading);
-  EXPECT_NEAR(c.heading, kPi / 2, 1e-12);  // bin 6 of 24
+  EXPECT_NEAR(c.heading, kPi / 2, 1e-6);  // bin 6 of 24 (float32, as the trainer sends it)
+  EXPECT_EQ(c.heading, static_cast<double>(heading_of_bin(6, 24)));
   // The inputs are exactly what the vector environment writes.
-  const PolicyInputs in = policy_inputs(world);
+  const PolicyInputs in = policy_inputs(view);
   EXPECT_EQ(in.total_snr[0], world.wireless().total_snr_db);
   EXPECT_EQ(in.pose[0], 0.0f);
   EXPECT_EQ(in.prev[0], -1.0f);
+}
+
+// The truth reaches the oracle alone, by type: the robot's view hands out no world, and only the
+// oracle is built from a GroundTruth.
+template <typename V>
+concept HandsOutTheWorld = requires(V& v) { v.privileged(); } || requires(V& v) { v.world(); } ||
+                           requires(V& v) { v.true_pose(); } || requires(V& v) { v.task(); };
+static_assert(!HandsOutTheWorld<RobotView>, "RobotView must not expose the true state");
+static_assert(!std::is_convertible_v<RobotView&, const World&>);
+static_assert(std::is_constructible_v<OracleNavigator, GroundTruth>);
+static_assert(!std::is_default_constructible_v<OracleNavigator>, "the oracle needs the truth");
+static_assert(!std::is_constructible_v<WanNavigator, GroundTruth>);
+static_assert(
+    !std::is_constructible_v<WanNavigator, std::shared_ptr<const LinkStateClassifier>, GroundTruth>);
+static_assert(!std::is_constructible_v<VslamNavigator, GroundTruth>);
+static_assert(!std::is_constructible_v<LearnedNavigator, std::string, LearnedPolicy, GroundTruth>);
+static_assert(std::is_same_v<decltype(TaskContext{}.seed), std::uint64_t> &&
+                  sizeof(TaskContext) == sizeof(std::uint64_t),
+              "every navigator's context is its seed, nothing of the task");
+
+TEST(Learned, InputsEqualTheVectorEnvironmentsRows) {
+  // One env, one task: VecEnv runs episode 0 with seed derive_seed({seed, 0, 0, "episode"}); the
+  // same world stepped the same way gives the learned navigator's inputs.
+  const std::uint64_t seed = 11;
+  const std::uint64_t episode_seed = derive_seed({seed, 0, std::int64_t{0}, "episode"});
+  const Task task{room().plan, room().fields[0], 0, episode_seed};
+  VecEnv env({task}, 1, SimConfig{}, seed);
+  World world{SimConfig{}};
+  world.reset(task);
+  RobotView view(world);
+  const float headings[] = {heading_of_bin(12, 24), heading_of_bin(3, 24), 0.7f};
+  for (float h : headings) {
+    env.step_heading(&h);
+    world.step_heading(h);
+    PolicyInputs in = policy_inputs(view);
+    const ObservationRow rows = in.rows();
+    for (std::size_t g = 0; g < kObsGroups.size(); ++g)
+      for (int k = 0; k < kObsGroups[g].size; ++k)
+        EXPECT_EQ(rows[g][k], env.observation(static_cast<ObsGroup>(g))[k])
+            << kObsGroups[g].name << "[" << k << "]";
+  }
+  EXPECT_EQ(in_prev_heading(env), static_cast<float>(0.7f));
 }
 
 TEST(Learned, BadPolicyFilesAreRejectedWithTheirReason) {
@@ -128,12 +179,13 @@ TEST(Learned, BadPolicyFilesAreRejectedWithTheirReason) {
 
 TEST(Wan, FollowsTheAoaWhenItBelievesLos) {
   auto los = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(kPolicyData / "always_los.wdtm"));
-  WanNavigator wan(los);
-  const auto w = run(wan, 0, noise_free());
+  const auto make = [&](const GroundTruth&) { return std::make_unique<WanNavigator>(los); };
+  const auto w = run(make, WanNavigator::kNeedsMap, 0, noise_free());
   EXPECT_TRUE(w->success());
   // Target 1 hides behind the pillar from the start: the strongest path is a reflection, and
   // 0.6 m subgoals along its AoA still lead there well within a few times the fewest actions.
-  const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start, room().plan->spec.targets[0].position);
+  const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start,
+                                     room().plan->spec.targets[0].position, SimConfig{}.steps);
   EXPECT_LE(w->steps(), 5 * fewest->count);
 }
 
@@ -143,14 +195,15 @@ TEST(Wan, ExploresWhenItBelievesNlos2) {
   EXPECT_EQ(wan.classify(WirelessObservation{}), 2);  // outage reads 2
   SimConfig cfg = noise_free();
   cfg.horizon = 300;
-  const auto w = run(wan, 0, cfg);
+  const auto make = [&](const GroundTruth&) { return std::make_unique<WanNavigator>(nlos); };
+  const auto w = run(make, WanNavigator::kNeedsMap, 0, cfg);
   EXPECT_GT(w->steps(), 0);
   EXPECT_THROW(load_link_state_classifier(kPolicyData / "const_heading.wdtm"), Error);
 }
 
 TEST(Vslam, SeesTheTargetAndGoesThere) {
-  VslamNavigator vslam;
-  const auto w = run(vslam, 0, noise_free());
+  const auto make = [](const GroundTruth&) { return std::make_unique<VslamNavigator>(); };
+  const auto w = run(make, VslamNavigator::kNeedsMap, 0, noise_free());
   EXPECT_TRUE(w->success());
   EXPECT_LT(w->steps(), 200);
 }

@@ -75,7 +75,7 @@ TEST_F(OpenFloor, ZeroNoiseIsExactAndLeftIsCounterClockwise) {
                                       Action::kRight, Action::kRight, Action::kForward};
   for (Action a : script) {
     w.step(a);
-    expect = apply_action(expect, a);
+    expect = apply_action(expect, a, ActionSteps{});
     EXPECT_DOUBLE_EQ(w.true_pose().x, expect.x);
     EXPECT_DOUBLE_EQ(w.true_pose().y, expect.y);
     EXPECT_DOUBLE_EQ(w.true_pose().phi, expect.phi);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "wdt/geometry/types.hpp"
+#include "wdt/sim/observation.hpp"
 
 namespace wdt {
 
@@ -58,7 +59,7 @@ struct StepState {
   Pose2 true_pose;                    ///< after the action
   Pose2 estimated_pose;               ///< after the action
   int action = 0;                     ///< 0 F, 1 L, 2 R
-  std::array<float, 15> wireless{};   ///< as WirelessObservation::features: 5 AoA (rad, robot frame), 5 AoD (rad, world), 5 SNR (dB)
+  std::array<float, kWirelessFeatures> wireless{};  ///< WirelessObservation::features (wdt/sim/observation.hpp)
   int n_paths = 0;                    ///< valid paths among the 5
   int link_state = 2;                 ///< true link state at the true pose (0, 1, 2)
   bool outage = false;

@@ -20,13 +20,15 @@
 
 namespace wdt {
 
-/// Builds a fresh navigator for one episode (navigators hold per-episode memory).
-using NavigatorFactory = std::function<std::unique_ptr<Navigator>()>;
+/// Builds a fresh navigator for one episode (navigators hold per-episode memory). The episode's
+/// ground truth is offered to every factory; only the oracle's passes it on.
+using NavigatorFactory = std::function<std::unique_ptr<Navigator>(const GroundTruth&)>;
 
 /// A method the runner can evaluate: a name, whether it exists, and its factory.
 struct MethodSpec {
   std::string name;
   NavigatorFactory factory;    ///< empty when missing
+  bool needs_map = false;      ///< the navigator's kNeedsMap: the world builds the OctoMap map
   std::string missing_reason;  ///< why it cannot run (e.g. "models/pirl.wdtm not found")
 };
 

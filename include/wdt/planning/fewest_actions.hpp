@@ -32,24 +32,25 @@ struct FewestActionsResult {
 };
 
 /// Fewest F/L/R actions from start to any pose within goal_radius of target (world frame, m),
-/// with exact kinematics (apply_action) and grid.segment_free as the motion rule. A* over
-/// (position quantised to position_quantum, heading index 0..35) with unit costs, the consistent
-/// heuristic ceil((|p - target| - goal_radius) / 0.25) and the goal test on expansion, so the
-/// count equals BFS's on the same quantised state graph. nullopt when no pose within
+/// with the robot's exact kinematics (apply_action with `steps`, the simulator's
+/// SimConfig::steps) and grid.segment_free as the motion rule. A* over (position quantised to
+/// position_quantum, heading index 0..steps.heading_count()-1) with unit costs, the consistent
+/// heuristic ceil((|p - target| - goal_radius) / steps.forward) and the goal test on expansion,
+/// so the count equals BFS's on the same quantised state graph. nullopt when no pose within
 /// goal_radius of the target is reachable. Throws Error if the search exceeds max_states or the
-/// options are invalid. Thread-safe (no shared state).
+/// options or steps are invalid. Thread-safe (no shared state).
 std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const Pose2& start,
-                                                  const Vec2& target,
+                                                  const Vec2& target, const ActionSteps& steps,
                                                   const FewestActionsOptions& options = {});
 
 /// Replays actions from start on the grid: true iff every forward is segment_free and the final
 /// position is within goal_radius of target. Used to validate cached results and in tests.
 bool replay_reaches(const FloorGrid& grid, const Pose2& start, const Vec2& target,
-                    const std::vector<Action>& actions, double goal_radius);
+                    const std::vector<Action>& actions, const ActionSteps& steps, double goal_radius);
 
-/// Cache key: xxHash64 of the grid (spec, options, cells), start, target and the options.
+/// Cache key: xxHash64 of the grid (spec, options, cells), start, target, steps and the options.
 std::uint64_t fewest_actions_key(const FloorGrid& grid, const Pose2& start, const Vec2& target,
-                                 const FewestActionsOptions& options);
+                                 const ActionSteps& steps, const FewestActionsOptions& options);
 
 /// Memoises fewest_actions in memory and, when given a folder, on disk (one small text file per
 /// key, written atomically; a file that does not parse, names another key or whose actions do not
@@ -59,7 +60,7 @@ class FewestActionsCache {
   /// dir empty: memory only. The folder is created on first write.
   explicit FewestActionsCache(std::filesystem::path dir = {});
   std::optional<FewestActionsResult> get(const FloorGrid& grid, const Pose2& start,
-                                         const Vec2& target,
+                                         const Vec2& target, const ActionSteps& steps,
                                          const FewestActionsOptions& options = {});
   std::size_t hits() const;       ///< answers from memory or disk
   std::size_t computed() const;   ///< answers that ran the search

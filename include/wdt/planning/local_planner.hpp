@@ -48,9 +48,9 @@ class LocalPlanner {
 
   /// Plans from the estimated pose to the subgoal (both odometry frame, m) on the map and returns
   /// the next action: turn toward the next waypoint while the heading error exceeds half a turn
-  /// step (5 deg; a full step to reverse the previous turn), else forward. Re-plans as
-  /// options.replan_every says.
-  PlannerDecision next_action(const Pose2& pose, const MapView& map, const Vec2& subgoal);
+  /// step (steps.turn / 2; a full step to reverse the previous turn), else forward. steps: the
+  /// robot's action sizes (SimConfig::steps). Re-plans as options.replan_every says.
+  PlannerDecision next_action(const Pose2& pose, const MapView& map, const Vec2& subgoal, const ActionSteps& steps);
 
   /// The robot's forward from `pose` failed (collision flag): marks the first map cell ahead of
   /// it as an obstacle in the planner's overlay (kept until reset()) and counts the failure;

@@ -1,11 +1,15 @@
 #pragma once
 /// Navigators: one interface, reset -> act -> command, for the oracle, WAN, V-SLAM
 /// and learned policies. A navigator sees the robot only through a RobotView: its own senses
-/// (noisy wireless paths, odometry estimate, collision flag, its own map, the camera on request).
-/// Only the oracle, a sanity bound, reads the true state (RobotView::privileged()).
+/// (noisy wireless paths, odometry estimate, collision flag, its own map, the camera on request)
+/// and what it commanded. The true state (pose, floor plan, target, geodesic field) travels in a
+/// separate type, GroundTruth, which only the oracle (a sanity bound) takes, in its constructor:
+/// the other navigators have no way to name it.
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "wdt/planning/actions.hpp"
 #include "wdt/sim/task.hpp"
@@ -13,7 +17,8 @@
 
 namespace wdt {
 
-/// Non-owning view of a world restricted to what the robot senses.
+/// Non-owning view of a world restricted to what the robot senses and did. It holds the world
+/// privately and hands out no reference to it.
 class RobotView {
  public:
   explicit RobotView(World& world) : world_(&world) {}
@@ -25,6 +30,10 @@ class RobotView {
   /// The last forward move was blocked (the robot's motion sensors notice).
   bool collided() const { return world_->collided(); }
   int steps() const { return world_->steps(); }
+  /// What the robot commanded last: primitive action (obs::kNoAction before the first) and
+  /// decision heading (rad, 0 if none).
+  int last_action() const { return world_->last_action(); }
+  double last_heading() const { return world_->last_heading(); }
   const SimConfig& config() const { return world_->config(); }
   /// The robot's own 2 x M x M map (mapping on), odometry frame; null when mapping is off.
   const float* map() const { return world_->map_data(); }
@@ -32,13 +41,31 @@ class RobotView {
   /// Renders the camera and runs the detector (costly: only navigators that use vision call it).
   std::optional<TargetDetection> look();
   int camera_frames() const { return frames_; }
-  /// The whole world, true state included. Only for the oracle.
-  const World& privileged() const { return *world_; }
 
  private:
   World* world_;
   CameraImage image_;
   int frames_ = 0;
+};
+
+/// The true state of one episode, for the oracle alone: the world (true pose included), the task
+/// (true floor plan and target), its geodesic field and, when the runner computed one, a
+/// fewest-actions sequence from the start (null: the oracle plans itself).
+class GroundTruth {
+ public:
+  GroundTruth(const World& world, const Task& task, std::shared_ptr<const TaskGeometry> geometry = nullptr,
+              std::shared_ptr<const std::vector<Action>> fewest_plan = nullptr)
+      : world_(&world), task_(&task), geometry_(std::move(geometry)), fewest_plan_(std::move(fewest_plan)) {}
+  const World& world() const { return *world_; }
+  const Task& task() const { return *task_; }
+  const std::shared_ptr<const TaskGeometry>& geometry() const { return geometry_; }
+  const std::shared_ptr<const std::vector<Action>>& fewest_plan() const { return fewest_plan_; }
+
+ private:
+  const World* world_;
+  const Task* task_;
+  std::shared_ptr<const TaskGeometry> geometry_;
+  std::shared_ptr<const std::vector<Action>> fewest_plan_;
 };
 
 /// What a navigator asks the world to do next.
@@ -50,21 +77,19 @@ struct NavCommand {
   static NavCommand toward(double relative_heading) { return {Kind::kHeading, Action::kForward, relative_heading}; }
 };
 
-/// Per-task data a navigator may use at reset. Privileged parts are for the oracle only.
+/// What every navigator may know at an episode's start: the episode's seed (for its own random
+/// choices). Nothing of the true state.
 struct TaskContext {
-  const Task* task = nullptr;
-  std::shared_ptr<const TaskGeometry> geometry;  ///< geodesic field to the target (privileged)
-  /// A fewest-actions sequence from the start (privileged; null: the oracle plans itself).
-  std::shared_ptr<const std::vector<Action>> fewest_plan;
+  std::uint64_t seed = 0;
 };
 
+/// A navigator needs no map unless its class says `static constexpr bool kNeedsMap = true;` (the
+/// world is built, with or without mapping, before the navigator that may read its truth).
 class Navigator {
  public:
   virtual ~Navigator() = default;
   /// Method name as in the tables ("oracle", "wan", "vslam", "pirl", ...).
   virtual const std::string& name() const = 0;
-  /// True if the navigator needs the world to build the OctoMap map every step.
-  virtual bool needs_map() const { return false; }
   /// Starts an episode (the world has been reset).
   virtual void reset(const TaskContext& context, RobotView& view) = 0;
   /// Next command. Called until the episode ends.

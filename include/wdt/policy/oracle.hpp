@@ -12,6 +12,8 @@ namespace wdt {
 
 class OracleNavigator final : public Navigator {
  public:
+  /// truth: the episode's true state (world, task, fewest-actions plan); must outlive the oracle.
+  explicit OracleNavigator(GroundTruth truth) : truth_(std::move(truth)) {}
   const std::string& name() const override { return name_; }
   void reset(const TaskContext& context, RobotView& view) override;
   NavCommand act(RobotView& view) override;
@@ -20,7 +22,7 @@ class OracleNavigator final : public Navigator {
   /// Makes `plan` from pose `from` the plan to follow (noise-free poses and path).
   void follow(std::vector<Action> plan, const Pose2& from, const SimConfig& config);
   std::string name_ = "oracle";
-  TaskContext ctx_;
+  GroundTruth truth_;
   std::vector<Action> plan_;      ///< fewest-actions sequence from the start
   std::vector<Pose2> poses_;      ///< noise-free pose after each planned action (start first)
   std::vector<Vec2> path_;        ///< distinct positions along the plan

@@ -19,7 +19,7 @@ class VslamNavigator final : public Navigator {
  public:
   explicit VslamNavigator(VslamOptions options = {}) : options_(options) {}
   const std::string& name() const override { return name_; }
-  bool needs_map() const override { return true; }
+  static constexpr bool kNeedsMap = true;  ///< the world builds the OctoMap map every step
   void reset(const TaskContext& context, RobotView& view) override;
   NavCommand act(RobotView& view) override;
   /// The estimated target position (odometry frame), once seen.

@@ -11,11 +11,16 @@
 
 namespace wdt {
 
-/// The link-state classifier (models/link_state.wdtm): inputs "wireless" (15), "mask" (5),
-/// "total_snr" (1); output "logits" (3: LOS, 1-NLOS, 2+-NLOS).
+/// The link-state classifier's inputs: the first groups of the observation (wdt/sim/observation.hpp):
+/// "wireless" (15), "mask" (5), "total_snr" (1).
+inline constexpr std::size_t kClassifierGroups = 3;
+static_assert(kObsGroups[0].name == "wireless" && kObsGroups[1].name == "mask" && kObsGroups[2].name == "total_snr");
+
+/// The link-state classifier (models/link_state.wdtm): the kClassifierGroups input groups; output
+/// "logits" (3: LOS, 1-NLOS, 2+-NLOS).
 struct LinkStateClassifier {
   std::shared_ptr<const Model> model;
-  std::array<int, 3> input_slot{};
+  std::array<int, kClassifierGroups> input_slot{};
   int logits_output = -1;
 };
 LinkStateClassifier load_link_state_classifier(const std::filesystem::path& file);
@@ -32,7 +37,7 @@ class WanNavigator final : public Navigator {
  public:
   explicit WanNavigator(std::shared_ptr<const LinkStateClassifier> classifier, WanOptions options = {});
   const std::string& name() const override { return name_; }
-  bool needs_map() const override { return true; }
+  static constexpr bool kNeedsMap = true;  ///< the world builds the OctoMap map every step
   void reset(const TaskContext& context, RobotView& view) override;
   NavCommand act(RobotView& view) override;
   /// Predicted link state of an observation (0, 1, 2); outage reads 2.

@@ -3,12 +3,13 @@
 /// metres, radians, dB. Every sigma may be zero (noise off).
 #include "wdt/geometry/types.hpp"
 #include "wdt/mapping/occupancy_map.hpp"
+#include "wdt/planning/actions.hpp"
 
 namespace wdt {
 
 /// Gaussian errors of one primitive action, as standard deviations. A forward action moves
-/// (forward_step + e_f) along the heading and e_l to its left, then turns by e_h; a turn rotates
-/// by (+-turn_step + e_h) and does not translate.
+/// (steps.forward + e_f) along the heading and e_l to its left, then turns by e_h; a turn rotates
+/// by (+-steps.turn + e_h) and does not translate.
 struct MotionNoise {
   double forward = 0.025;          ///< m, on the forward distance
   double lateral = 0.015;          ///< m, sideways drift of a forward move (left positive)
@@ -45,8 +46,7 @@ struct CameraConfig {
 
 /// Everything one world needs besides its task.
 struct SimConfig {
-  double forward_step = 0.25;      ///< m per forward action
-  double turn_step = deg2rad(10.0);///< rad per turn (kLeft = +turn_step, counter-clockwise)
+  ActionSteps steps;               ///< forward step (m) and turn step (rad, kLeft = +turn)
   MotionNoise actuation;           ///< what the robot really does
   MotionNoise odometry;            ///< noise of the robot's own motion estimate (independent)
   WirelessNoise wireless;

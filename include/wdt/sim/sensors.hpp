@@ -12,18 +12,15 @@
 #include "wdt/rf/field.hpp"
 #include "wdt/scene/scene.hpp"
 #include "wdt/sim/config.hpp"
+#include "wdt/sim/observation.hpp"
 
 namespace wdt {
 
-/// Number of wireless features: 5 AoA, 5 AoD, 5 SNR (the paper's W(p), path order strongest first).
-inline constexpr int kWirelessFeatures = 3 * kMaxPaths;
-
-/// What the robot's receiver reports. Feature layout (float32, as in the bindings):
-///   features[0..4]   AoA of paths 1..5, rad, relative to the robot's true heading, CCW positive,
-///                    wrapped to (-pi, pi]
-///   features[5..9]   AoD of paths 1..5, rad, world azimuth leaving the Tx (reported by the Tx)
-///   features[10..14] SNR of paths 1..5, dB
-/// Invalid paths (mask 0) have all three features 0. total_snr_db is -100 in outage.
+/// What the robot's receiver reports. Feature layout: the observation's wireless group
+/// (wdt/sim/observation.hpp): AoA of paths 1..5 from obs::kAoa (rad, relative to the robot's true
+/// heading, CCW positive, wrapped to (-pi, pi]), AoD from obs::kAod (rad, world azimuth leaving
+/// the Tx, reported by the Tx), SNR from obs::kSnr (dB). Invalid paths (mask 0) have all three
+/// features 0. total_snr_db is -100 in outage.
 struct WirelessObservation {
   std::array<float, kWirelessFeatures> features{};
   std::array<float, kMaxPaths> mask{};  ///< 1 for a valid (detected) path

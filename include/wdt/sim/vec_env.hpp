@@ -9,22 +9,16 @@
 /// show the first state of the next episode. Episode e of env i uses task
 /// tasks[Rng(derive_seed({seed, i, e, "task"})).below(tasks.size())] with episode seed
 /// derive_seed({seed, i, e, "episode"}) (the Task's own seed field is ignored).
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "wdt/core/thread_pool.hpp"
+#include "wdt/sim/observation.hpp"
 #include "wdt/sim/world.hpp"
 
 namespace wdt {
-
-/// Observation layout (row i of each array belongs to env i).
-struct VecEnvLayout {
-  static constexpr int kWireless = kWirelessFeatures;  ///< [N, 15] (see WirelessObservation)
-  static constexpr int kMask = kMaxPaths;              ///< [N, 5]
-  static constexpr int kPose = 3;                      ///< [N, 3] estimated_pose_from_start (x, y, phi)
-  static constexpr int kPrev = 2;                      ///< [N, 2] last action (-1 none, 0 F, 1 L, 2 R), last heading (rad)
-};
 
 class VecEnv {
  public:
@@ -38,6 +32,8 @@ class VecEnv {
 
   /// Restarts every env at episode counter 0 (same seed: same episodes).
   void reset();
+  /// Restarts every env at episode counter 0 with another seed (as if constructed with it).
+  void reset(std::uint64_t seed);
   /// One primitive action per env: actions[i] in {0 F, 1 L, 2 R}. Throws Error for another value.
   void step(const std::int32_t* actions);
   /// One decision step per env: headings[i] relative to the estimated heading, rad.
@@ -49,11 +45,16 @@ class VecEnv {
   const std::vector<Task>& tasks() const { return tasks_; }
 
   // Arrays, row-major, valid for the environment's lifetime (contents change on reset/step).
-  float* wireless() { return wireless_.data(); }          ///< [N, 15]
-  float* mask() { return mask_.data(); }                  ///< [N, 5]
-  float* total_snr() { return total_snr_.data(); }        ///< [N] dB
-  float* pose() { return pose_.data(); }                  ///< [N, 3]
-  float* prev() { return prev_.data(); }                  ///< [N, 2]
+  /// Observation group g (wdt/sim/observation.hpp), [N, obs_group(g).size].
+  float* observation(ObsGroup g) { return obs_[static_cast<std::size_t>(g)].data(); }
+  float* wireless() { return observation(ObsGroup::kWireless); }   ///< [N, 15]
+  float* mask() { return observation(ObsGroup::kMask); }           ///< [N, 5]
+  float* total_snr() { return observation(ObsGroup::kTotalSnr); }  ///< [N] dB
+  float* pose() { return observation(ObsGroup::kPose); }           ///< [N, 3]
+  float* prev() { return observation(ObsGroup::kPrev); }           ///< [N, 2]
+  /// Group g as the episode that ended in the last step left it (before the auto-reset), rows
+  /// where done() is set; other rows keep an older episode's (gymnasium's "final_obs").
+  float* final_observation(ObsGroup g) { return final_obs_[static_cast<std::size_t>(g)].data(); }
   float* map() { return map_.data(); }                    ///< [N, 2, M, M], empty if mapping off
   float* reward() { return reward_.data(); }              ///< [N, kRewardColumns] of the last step
   std::uint8_t* done() { return done_.data(); }           ///< [N] episode ended in the last step
@@ -68,7 +69,7 @@ class VecEnv {
 
  private:
   void start_episode(int i);
-  void write_obs(int i);
+  void write_obs(int i, std::array<std::vector<float>, kObsGroupCount>& to);
   void finish(int i, const StepResult& r);
 
   std::vector<Task> tasks_;
@@ -78,7 +79,9 @@ class VecEnv {
   std::uint64_t seed_;
   std::unique_ptr<ThreadPool> pool_;
   std::vector<std::unique_ptr<World>> worlds_;
-  std::vector<float> wireless_, mask_, total_snr_, pose_, prev_, map_, reward_;
+  std::array<std::vector<float>, kObsGroupCount> obs_;        ///< one [N, size] array per ObsGroup
+  std::array<std::vector<float>, kObsGroupCount> final_obs_;  ///< the same, at the last episode end
+  std::vector<float> map_, reward_;
   std::vector<std::uint8_t> done_, truncated_, ep_success_;
   std::vector<std::int32_t> ep_steps_, task_index_, episode_;
 };

@@ -14,29 +14,14 @@
 #include "wdt/planning/actions.hpp"
 #include "wdt/planning/local_planner.hpp"
 #include "wdt/sim/config.hpp"
+#include "wdt/sim/observation.hpp"
 #include "wdt/sim/sensors.hpp"
 #include "wdt/sim/task.hpp"
 
 namespace wdt {
 
-/// Reward ingredients of one step, column order of the [N, K] array (kRewardColumns = K).
-/// "Before" is the state the step started from (time t), "after" the state it ended in (t+1).
-enum RewardColumn : int {
-  kRewDistEuclid = 0,   ///< m, |p_t - target| - |p_{t+1} - target| (true positions; > 0 = closer)
-  kRewDistGeodesic,     ///< m, geodesic(t) - geodesic(t+1) (0 if either is inf)
-  kRewLinkIncrease,     ///< max(0, l_{t+1} - l_t), true link states (outage reads 2)
-  kRewAoaError,         ///< rad^2, wrap(Omega_hat - Omega_rx_1,t)^2; 0 where the mask is 0
-  kRewAoaMask,          ///< 1 if l_t != 2 and not outage at t
-  kRewAscentError,      ///< rad^2, wrap(Omega_hat - nu_t)^2; 0 where the mask is 0
-  kRewAscentMask,       ///< 1 if nu_t is not NaN (a stronger neighbour exists) at t
-  kRewSuccess,          ///< 1 if the step ended within success_radius of the target
-  kRewCollision,        ///< 1 if any forward move of the step was blocked
-  kRewPrimitives,       ///< primitive actions taken in the step (1, or 0..k for a decision)
-  kRewLinkState,        ///< l_{t+1}
-  kRewardColumns
-};
-
-/// Angles above are world azimuths from the noise-free twin at the true cell at t: Omega_rx_1,t is
+/// Reward ingredients of one step: the columns of wdt/sim/observation.hpp (RewardColumn).
+/// Their angles are world azimuths from the noise-free twin at the true cell at t: Omega_rx_1,t is
 /// the strongest path's AoA, nu_t the field's snr_ascent. Omega_hat (world) is, for a decision
 /// step, true heading at t + the chosen relative heading; for F the heading moved along (true
 /// heading at t); for L / R the commanded heading after the turn (true heading at t +- turn).
@@ -68,7 +53,7 @@ class World {
   /// success, horizon or decision_max_primitives. Mapping on: the shared LocalPlanner (A* on the
   /// robot's own map; a collision is reported to it and the walk goes on until it says blocked).
   /// Mapping off: straight line (turn toward the subgoal while the heading error exceeds
-  /// turn_step/2, else forward; reached within forward_step/2; the first collision ends it).
+  /// steps.turn/2, else forward; reached within steps.forward/2; the first collision ends it).
   /// The straight line also runs when the planner takes no action at all (reached or blocked at
   /// once), so a decision step always takes >= 1 primitive action.
   StepResult step_heading(double relative_heading);
