@@ -2,8 +2,11 @@
 from __future__ import annotations
 
 import csv
+import pathlib
 
 import pytest
+
+ROOM_MESH = pathlib.Path(__file__).resolve().parents[3] / "tests" / "data" / "scene" / "room.obj"
 
 from wdt_train import fig4
 from wdt_train.curriculum import SuccessWindow, expand_maps, parse_tasks
@@ -35,11 +38,15 @@ def test_expand_maps():
 
 
 def _map(path, name, ids):
-    lines = [f"name: {name}", "targets:"] + [f"  - {{id: {i}, x: 1.0, y: 2.0, category: {c}}}" for i, c in ids]
+    """A map file the C++ reader accepts (the fixture room's mesh), with these target ids."""
+    lines = ["wdt_map: 1", f"name: {name}", f"mesh: {ROOM_MESH}", "units: m", "up_axis: z",
+             "start: {x: 0.6, y: 0.6, heading_deg: 90}", "targets:"]
+    lines += [f"  - {{id: {i}, x: 1.0, y: 2.0, category: {c}}}" for i, c in ids]
     path.write_text("\n".join(lines) + "\n")
 
 
 def test_parse_tasks_in_curriculum_order(tmp_path):
+    pytest.importorskip("wdt")  # the targets are read by the C++ map reader
     _map(tmp_path / "A.yaml", "A", [(1, "los"), (2, "nlos1"), (3, "candidate")])
     _map(tmp_path / "B.yaml", "B", [(1, "los"), (4, "nlos2")])
     tasks = parse_tasks("A..B", tmp_path)

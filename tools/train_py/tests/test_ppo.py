@@ -37,9 +37,9 @@ def test_heading_bins():
     h = heading_of_bin(np.arange(24))
     assert h[0] == 0.0
     assert h[6] == pytest.approx(np.pi / 2, abs=1e-6)      # 90 deg CCW = left
-    assert h[12] == pytest.approx(-np.pi, abs=1e-6)        # wrapped to [-pi, pi)
+    assert h[12] == np.float32(np.pi)                      # wrapped to (-pi, pi]: +pi, as in C++
     assert h[18] == pytest.approx(-np.pi / 2, abs=1e-6)    # 270 deg = -90 deg = right
-    assert np.all((h >= -np.pi) & (h < np.pi))
+    assert h.dtype == np.float32 and np.all((h > -np.pi) & (h <= np.float32(np.pi)))
 
 
 def _obs(rng, n):

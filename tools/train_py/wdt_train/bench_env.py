@@ -1,7 +1,7 @@
 """Python-side cost of stepping the C++ simulator through the bindings.
 
 Measures, on one thread, the time per ``VecEnv.step`` call for a few batch sizes (wireless-only
-primitive steps, and the ``wdt.env.WdtVecEnv`` wrapper on top) and reports env-steps/s and the
+primitive steps, and the ``wdt.gym.WdtVectorEnv`` gymnasium wrapper on top) and reports env-steps/s and the
 per-call overhead. The fixed per-call overhead is estimated as the time of an N = 1 call minus one
 env step's share of the N = 256 call.
 
@@ -31,7 +31,7 @@ def _time_calls(fn, seconds: float) -> float:
 
 def main(argv=None) -> int:
     import wdt
-    from wdt.env import WdtVecEnv
+    from wdt.gym import WdtVectorEnv
 
     root = pathlib.Path(__file__).resolve().parents[3]
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -57,14 +57,14 @@ def main(argv=None) -> int:
         t = _time_calls(step, args.seconds)
         per_step[n] = t / n
         print(f"{'VecEnv.step (bindings)':<28}{n:>6}{t * 1e6:>12.2f}{n / t:>14.0f}")
-        wrapped = WdtVecEnv([task], n, wdt.SimConfig(), seed=1)
+        wrapped = WdtVectorEnv([task], n, wdt.SimConfig(), seed=1)
 
         def wstep():
             wrapped.step(actions[i[0] & 63])
             i[0] += 1
 
         t = _time_calls(wstep, args.seconds)
-        print(f"{'WdtVecEnv.step (wrapper)':<28}{n:>6}{t * 1e6:>12.2f}{n / t:>14.0f}")
+        print(f"{'WdtVectorEnv.step (gym)':<28}{n:>6}{t * 1e6:>12.2f}{n / t:>14.0f}")
     overhead = per_step[1] - per_step[256]
     print(f"fixed per-call overhead of the bindings: about {overhead * 1e6:.2f} us "
           f"(N=1 call minus one env step at N=256)")

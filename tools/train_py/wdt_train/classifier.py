@@ -5,7 +5,7 @@ headings drawn uniformly from the 24 bins (decision steps through VecEnv, so the
 carry the simulator's own measurement noise: 1 dB on SNR, 2/4 deg on LOS/NLOS angles, AoA
 relative to the robot's heading). Each step after which the episode goes on gives one sample: the
 observation (wireless 15, mask 5, total SNR) and the true link state of the cell it was taken at
-(reward column LINK_STATE, l_{t+1}, outage read as 2). Steps that ended an episode are skipped:
+(reward column "link_state", l_{t+1}, outage read as 2). Steps that ended an episode are skipped:
 auto-reset has already replaced their observation with the next episode's first.
 
 Model: (x - offset) * scale -> MLP (default 32-16, ReLU) -> "logits" [3] (0 LOS, 1 1-NLOS,
@@ -20,7 +20,6 @@ columns predicted) and per-map accuracy, written with the config to models/link_
 from __future__ import annotations
 
 import json
-import math
 import time
 from pathlib import Path
 
@@ -31,20 +30,19 @@ from torch import nn
 from wdt_train import envs as envs_mod
 from wdt_train import wdtm
 from wdt_train.curriculum import parse_tasks
-from wdt_train.policy import HEADING_BINS, SNR_SCALE_DB, heading_of_bin
-from wdt_train.rewards import LINK_STATE
+from wdt_train.contract import ING, OBS_GROUPS
+from wdt_train.policy import HEADING_BINS, heading_of_bin, normalisation_for
 from wdt_train.train import derive_seed, stderr_log
 
-GROUPS = {"wireless": 15, "mask": 5, "total_snr": 1}
+#: The classifier's inputs: the observation's first three groups (WAN's kClassifierGroups in C++).
+GROUPS = {g: OBS_GROUPS[g] for g in ("wireless", "mask", "total_snr")}
+assert list(GROUPS) == list(OBS_GROUPS)[:3], "WAN reads the observation's first three groups"
 CLASSES = ("los", "nlos1", "nlos2")
 
 
 def normalisation() -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    return {
-        "wireless": (np.zeros(15, np.float32), np.array([1 / math.pi] * 10 + [1 / SNR_SCALE_DB] * 5, np.float32)),
-        "mask": (np.zeros(5, np.float32), np.ones(5, np.float32)),
-        "total_snr": (np.zeros(1, np.float32), np.array([1 / SNR_SCALE_DB], np.float32)),
-    }
+    """Angles / pi, SNR and total SNR / 50 dB, mask as is (the policy's field scales)."""
+    return normalisation_for(GROUPS)
 
 
 class LinkStateMlp(nn.Module):
@@ -80,7 +78,7 @@ class LinkStateMlp(nn.Module):
 
 
 def collect(tasks, samples_per_task: int, envs: int, seed: int, threads: int, field_cache: str, log=stderr_log):
-    """Arrays (wireless [S,15], mask [S,5], total_snr [S,1], label [S], task index [S])."""
+    """Arrays (one per GROUPS entry, [S, size], label [S], task index [S])."""
     out = {k: [] for k in ("wireless", "mask", "total_snr", "label", "task")}
     t0 = time.perf_counter()
     for k, task in enumerate(tasks):
@@ -94,7 +92,7 @@ def collect(tasks, samples_per_task: int, envs: int, seed: int, threads: int, fi
             keep = ~done
             for g in GROUPS:
                 out[g].append(obs[g][keep])
-            out["label"].append(ing[keep, LINK_STATE].astype(np.int64))
+            out["label"].append(ing[keep, ING["link_state"]].astype(np.int64))
             out["task"].append(np.full(int(keep.sum()), k))
             got += int(keep.sum())
         if (k + 1) % 20 == 0 or k + 1 == len(tasks):

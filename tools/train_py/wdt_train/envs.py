@@ -4,17 +4,14 @@ policy's groups, decision steps by relative heading. Everything physical lives i
 only wires it up."""
 from __future__ import annotations
 
-import re
 from functools import lru_cache
 from pathlib import Path
 from typing import Sequence
 
 import numpy as np
 
+from wdt_train.contract import OBS_GROUPS
 from wdt_train.curriculum import TaskRef
-
-_TARGET_RE = re.compile(r"^\s*-\s*\{\s*id:\s*(\d+)(.*)\}\s*$")
-_CATEGORY_RE = re.compile(r"category:\s*([A-Za-z0-9_]+)")
 
 
 def native():
@@ -28,22 +25,21 @@ def native():
     return _native
 
 
+@lru_cache(maxsize=None)
+def _map_targets(map_file: str) -> tuple:
+    """(id, x, y, category) of every target, in file order, as the C++ map reader parses them."""
+    return tuple(native().load_map_spec(map_file)["targets"])
+
+
 def read_target_ids(map_file: Path) -> list[int]:
-    """Target ids of a map file in file order (targets are written one per line in flow style by
-    wdt_mapgen / map_spec_to_yaml)."""
-    return [int(m.group(1)) for m in (_TARGET_RE.match(l) for l in Path(map_file).read_text().splitlines()) if m]
+    """Target ids of a map file in file order."""
+    return [int(t[0]) for t in _map_targets(str(map_file))]
 
 
 def read_target_categories(map_file: Path) -> dict[int, str]:
     """Target id -> category name as the map file states it ("los", "nlos1", "nlos2",
-    "candidate"; "candidate" where absent)."""
-    out = {}
-    for line in Path(map_file).read_text().splitlines():
-        m = _TARGET_RE.match(line)
-        if m:
-            c = _CATEGORY_RE.search(m.group(2))
-            out[int(m.group(1))] = c.group(1) if c else "candidate"
-    return out
+    "candidate")."""
+    return {int(t[0]): str(t[3]) for t in _map_targets(str(map_file))}
 
 
 @lru_cache(maxsize=None)
@@ -85,7 +81,7 @@ def make_task(ref: TaskRef, field_cache: str):
 class TaskEnv:
     """N envs over the given tasks (episodes draw their task as VecEnv does). obs() returns copies
     of the observation groups; step(headings) runs one decision step and returns copies of
-    (reward ingredients [N, 11], done [N] bool, success of the finished episode [N] bool)."""
+    (reward ingredients [N, len(wdt.ING)], done [N] bool, success of the finished episode [N] bool)."""
 
     def __init__(self, tasks: Sequence[TaskRef], num_envs: int, seed: int, threads: int = 1,
                  field_cache: str = "build/field_cache", config=None):
@@ -103,14 +99,9 @@ class TaskEnv:
         return self._cats[k]
 
     def obs(self) -> dict[str, np.ndarray]:
-        e = self.env
-        return {
-            "wireless": np.array(e.wireless, np.float32, copy=True).reshape(self.num_envs, 15),
-            "mask": np.array(e.mask, np.float32, copy=True).reshape(self.num_envs, 5),
-            "total_snr": np.array(e.total_snr, np.float32, copy=True).reshape(self.num_envs, 1),
-            "pose": np.array(e.pose, np.float32, copy=True).reshape(self.num_envs, 3),
-            "prev": np.array(e.prev, np.float32, copy=True).reshape(self.num_envs, 2),
-        }
+        """Copies of every observation group (wdt.OBS_GROUPS), [N, size] each."""
+        return {g: np.array(self.env.observation(g), np.float32, copy=True).reshape(self.num_envs, n)
+                for g, n in OBS_GROUPS.items()}
 
     def step(self, headings: np.ndarray):
         e = self.env

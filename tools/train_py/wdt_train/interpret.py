@@ -30,12 +30,20 @@ from typing import Mapping
 import numpy as np
 import torch
 
-from wdt_train.policy import HEADING_BINS, OBS_GROUPS, GruActorCritic, heading_of_bin
+from wdt_train.contract import NO_ACTION, OBS_GROUPS, OBS_LAYOUT, field
+from wdt_train.policy import HEADING_BINS, GruActorCritic, heading_of_bin
 
 STATE_NAMES = ("LOS", "1-NLOS", "2+-NLOS")
 STATE_KEYS = ("los", "nlos1", "nlos2")
-FEATURES = ([f"AoA{i}" for i in range(1, 6)] + [f"AoD{i}" for i in range(1, 6)]
-            + [f"SNR{i}" for i in range(1, 6)] + ["total SNR"])
+#: Labels of the wireless group's features, in the group's order, then the total SNR.
+_WIRELESS_LABELS = {"aoa": "AoA", "aod": "AoD", "snr": "SNR"}
+FEATURES = [""] * OBS_GROUPS["wireless"]
+for _name, (_group, _sl) in OBS_LAYOUT.items():
+    if _group == "wireless":
+        for _i, _j in enumerate(range(*_sl.indices(OBS_GROUPS["wireless"]))):
+            FEATURES[_j] = f"{_WIRELESS_LABELS[_name]}{_i + 1}"
+FEATURES.append("total SNR")
+N_FEATURES = len(FEATURES)
 
 
 def wrap(a):
@@ -76,15 +84,12 @@ def first_decision_obs(features: np.ndarray, mask: np.ndarray, total: np.ndarray
     """Observation groups [B, n] of an episode's first decision: the given wireless draws, pose
     (0, 0, 0) relative to the start, prev (-1 no primitive yet, heading 0)."""
     b = features.shape[0]
-    prev = np.zeros((b, 2), np.float32)
-    prev[:, 0] = -1.0
-    return {
-        "wireless": torch.as_tensor(np.asarray(features, np.float32).reshape(b, 15)),
-        "mask": torch.as_tensor(np.asarray(mask, np.float32).reshape(b, 5)),
-        "total_snr": torch.as_tensor(np.asarray(total, np.float32).reshape(b, 1)),
-        "pose": torch.zeros(b, 3),
-        "prev": torch.as_tensor(prev),
-    }
+    obs = {g: np.zeros((b, n), np.float32) for g, n in OBS_GROUPS.items()}
+    obs["wireless"][:] = np.asarray(features, np.float32).reshape(b, OBS_GROUPS["wireless"])
+    obs["mask"][:] = np.asarray(mask, np.float32).reshape(b, OBS_GROUPS["mask"])
+    obs["total_snr"][:] = np.asarray(total, np.float32).reshape(b, OBS_GROUPS["total_snr"])
+    field(obs, "last_action")[:] = NO_ACTION
+    return {g: torch.as_tensor(a) for g, a in obs.items()}
 
 
 def input_gradients(net: torch.nn.Module, obs: Mapping[str, torch.Tensor], actions: torch.Tensor,
@@ -107,7 +112,7 @@ def input_gradients(net: torch.nn.Module, obs: Mapping[str, torch.Tensor], actio
     gt = torch.zeros_like(obs["total_snr"]) if gt is None else gt
     g = torch.cat([gw, gt], dim=1).abs().numpy().astype(np.float64)
     if scales is not None:
-        g = g / np.asarray(scales, np.float64).reshape(1, 16)
+        g = g / np.asarray(scales, np.float64).reshape(1, N_FEATURES)
     return g
 
 
@@ -200,9 +205,10 @@ def _plot_grad(path: Path, title: str, g: np.ndarray) -> None:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(5.0, 3.0))
-    colours = ["#d62728"] * 5 + ["#9467bd"] * 5 + ["#2ca02c"] * 5 + ["#8c564b"]
-    ax.bar(np.arange(16), g, color=colours)
-    ax.set_xticks(np.arange(16), FEATURES, rotation=70, fontsize=7)
+    palette = {"AoA": "#d62728", "AoD": "#9467bd", "SNR": "#2ca02c", "total SNR": "#8c564b"}
+    colours = [palette[f.rstrip("0123456789")] for f in FEATURES]
+    ax.bar(np.arange(N_FEATURES), g, color=colours)
+    ax.set_xticks(np.arange(N_FEATURES), FEATURES, rotation=70, fontsize=7)
     ax.set_ylabel(r"mean $|\partial \log\pi / \partial x|$", fontsize=8)
     ax.set_title(title, fontsize=9)
     fig.tight_layout()

@@ -14,6 +14,8 @@ import pathlib
 import torch
 
 from wdt_train import wdtm
+from wdt_train.classifier import GROUPS as CLASSIFIER_GROUPS
+from wdt_train.contract import OBS_GROUPS
 
 OUT = pathlib.Path(__file__).resolve().parents[3] / "tests" / "data" / "policy"
 
@@ -30,11 +32,11 @@ def _linear(n_in: int, n_out: int, bias: list[float] | None = None) -> torch.nn.
 
 def const_heading(path: pathlib.Path, bin_index: int = 6, bins: int = 24) -> None:
     g = wdtm.WdtmGraph()
-    xs = [g.input("wireless", 15), g.input("mask", 5), g.input("total_snr", 1), g.input("pose", 3), g.input("prev", 2)]
+    xs = [g.input(name, size) for name, size in OBS_GROUPS.items()]
     h = g.state("h", 4)
     x = g.concat(xs, out="obs")
     torch.manual_seed(0)
-    enc = torch.nn.Linear(26, 8)
+    enc = torch.nn.Linear(sum(OBS_GROUPS.values()), 8)
     e = g.tanh(g.linear(x, enc, out="enc"), out="enc_act")
     gru = torch.nn.GRUCell(8, 4)
     h2 = g.gru_cell(e, h, gru, out="h_next")
@@ -49,11 +51,11 @@ def const_heading(path: pathlib.Path, bin_index: int = 6, bins: int = 24) -> Non
 
 def classifier(path: pathlib.Path, label: int) -> None:
     g = wdtm.WdtmGraph()
-    xs = [g.input("wireless", 15), g.input("mask", 5), g.input("total_snr", 1)]
+    xs = [g.input(name, size) for name, size in CLASSIFIER_GROUPS.items()]
     x = g.concat(xs, out="obs")
     logits = [0.0, 0.0, 0.0]
     logits[label] = 5.0
-    g.linear(x, _linear(21, 3, logits), out="logits")
+    g.linear(x, _linear(sum(CLASSIFIER_GROUPS.values()), 3, logits), out="logits")
     g.output("logits")
     path.write_bytes(g.to_bytes({"classes": ["los", "nlos1", "nlos2"], "fixture": True}))
 

@@ -17,13 +17,12 @@ import numpy as np
 import torch
 from torch import nn
 
-from wdt_train import wdtm
+from wdt_train import contract, wdtm
+from wdt_train.contract import OBS_GROUPS, OBS_LAYOUT
 
-#: Relative heading bins: bin k -> wrap(2 pi k / K) relative to the estimated heading (CCW +).
+#: Relative heading bins: bin k -> contract.heading_of_bin(k, K) relative to the estimated heading
+#: (CCW +), the C++ mapping.
 HEADING_BINS = 24
-
-#: Observation groups of the contract, in this order (sizes per agent).
-OBS_GROUPS: dict[str, int] = {"wireless": 15, "mask": 5, "total_snr": 1, "pose": 3, "prev": 2}
 
 #: Scale of the SNR features (dB) and of the pose's x, y (m).
 SNR_SCALE_DB = 50.0
@@ -31,23 +30,35 @@ POSE_SCALE_M = 10.0
 
 
 def heading_of_bin(k: np.ndarray | int, bins: int = HEADING_BINS) -> np.ndarray:
-    """Relative heading (rad, wrapped to [-pi, pi)) of bin k: wrap(2 pi k / K)."""
-    a = 2.0 * np.pi * np.asarray(k, dtype=np.float64) / bins
-    return (np.mod(a + np.pi, 2.0 * np.pi) - np.pi).astype(np.float32)
+    """Relative heading (rad, float32, in (-pi, pi]) of bin k: the C++ mapping (so bin K/2 is +pi
+    here and in the benchmark alike)."""
+    return contract.heading_of_bin(k, bins)
+
+
+#: Scale per observation field (the model sees (x - 0) * scale): angles / pi, SNR / 50 dB, pose
+#: x, y / 10 m, phi / pi, prev = (last action (-1..2) / 2, last heading / pi).
+FIELD_SCALES: dict[str, float] = {
+    "aoa": 1.0 / math.pi, "aod": 1.0 / math.pi, "snr": 1.0 / SNR_SCALE_DB, "valid": 1.0,
+    "total_snr": 1.0 / SNR_SCALE_DB, "x": 1.0 / POSE_SCALE_M, "y": 1.0 / POSE_SCALE_M, "phi": 1.0 / math.pi,
+    "last_action": 0.5, "last_heading": 1.0 / math.pi,
+}
+
+
+def normalisation_for(groups) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """(offset, scale) per group of `groups`, filled field by field from the contract's layout."""
+    out = {}
+    for g in groups:
+        scale = np.ones(OBS_GROUPS[g], np.float32)
+        for name, (group, sl) in OBS_LAYOUT.items():
+            if group == g:
+                scale[sl] = FIELD_SCALES[name]
+        out[g] = (np.zeros(OBS_GROUPS[g], np.float32), scale)
+    return out
 
 
 def default_normalisation() -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """(offset, scale) per group: angles / pi, SNR / 50 dB, pose x, y / 10 m, phi / pi,
-    prev = (last action (-1..2) / 2, last heading / pi). The model sees (x - offset) * scale."""
-    inv_pi = 1.0 / math.pi
-    wireless_scale = np.array([inv_pi] * 10 + [1.0 / SNR_SCALE_DB] * 5, np.float32)
-    return {
-        "wireless": (np.zeros(15, np.float32), wireless_scale),
-        "mask": (np.zeros(5, np.float32), np.ones(5, np.float32)),
-        "total_snr": (np.zeros(1, np.float32), np.array([1.0 / SNR_SCALE_DB], np.float32)),
-        "pose": (np.zeros(3, np.float32), np.array([1 / POSE_SCALE_M, 1 / POSE_SCALE_M, inv_pi], np.float32)),
-        "prev": (np.zeros(2, np.float32), np.array([0.5, inv_pi], np.float32)),
-    }
+    """(offset, scale) of every observation group (FIELD_SCALES). The model sees (x - offset) * scale."""
+    return normalisation_for(OBS_GROUPS)
 
 
 _ACTIVATIONS = {"tanh": torch.tanh, "relu": torch.relu, "elu": nn.functional.elu}

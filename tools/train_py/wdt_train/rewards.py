@@ -41,10 +41,13 @@ from typing import Mapping
 
 import numpy as np
 
-# Column order of include/wdt/sim/world.hpp (RewardColumn).
-DIST_EUCLID, DIST_GEODESIC, LINK_INCREASE, AOA_ERROR, AOA_MASK, ASCENT_ERROR, ASCENT_MASK, SUCCESS, COLLISION, \
-    PRIMITIVES, LINK_STATE = range(11)
-REWARD_COLUMNS = 11
+from wdt_train.contract import ING
+
+# Columns of include/wdt/sim/observation.hpp (RewardColumn), by name through the bindings.
+DIST_GEODESIC, LINK_INCREASE, AOA_ERROR, AOA_MASK, ASCENT_ERROR, ASCENT_MASK, SUCCESS, PRIMITIVES = (
+    ING[n] for n in ("dist_geodesic", "link_increase", "aoa_error", "aoa_mask", "ascent_error", "ascent_mask",
+                     "success", "primitives"))
+REWARD_COLUMNS = len(ING)
 
 POLICIES = ("nprl", "pirl", "pirl_no_snr", "pirl_no_ls")
 

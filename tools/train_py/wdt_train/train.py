@@ -27,6 +27,7 @@ import numpy as np
 import torch
 
 from wdt_train import envs as envs_mod
+from wdt_train.contract import ING
 from wdt_train.curriculum import SuccessWindow, TaskRef, parse_tasks
 from wdt_train.policy import GruActorCritic, export_policy, heading_of_bin, obs_to_torch
 from wdt_train.ppo import Actor, PpoConfig, Rollout, ppo_update
@@ -171,7 +172,7 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
                     ro.add(obs, start, a, lp, v, r, done)
                     actor.episode_done(done)
                     dec += cfg.envs
-                    prim += int(ing[:, 9].sum())
+                    prim += int(ing[:, ING["primitives"]].sum())
                     for i in np.flatnonzero(done):
                         ep += 1
                         succ += int(success[i])
@@ -242,7 +243,7 @@ def evaluate(net: GruActorCritic, task: TaskRef, episodes: int, seed: int, envs:
     while n < episodes:
         a, _, _ = actor.act(obs_to_torch(obs, device), gen, greedy=greedy)
         ing, done, success = env.step(heading_of_bin(a))
-        steps += ing[:, 9]
+        steps += ing[:, ING["primitives"]]
         actor.episode_done(done)
         for i in np.flatnonzero(done):
             if n < episodes:

@@ -1,0 +1,41 @@
+"""The contract between the C++ simulator and the trainer, read from its one definition
+(include/wdt/sim/observation.hpp) through the bindings: observation groups and their fields, the
+reward-ingredient columns and the decision-heading mapping. Nothing here restates an offset:
+every index the trainer uses comes from these names."""
+from __future__ import annotations
+
+import numpy as np
+
+try:
+    from wdt import _native
+except ImportError as exc:  # pragma: no cover - depends on the build
+    raise ImportError(
+        f"wdt._native is not importable ({exc}): build the target wdt_python and put "
+        "build/<preset>/python on PYTHONPATH") from exc
+
+#: Observation groups in the policy's input order: name -> features per env.
+OBS_GROUPS: dict[str, int] = dict(_native.OBS_GROUPS)
+#: Named fields: name -> (group, slice into the group's features).
+OBS_LAYOUT: dict[str, tuple[str, slice]] = dict(_native.OBS_LAYOUT)
+#: Reward-ingredient columns: name -> column of the [N, K] array.
+ING: dict[str, int] = dict(_native.ING)
+REWARD_COLUMNS: tuple[str, ...] = tuple(_native.REWARD_COLUMNS)
+#: prev's last-action value before the episode's first action.
+NO_ACTION: int = int(_native.NO_ACTION)
+
+
+def field(obs, name: str):
+    """The features of field `name` in a dict of groups (numpy arrays or tensors, [..., size])."""
+    group, sl = OBS_LAYOUT[name]
+    return obs[group][..., sl]
+
+
+def group_indices(group: str) -> dict[str, slice]:
+    """The fields of one group: name -> slice."""
+    return {n: sl for n, (g, sl) in OBS_LAYOUT.items() if g == group}
+
+
+def heading_of_bin(k, bins: int) -> np.ndarray:
+    """Relative heading (rad, float32, in (-pi, pi]) of decision bin k of `bins`: the C++
+    mapping the learned navigator uses (heading_of_bin in observation.hpp)."""
+    return _native.heading_of_bin(np.asarray(k, dtype=np.int64), int(bins))
