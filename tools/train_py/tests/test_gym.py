@@ -38,6 +38,14 @@ def test_registered_env_passes_the_checker(tmp_path):
         env.close()
 
 
+def test_the_benchmark_map_p_target_7(tmp_path):
+    """The call of the docs, on a shipped test map (its field traced into tmp_path)."""
+    env = gymnasium.make("wdt/Nav-v0", map="P", target=7, maps_dir=str(ROOT / "maps"), field_cache=str(tmp_path),
+                         threads=2)
+    assert env.unwrapped.category == "nlos2"
+    check_env(env.unwrapped)
+
+
 def test_make_by_map_name_and_bad_names(tmp_path):
     maps = ROOT / "maps"
     env = gymnasium.make("wdt/Nav-v0", map="room", target=2, maps_dir=str(ROOM.parent), field_cache=str(tmp_path),
