@@ -3,8 +3,9 @@
 /// and learned policies. A navigator sees the robot only through a RobotView: its own senses
 /// (noisy wireless paths, odometry estimate, collision flag, its own map, the camera on request)
 /// and what it commanded. The true state (pose, floor plan, target, geodesic field) travels in a
-/// separate type, GroundTruth, which only the oracle (a sanity bound) takes, in its constructor:
-/// the other navigators have no way to name it.
+/// separate type, GroundTruth, which only the oracle (a sanity bound) takes, in its constructor;
+/// the others are built without one and the view hands out no world, so their code has no
+/// reference to the true state to use (navigator_test checks both by static_assert).
 #include <cstdint>
 #include <memory>
 #include <optional>
