@@ -1,7 +1,8 @@
 // wdt_bench: evaluates every navigator on the test maps and prints the paper's tables.
 //   wdt_bench --maps P..U --seeds 20
 // Writes table1.md, table2.md, table4.md, results.json, episodes.csv, fig5.png and one trajectory
-// picture per task into --out. Ctrl-C stops after the running episodes and keeps what finished.
+// picture per task into --out, replaced as one set. Ctrl-C or SIGTERM stops after the running
+// episodes and keeps what finished (exit 130 or 143).
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -15,6 +16,7 @@
 #include "wdt/core/cli.hpp"
 #include "wdt/core/error.hpp"
 #include "wdt/core/log.hpp"
+#include "wdt/core/output_dir.hpp"
 #include "wdt/eval/map_list.hpp"
 #include "wdt/eval/metrics.hpp"
 #include "wdt/eval/report.hpp"
@@ -24,9 +26,20 @@
 #endif
 
 namespace {
+// SIGINT (Ctrl-C) and SIGTERM (timeout, CI cancellation, container stop) both stop the run after
+// the running episodes; the exit status is 128 + the signal (130, 143), as shells report it.
 std::atomic<bool> g_stop{false};
-extern "C" void on_sigint(int) {
-  if (g_stop.exchange(true)) std::_Exit(130);  // a second Ctrl-C leaves at once
+std::atomic<int> g_signal{0};
+extern "C" void on_stop_signal(int sig) {
+  if (g_stop.exchange(true)) std::_Exit(128 + sig);  // a second signal leaves at once
+  g_signal.store(sig);
+}
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
 }
 
 std::vector<std::string> split_csv(const std::string& s) {
@@ -41,7 +54,8 @@ std::vector<std::string> split_csv(const std::string& s) {
 
 int main(int argc, char** argv) {
   CLI::App app{"wdt_bench: the paper's tables for every navigator on the WDT floor plans"};
-  std::string maps = "P..U", targets = "all", methods, out = "results/latest";
+  std::vector<std::string> maps;
+  std::string targets = "all", methods, out = "results/latest";
   wdt::BenchConfig cfg;
   std::string maps_dir = "maps", models_dir = "models", cache_dir = ".cache/wdt";
   int threads = 0;
@@ -52,37 +66,38 @@ int main(int argc, char** argv) {
   std::string lcm_url;
   bool no_lcm = false;
   int lcm_step_every = 10;
-  app.add_option("--maps", maps, "maps: P..U, A,C,F, train, test, all, or .yaml paths")->capture_default_str();
+  wdt::BoundedOptions bounded;
+  app.add_option("--maps", maps,
+                 "maps: P..U, A,C,F, train, test, all, or .yaml paths (repeat --maps, or quote a path with "
+                 "commas: '\"my maps/a,b.yaml\"') [P..U]")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--targets", targets, "targets: all, 1..3, 1,4,7")->capture_default_str();
-  app.add_option("--seeds", cfg.seeds, "repeats per task")->capture_default_str();
-  app.add_option("--methods", methods, "comma-separated navigators (default: oracle,wan,vslam,pirl,nprl,pirl_no_snr,pirl_no_ls)");
-  app.add_option("--threads", threads, "worker threads (0 = all cores)")->capture_default_str();
+  bounded.add(app, "--seeds", cfg.seeds, 1, static_cast<int>(wdt::kMaxSeeds), "repeats per task");
+  app.add_option("--methods", methods,
+                 "comma-separated navigators or .wdtm paths (default: oracle,wan,vslam,pirl,nprl,pirl_no_snr,pirl_no_ls)");
+  bounded.add(app, "--threads", threads, 0, static_cast<int>(wdt::kMaxThreads), "worker threads (0 = all cores)");
   app.add_option("--out", out, "output folder")->capture_default_str();
-  app.add_option("--horizon", cfg.sim.horizon, "primitive actions per episode")->capture_default_str();
+  bounded.add(app, "--horizon", cfg.sim.horizon, 1, static_cast<int>(wdt::kMaxHorizon), "primitive actions per episode");
   app.add_option("--maps-dir", maps_dir, "folder of the map files")->capture_default_str();
   app.add_option("--models-dir", models_dir, "folder of the .wdtm models")->capture_default_str();
   app.add_option("--cache-dir", cache_dir, "cache of wireless fields and fewest-actions results")->capture_default_str();
-  app.add_option("--actuation-forward", act_fwd, "actuation noise, forward std (m)")->capture_default_str();
-  app.add_option("--actuation-lateral", act_lat, "actuation noise, lateral std (m)")->capture_default_str();
-  app.add_option("--actuation-heading", act_head_deg, "actuation noise, heading std (deg)")->capture_default_str();
-  app.add_option("--wireless-snr-noise", snr_noise, "wireless SNR noise std (dB)")->capture_default_str();
+  bounded.add(app, "--actuation-forward", act_fwd, 0.0, 1.0, "actuation noise, forward std (m)");
+  bounded.add(app, "--actuation-lateral", act_lat, 0.0, 1.0, "actuation noise, lateral std (m)");
+  bounded.add(app, "--actuation-heading", act_head_deg, 0.0, 180.0, "actuation noise, heading std (deg)");
+  bounded.add(app, "--wireless-snr-noise", snr_noise, 0.0, 100.0, "wireless SNR noise std (dB)");
   app.add_flag("--no-noise", no_noise, "all actuation, odometry and measurement noise off");
   app.add_flag("--no-pictures", no_pictures, "skip the per-task trajectory pictures");
   app.add_flag("--quiet", quiet, "no progress line");
   app.add_option("--lcm", lcm_url, "LCM URL for telemetry (default: $LCM_DEFAULT_URL or udpm://239.255.76.67:7667?ttl=0)");
   app.add_flag("--no-lcm", no_lcm, "no telemetry");
-  app.add_option("--lcm-step-every", lcm_step_every, "publish every Nth step of each episode (0: no steps)")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  bounded.add(app, "--lcm-step-every", lcm_step_every, 0, 1000000,
+              "publish every Nth step of each episode (0: no steps)");
+  if (const auto rc = wdt::parse_command_line(app, "wdt_bench", argc, argv)) return *rc;
   return wdt::run_tool("wdt_bench", [&] {
-    cfg.maps = wdt::parse_map_list(maps);
+    bounded.check();
+    cfg.maps = wdt::parse_map_args(maps.empty() ? std::vector<std::string>{"P..U"} : maps);
     cfg.targets = wdt::parse_target_list(targets);
-    if (cfg.seeds < 1) throw wdt::Error("", "--seeds", "must be at least 1");
-    if (threads < 0) throw wdt::Error("", "--threads", "must not be negative");
-    if (cfg.sim.horizon < 1) throw wdt::Error("", "--horizon", "must be at least 1");
     cfg.threads = static_cast<std::size_t>(threads);
     cfg.maps_dir = maps_dir;
     cfg.models_dir = models_dir;
@@ -97,9 +112,17 @@ int main(int argc, char** argv) {
       cfg.sim.odometry = {0, 0, 0};
       cfg.sim.wireless = {0, 0, 0};
     }
-    const std::vector<std::string> names = methods.empty() ? wdt::default_methods() : split_csv(methods);
-    if (names.empty()) throw wdt::Error("", "--methods", "no methods given");
-    for (const auto& n : names) cfg.methods.push_back(wdt::resolve_method(n, cfg.models_dir));
+    const bool named = app.count("--methods") > 0;
+    if (named && split_csv(methods).empty()) throw wdt::Error("", "--methods", "no methods given");
+    const std::vector<std::string> names = named ? split_csv(methods) : wdt::default_methods();
+    const auto request = named ? wdt::MethodRequest::kNamed : wdt::MethodRequest::kDefault;
+    for (const auto& n : names) {
+      cfg.methods.push_back(wdt::resolve_method(n, cfg.models_dir, request));
+      if (!cfg.methods.back().factory)
+        wdt::log_warn("method " + n + " shows as missing: " + cfg.methods.back().missing_reason);
+    }
+    // Before any work: the output folder must be writable and not in use by another run.
+    wdt::StagedOutputDir out_dir(out);
 
 #ifdef WDT_HAVE_TELEMETRY
     std::unique_ptr<wdt::TelemetryPublisher> telemetry;
@@ -120,7 +143,7 @@ int main(int argc, char** argv) {
     (void)no_lcm;
     (void)lcm_step_every;
 #endif
-    std::signal(SIGINT, on_sigint);
+    install_stop_handlers();
     cfg.stop = &g_stop;
     const wdt::BenchResult result = wdt::run_benchmark(cfg);
 
@@ -134,15 +157,19 @@ int main(int argc, char** argv) {
     in.seeds = cfg.seeds;
     in.command = command;
     in.interrupted = result.interrupted;
-    const auto metrics = wdt::write_reports(out, in);
-    if (!no_pictures && !result.interrupted) wdt::write_trajectory_pictures(out, result);
-    std::cout << "\n" << wdt::table1_markdown(in, metrics) << "\n" << wdt::table2_markdown(in, metrics);
+    // The tables go to the terminal first, so a failure to write the files loses nothing.
+    const auto metrics = wdt::compute_metrics(in.records);
+    std::cout << "\n" << wdt::table1_markdown(in, metrics) << "\n" << wdt::table2_markdown(in, metrics) << std::flush;
+    wdt::write_reports(out_dir.staging(), in);
+    if (!no_pictures && !result.interrupted) wdt::write_trajectory_pictures(out_dir.staging(), result);
+    out_dir.commit();
     std::fprintf(stderr,
                  "wdt_bench: %zu episodes in %.1f s (+ %.1f s preparing: %d fields traced, %d from cache), %.1f episodes/s; "
                  "reports in %s\n",
                  result.records.size(), result.run_seconds, result.prepare_seconds, result.fields_traced,
                  result.fields_cached, result.run_seconds > 0 ? static_cast<double>(result.records.size()) / result.run_seconds : 0.0,
                  out.c_str());
-    return result.interrupted ? 130 : 0;
+    if (!result.interrupted) return 0;
+    return g_signal.load() == SIGTERM ? 128 + SIGTERM : 128 + SIGINT;
   });
 }

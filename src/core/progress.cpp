@@ -37,6 +37,11 @@ void Progress::finish() {
   draw(true);
 }
 
+void Progress::discard() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  finished_ = true;
+}
+
 void Progress::draw(bool final_line) {
   const double secs =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

@@ -27,37 +27,54 @@ std::vector<std::string> default_methods() {
   return {"oracle", "wan", "vslam", "pirl", "nprl", "pirl_no_snr", "pirl_no_ls"};
 }
 
-MethodSpec resolve_method(const std::string& name, const std::filesystem::path& models_dir) {
+MethodSpec resolve_method(const std::string& name_or_path, const std::filesystem::path& models_dir,
+                          MethodRequest request) {
+  namespace fs = std::filesystem;
+  const bool named = request == MethodRequest::kNamed;
+  // A named method that cannot run is the user's error; a default one is reported as missing.
+  const auto unavailable = [&](MethodSpec m, const Error& why) {
+    if (named) throw why;
+    m.missing_reason = why.what();
+    return m;
+  };
   MethodSpec m;
-  m.name = name;
-  if (name == "oracle") {
+  if (name_or_path.empty()) throw Error("", "--methods", "empty method name");
+  const bool is_path = name_or_path.ends_with(".wdtm");
+  m.name = is_path ? fs::path(name_or_path).stem().string() : name_or_path;
+  if (m.name.empty()) throw Error(name_or_path, "--methods", "a model file needs a name before .wdtm");
+  if (!is_path && name_or_path == "oracle") {
     m.factory = [] { return std::make_unique<OracleNavigator>(); };
     return m;
   }
-  if (name == "vslam") {
+  if (!is_path && name_or_path == "vslam") {
     m.factory = [] { return std::make_unique<VslamNavigator>(); };
     return m;
   }
-  if (name == "wan") {
+  if (!is_path && name_or_path == "wan") {
     const auto file = models_dir / "link_state.wdtm";
+    if (!fs::exists(file)) return unavailable(m, Error(file.string(), "", "not found (WAN's link-state classifier)"));
     try {
       auto classifier = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(file));
       m.factory = [classifier] { return std::make_unique<WanNavigator>(classifier); };
     } catch (const Error& e) {
-      m.missing_reason = std::filesystem::exists(file) ? e.what() : file.string() + " not found";
+      return unavailable(m, e);
     }
     return m;
   }
-  const auto file = models_dir / (name + ".wdtm");
-  if (!std::filesystem::exists(file)) {
-    m.missing_reason = file.string() + " not found";
-    return m;
+  const fs::path file = is_path ? fs::path(name_or_path) : models_dir / (name_or_path + ".wdtm");
+  if (fs::is_directory(file)) return unavailable(m, Error(file.string(), "", "is a folder, not a model file"));
+  if (!fs::exists(file)) {
+    if (is_path) return unavailable(m, Error(file.string(), "", "model file not found"));
+    return unavailable(m, Error("", "--methods",
+                                "unknown method '" + name_or_path + "' (not oracle, wan or vslam, and no " +
+                                    file.string() + ")"));
   }
   try {
     auto policy = std::make_shared<const LearnedPolicy>(load_learned_policy(file));
+    const std::string name = m.name;
     m.factory = [name, policy] { return std::make_unique<LearnedNavigator>(name, *policy); };
   } catch (const Error& e) {
-    m.missing_reason = e.what();
+    return unavailable(m, e);
   }
   return m;
 }
@@ -89,7 +106,22 @@ BenchResult run_benchmark(const BenchConfig& config) {
   // 1. Floor plans.
   std::vector<std::shared_ptr<const FloorPlan>> plans;
   for (const std::string& m : config.maps) {
-    auto plan = std::make_shared<FloorPlan>(load_floor_plan(resolve_map(m, config.maps_dir)));
+    const std::filesystem::path file = resolve_map(m, config.maps_dir);
+    // Results are keyed by the map's name: two files with one name would be merged silently.
+    std::error_code ec;
+    bool same_file = false;
+    const MapSpec spec = load_map_spec(file);
+    for (const auto& p : plans) {
+      if (p->spec.name != spec.name) continue;
+      if (std::filesystem::equivalent(p->spec.file, spec.file, ec)) {
+        same_file = true;  // "P" and "maps/P.yaml": one map given twice
+        break;
+      }
+      throw Error(file.string(), "name", "map name '" + spec.name + "' is also the name of " + p->spec.file.string() +
+                                             " (give each map file its own name)");
+    }
+    if (same_file) continue;
+    auto plan = std::make_shared<FloorPlan>(load_floor_plan(file));
     result.maps.push_back(plan->spec.name);
     plans.push_back(std::move(plan));
   }
@@ -109,8 +141,13 @@ BenchResult run_benchmark(const BenchConfig& config) {
       t.info.plan = plan;
       t.info.target_index = static_cast<int>(it - targets.begin());
       bool cached = false;
-      t.info.field = std::make_shared<const WirelessField>(
-          load_or_trace_field(*plan, it->position, config.tracer, config.cache_dir / "fields", pool, nullptr, &cached));
+      // A first run traces for tens of seconds: show it like the episodes (a cache hit prints nothing).
+      Progress tracing("tracing " + plan->spec.name + std::to_string(id), plan->grid.free_count(), "cells",
+                       config.progress);
+      t.info.field = std::make_shared<const WirelessField>(load_or_trace_field(
+          *plan, it->position, config.tracer, config.cache_dir / "fields", pool, &tracing, &cached));
+      if (cached) tracing.discard();
+      else tracing.finish();
       (cached ? result.fields_cached : result.fields_traced) += 1;
       if (it->category == TargetCategory::kCandidate) {
         // An unclassified target (a user's map) gets its category from the field at the start.

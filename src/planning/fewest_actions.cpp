@@ -13,6 +13,7 @@
 
 #include "wdt/core/error.hpp"
 #include "wdt/core/file_io.hpp"
+#include "wdt/core/log.hpp"
 
 namespace wdt {
 
@@ -230,40 +231,61 @@ FewestActionsCache::FewestActionsCache(std::filesystem::path dir) : dir_(std::mo
 
 namespace {
 
-constexpr const char* kMagic = "wdt-fewest-actions 1";
+// Version 2 added the checksum line; version-1 records are recomputed (with a warning).
+constexpr const char* kMagic = "wdt-fewest-actions 2";
+
+// The checksum covers every line above it, so an edited count or plan is detected even when the
+// edited plan still replays (a longer plan would replay and silently inflate the NPL denominator).
+std::string checksum_line(std::string_view body) { return "checksum " + hex64(hash64(body, 0x66657773u)) + "\n"; }
 
 std::string encode(std::uint64_t key, const std::optional<FewestActionsResult>& r) {
   std::string s = std::string(kMagic) + "\nkey " + hex64(key) + "\n";
-  if (!r) return s + "unreachable\n";
-  s += "count " + std::to_string(r->count) + "\nactions ";
-  for (Action a : r->actions) s += action_char(a);
-  return s + "\n";
+  if (!r) {
+    s += "unreachable\n";
+  } else {
+    s += "count " + std::to_string(r->count) + "\nactions ";
+    for (Action a : r->actions) s += action_char(a);
+    s += "\n";
+  }
+  return s + checksum_line(s);
 }
 
-// nullopt: the file is not a valid record for this key (outer), or it says unreachable (inner).
-std::optional<std::optional<FewestActionsResult>> decode(const std::string& text, std::uint64_t key) {
-  std::istringstream in(text);
+// A decoded record, or why the file is not a valid record for this key.
+struct Decoded {
+  std::optional<FewestActionsResult> result;  ///< nullopt: the record says unreachable
+  std::string error;                          ///< non-empty: not a valid record
+  bool old_format = false;                    ///< written before checksums: recomputed quietly
+};
+
+Decoded decode(const std::string& text, std::uint64_t key) {
+  const auto bad = [](std::string why) { return Decoded{std::nullopt, std::move(why)}; };
+  if (text.rfind("wdt-fewest-actions 1\n", 0) == 0) return Decoded{std::nullopt, "", true};
+  const std::size_t sum_at = text.rfind("checksum ");
+  if (sum_at == std::string::npos) return bad("no checksum (an older or foreign file)");
+  if (text.substr(sum_at) != checksum_line(std::string_view(text).substr(0, sum_at)))
+    return bad("checksum mismatch (the record was edited or damaged)");
+  std::istringstream in(text.substr(0, sum_at));
   std::string line;
-  if (!std::getline(in, line) || line != kMagic) return std::nullopt;
-  if (!std::getline(in, line) || line != "key " + hex64(key)) return std::nullopt;
-  if (!std::getline(in, line)) return std::nullopt;
-  if (line == "unreachable") return std::optional<FewestActionsResult>{};
+  if (!std::getline(in, line) || line != kMagic) return bad("not a fewest-actions record of this version");
+  if (!std::getline(in, line) || line != "key " + hex64(key)) return bad("record of another key");
+  if (!std::getline(in, line)) return bad("truncated");
+  if (line == "unreachable") return Decoded{};
   FewestActionsResult r;
-  if (line.rfind("count ", 0) != 0) return std::nullopt;
+  if (line.rfind("count ", 0) != 0) return bad("no count");
   try {
     r.count = std::stoi(line.substr(6));
   } catch (...) {
-    return std::nullopt;
+    return bad("bad count");
   }
-  if (!std::getline(in, line) || line.rfind("actions ", 0) != 0) return std::nullopt;
+  if (!std::getline(in, line) || line.rfind("actions ", 0) != 0) return bad("no actions");
   for (char c : line.substr(8)) {
     if (c == 'F') r.actions.push_back(Action::kForward);
     else if (c == 'L') r.actions.push_back(Action::kLeft);
     else if (c == 'R') r.actions.push_back(Action::kRight);
-    else return std::nullopt;
+    else return bad("bad action '" + std::string(1, c) + "'");
   }
-  if (static_cast<int>(r.actions.size()) != r.count) return std::nullopt;
-  return std::optional<FewestActionsResult>{r};
+  if (static_cast<int>(r.actions.size()) != r.count) return bad("count does not match the actions");
+  return Decoded{r, ""};
 }
 
 }  // namespace
@@ -281,23 +303,35 @@ std::optional<FewestActionsResult> FewestActionsCache::get(const FloorGrid& grid
     }
   }
   const std::filesystem::path file = dir_.empty() ? dir_ : dir_ / (hex64(key) + ".fewest");
-  if (!dir_.empty() && std::filesystem::exists(file)) {
-    std::optional<std::optional<FewestActionsResult>> rec;
+  std::error_code ec;
+  if (!dir_.empty() && std::filesystem::exists(file, ec)) {
+    Decoded rec;
     try {
       rec = decode(read_file(file), key);
-    } catch (const Error&) {
-      rec.reset();
+    } catch (const Error& e) {
+      rec.error = e.what();
     }
-    // A reachable record must replay; an "unreachable" one is trusted only if the key matches.
-    if (rec && (!*rec || replay_reaches(grid, start, target, (*rec)->actions, options.goal_radius))) {
+    // A reachable record must also replay on the true grid and end within goal_radius.
+    if (rec.error.empty() && rec.result &&
+        !replay_reaches(grid, start, target, rec.result->actions, options.goal_radius))
+      rec.error = "its actions do not reach the target on this grid";
+    if (rec.error.empty() && !rec.old_format) {
       std::lock_guard<std::mutex> lock(mutex_);
       ++hits_;
-      memory_[key] = *rec;
-      return *rec;
+      memory_[key] = rec.result;
+      return rec.result;
     }
+    if (!rec.old_format) log_warn(file.string() + ": bad fewest-actions record, recomputing: " + rec.error);
   }
   std::optional<FewestActionsResult> r = fewest_actions(grid, start, target, options);
-  if (!dir_.empty()) write_file_atomic(file, encode(key, r));
+  if (!dir_.empty()) {
+    try {
+      write_file_atomic(file, encode(key, r));
+    } catch (const Error& e) {
+      // The answer is computed: an unwritable cache costs a recomputation next time, not this run.
+      if (!write_warned_.exchange(true)) log_warn(std::string("fewest-actions cache not written (warned once): ") + e.what());
+    }
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   ++computed_;
   memory_[key] = r;

@@ -1,5 +1,6 @@
 #include "wdt/rf/field_builder.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -351,7 +352,15 @@ WirelessField load_or_trace_field(const FloorPlan& plan, const Vec2& tx_xy,
     if (std::filesystem::exists(file, ec)) log_warn("field cache rejected, retracing: " + why);
   }
   WirelessField f = trace_field(plan.scene, plan.grid, tx, rx_z, config, pool, progress);
-  if (!file.empty()) save_field(file, f, key);
+  if (!file.empty()) {
+    try {
+      save_field(file, f, key);
+    } catch (const Error& e) {
+      // The field is traced: an unwritable cache costs a retrace next time, not this run.
+      static std::atomic<bool> warned{false};
+      if (!warned.exchange(true)) log_warn(std::string("field cache not written (warned once): ") + e.what());
+    }
+  }
   if (from_cache != nullptr) *from_cache = false;
   return f;
 }

@@ -18,6 +18,8 @@ class Progress {
   void tick(std::size_t n = 1);
   /// Prints the final line (once).
   void finish();
+  /// Ends without a final line (the work turned out not to be needed, e.g. a cache hit).
+  void discard();
   std::size_t done() const { return done_.load(); }
 
  private:

@@ -30,10 +30,17 @@ struct MethodSpec {
   std::string missing_reason;  ///< why it cannot run (e.g. "models/pirl.wdtm not found")
 };
 
-/// Resolves a method name: oracle, wan, vslam, or a learned policy <name> read from
-/// models_dir/<name>.wdtm ("pirl", "nprl", "pirl_no_snr", "pirl_no_ls", or any other file name).
-/// A missing or invalid model gives a spec with missing_reason set, never an exception.
-MethodSpec resolve_method(const std::string& name, const std::filesystem::path& models_dir);
+/// Who asked for a method: the default set (a missing model is reported in the tables) or the
+/// user by name (--methods: a model that cannot be loaded is an error).
+enum class MethodRequest { kDefault, kNamed };
+
+/// Resolves a method: oracle, wan, vslam, a learned policy <name> read from models_dir/<name>.wdtm
+/// ("pirl", "nprl", "pirl_no_snr", "pirl_no_ls", or any other file name), or a path ending in
+/// .wdtm (a learned policy named by the file's stem). kDefault: a missing or invalid model gives a
+/// spec with missing_reason set. kNamed: it throws Error naming the file (or the unknown name)
+/// and the problem.
+MethodSpec resolve_method(const std::string& name_or_path, const std::filesystem::path& models_dir,
+                          MethodRequest request = MethodRequest::kDefault);
 /// The default method list: oracle, wan, vslam, pirl, nprl, pirl_no_snr, pirl_no_ls.
 std::vector<std::string> default_methods();
 

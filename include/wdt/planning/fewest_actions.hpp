@@ -2,6 +2,7 @@
 /// Fewest primitive actions from a start pose to the goal disk on the true floor grid: the
 /// denominator of NPL (docs/metrics.md). The exact definition and its approximation are in
 /// docs/planning.md "Fewest actions".
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <mutex>
@@ -52,8 +53,10 @@ std::uint64_t fewest_actions_key(const FloorGrid& grid, const Pose2& start, cons
                                  const FewestActionsOptions& options);
 
 /// Memoises fewest_actions in memory and, when given a folder, on disk (one small text file per
-/// key, written atomically; a file that does not parse, names another key or whose actions do not
-/// replay to the goal is ignored and rewritten). Thread-safe.
+/// key, written atomically, ending in a checksum over the record). A file that does not parse,
+/// fails its checksum, names another key or whose actions do not replay on the true grid to
+/// within goal_radius of the target is recomputed with a warning and rewritten. A folder that
+/// cannot be written gives one warning and memory-only caching. Thread-safe.
 class FewestActionsCache {
  public:
   /// dir empty: memory only. The folder is created on first write.
@@ -69,6 +72,7 @@ class FewestActionsCache {
   mutable std::mutex mutex_;
   std::unordered_map<std::uint64_t, std::optional<FewestActionsResult>> memory_;
   std::size_t hits_ = 0, computed_ = 0;
+  std::atomic<bool> write_warned_{false};
 };
 
 }  // namespace wdt

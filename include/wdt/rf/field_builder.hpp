@@ -72,7 +72,8 @@ std::optional<WirelessField> load_field(const std::filesystem::path& file, std::
 std::filesystem::path field_cache_path(const std::filesystem::path& cache_dir, std::uint64_t key);
 
 /// The field of a plan for a Tx at floor position tx_xy: from the cache when a valid entry
-/// exists, else traced and written to the cache (cache_dir empty: no cache). *from_cache (if
+/// exists, else traced and written to the cache (cache_dir empty: no cache; a cache that cannot
+/// be written gives one warning per process and the traced field). *from_cache (if
 /// given) says which happened.
 WirelessField load_or_trace_field(const FloorPlan& plan, const Vec2& tx_xy,
                                   const TracerConfig& config,
