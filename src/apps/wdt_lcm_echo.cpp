@@ -13,6 +13,7 @@
 #include <string>
 
 #include "telemetry/lcm_convert.hpp"
+#include "wdt/core/cli.hpp"
 #include "wdt/core/error.hpp"
 #include "wdt/telemetry/publisher.hpp"
 
@@ -51,16 +52,19 @@ int main(int argc, char** argv) {
   std::string ready_file;
   app.add_option("--lcm", url, "LCM URL (default: $LCM_DEFAULT_URL or " +
                                    std::string(wdt::kLcmDefaultUrl) + ")");
-  app.add_option("--count", count, "exit after this many messages (0 = run until stopped)");
-  app.add_option("--timeout", timeout_s, "exit after this many seconds (0 = never)");
-  app.add_option("--idle", idle_s,
-                 "exit once this many seconds pass without a message, after the first (0 = never)");
+  wdt::BoundedOptions bounded;
+  bounded.add(app, "--count", count, std::int64_t{0}, std::int64_t{1'000'000'000'000},
+              "exit after this many messages (0 = run until stopped)");
+  bounded.add(app, "--timeout", timeout_s, 0.0, 1e7, "exit after this many seconds (0 = never)");
+  bounded.add(app, "--idle", idle_s, 0.0, 1e7,
+              "exit once this many seconds pass without a message, after the first (0 = never)");
   app.add_flag("--quiet,-q", quiet, "print only the summary line");
   app.add_option("--ready-file", ready_file,
                  "create this file once subscribed (lets scripts start the publisher after)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = wdt::parse_command_line(app, "wdt_lcm_echo", argc, argv)) return *rc;
 
-  try {
+  return wdt::run_tool("wdt_lcm_echo", [&] {
+    bounded.check();
     const std::string resolved = wdt::resolve_lcm_url(url);
     lcm::LCM lcm(resolved);
     if (!lcm.good())
@@ -95,8 +99,5 @@ int main(int argc, char** argv) {
                 static_cast<long long>(echo.progress), static_cast<long long>(echo.episodes),
                 static_cast<long long>(echo.steps), static_cast<long long>(echo.undecodable));
     return 0;
-  } catch (const wdt::Error& e) {
-    std::fprintf(stderr, "wdt_lcm_echo: error: %s\n", e.what());
-    return 2;
-  }
+  });
 }

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -64,18 +65,14 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 0;
   app.add_option("--out", out, "output folder")->capture_default_str();
   app.add_option("--maps", maps, "catalog maps to generate: A..U, A,C,F, A..C,P");
-  app.add_option("--seed", seed, "seed of a custom map (with --topology)");
+  wdt::BoundedOptions bounded;
+  bounded.add(app, "--seed", seed, std::uint64_t{0}, std::uint64_t{INT64_MAX}, "seed of a custom map (with --topology)");
   app.add_option("--topology", topology, "topology of a custom map: " + wdt::topology_names());
   app.add_option("--name", name, "file name of a custom map")->capture_default_str();
   app.add_option("--check", check, "load every maps/*.yaml in this folder and print a summary");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "wdt_mapgen: error: %s\n", e.what());
-    return 2;
-  }
+  if (const auto rc = wdt::parse_command_line(app, "wdt_mapgen", argc, argv)) return *rc;
   return wdt::run_tool("wdt_mapgen", [&] {
+    bounded.check();
     const int modes = (maps.empty() ? 0 : 1) + (topology.empty() ? 0 : 1) + (check.empty() ? 0 : 1);
     if (modes != 1) throw wdt::Error("give exactly one of --maps LIST, --topology NAME (with --seed), --check DIR");
     if (!check.empty()) {

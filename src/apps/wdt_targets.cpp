@@ -136,19 +136,17 @@ int run(int argc, char** argv) {
                "tracer and rewrite the map's YAML and PNG."};
   std::string maps = "A..U";
   std::string maps_dir = "maps";
-  std::size_t threads = 0;
+  int threads = 0;
   bool quiet = false;
+  wdt::BoundedOptions bounded;
   app.add_option("--maps", maps, "maps to process: A..U, a list A,C,P or a range")->capture_default_str();
   app.add_option("--maps-dir", maps_dir, "folder of the map files (rewritten in place)")->capture_default_str();
-  app.add_option("--threads", threads, "worker threads (0 = all cores)")->capture_default_str();
+  bounded.add(app, "--threads", threads, 0, static_cast<int>(wdt::kMaxThreads), "worker threads (0 = all cores)");
   app.add_flag("--quiet", quiet, "print nothing but errors");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const auto rc = wdt::parse_command_line(app, "wdt_targets", argc, argv)) return *rc;
+  bounded.check();
   const std::vector<std::string> names = wdt::parse_map_list(maps);
-  wdt::ThreadPool pool(threads);
+  wdt::ThreadPool pool(static_cast<std::size_t>(threads));
   const wdt::TracerConfig cfg;  // the defaults the field uses
   for (const std::string& name : names) {
     const fs::path yaml = fs::path(maps_dir) / (name + ".yaml");

@@ -25,36 +25,36 @@ int run(int argc, char** argv) {
   CLI::App app{"Trace the wireless field of a map (docs/physics.md) and write PNG views."};
   std::string map;
   std::string maps_dir = "maps";
-  int target = 0;
+  int target = 1;
   bool all = false;
   std::string out = "trace_out";
   std::string cache;
-  std::size_t threads = 0;
+  int threads = 0;
   wdt::TracerConfig cfg;
   bool no_diffraction = false;
   bool no_transmission = false;
+  wdt::BoundedOptions bounded;
   app.add_option("map", map, "map name (A..U) or path to a map .yaml")->required();
   app.add_option("--maps-dir", maps_dir, "folder of map files")->capture_default_str();
-  app.add_option("--target", target, "target id (1-based; default 1)");
+  bounded.add(app, "--target", target, 1, 10000, "target id (default 1)");
   app.add_flag("--all", all, "trace every target of the map");
   app.add_option("--out", out, "output folder for PNGs")->capture_default_str();
   app.add_option("--cache", cache, "field cache folder (default: <out>/cache; 'none' disables)");
-  app.add_option("--threads", threads, "worker threads (0 = all cores)")->capture_default_str();
-  app.add_option("--depth", cfg.max_depth, "maximum reflections per path")->capture_default_str();
-  app.add_option("--rays", cfg.rays, "SBR rays from the Tx")->capture_default_str();
+  bounded.add(app, "--threads", threads, 0, static_cast<int>(wdt::kMaxThreads), "worker threads (0 = all cores)");
+  bounded.add(app, "--depth", cfg.max_depth, 0, wdt::kMaxTraceDepth, "maximum reflections per path");
+  bounded.add(app, "--rays", cfg.rays, 16, 100000000, "SBR rays from the Tx");
   app.add_flag("--no-diffraction", no_diffraction, "leave out wedge diffraction");
   app.add_flag("--no-transmission", no_transmission, "leave out transmission through walls");
-  app.add_option("--max-transmissions", cfg.max_transmissions, "maximum wall penetrations per path")
-      ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  bounded.add(app, "--max-transmissions", cfg.max_transmissions, 0, wdt::kMaxTraceDepth,
+              "maximum wall penetrations per path");
+  if (const auto rc = wdt::parse_command_line(app, "wdt_trace", argc, argv)) return *rc;
+  bounded.check();
+  if (out.empty()) throw wdt::Error("", "--out", "must not be empty (give a folder)");
   cfg.diffraction = !no_diffraction;
   cfg.transmission = !no_transmission;
   cfg.validate();
-  if (all && target != 0) throw wdt::Error("--target and --all exclude each other");
+  const bool target_given = app.count("--target") > 0;
+  if (all && target_given) throw wdt::Error("--target and --all exclude each other");
 
   const fs::path file = wdt::resolve_map(map, maps_dir);
   const wdt::FloorPlan plan = wdt::load_floor_plan(file, wdt::LoadOptions{false});
@@ -62,16 +62,31 @@ int run(int argc, char** argv) {
   if (all) {
     todo = plan.spec.targets;
   } else {
-    const int id = target == 0 ? 1 : target;
+    const int id = target_given ? target : 1;
     for (const auto& t : plan.spec.targets)
       if (t.id == id) todo.push_back(t);
     if (todo.empty())
       throw wdt::Error(file.string(), "targets", "no target with id " + std::to_string(id));
   }
   if (todo.empty()) throw wdt::Error(file.string(), "targets", "the map has no targets");
+  // A transmitter outside the floor has no field to speak of (every statistic would be NaN).
+  for (const wdt::Target& t : todo) {
+    const wdt::GridIndex c = plan.grid.spec().cell_of(t.position);
+    if (!plan.grid.spec().contains(c) || plan.grid.cells()(c) == wdt::CellState::kOutside)
+      throw wdt::Error(file.string(), "targets (id " + std::to_string(t.id) + ")",
+                       "target (" + std::to_string(t.position.x()) + ", " + std::to_string(t.position.y()) +
+                           ") is outside the floor");
+  }
   const fs::path cache_dir = cache == "none" ? fs::path() : cache.empty() ? fs::path(out) / "cache" : fs::path(cache);
+  // Before tracing: the pictures must have somewhere to go.
+  {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out))
+      throw wdt::Error(out, "--out", "cannot create the folder" + (ec ? ": " + ec.message() : std::string()));
+  }
 
-  wdt::ThreadPool pool(threads);
+  wdt::ThreadPool pool(static_cast<std::size_t>(threads));
   std::printf("map %s: %zu free cells, %zu triangles, %zu threads\n", plan.spec.name.c_str(),
               plan.grid.free_count(), plan.scene.mesh().triangle_count(), pool.size());
   for (const wdt::Target& t : todo) {
@@ -83,6 +98,9 @@ int run(int argc, char** argv) {
     progress.finish();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const wdt::FieldStats st = wdt::field_stats(field);
+    if (st.cells == 0 || !std::isfinite(st.mean_total_snr_db))
+      throw wdt::Error(file.string(), "targets (id " + std::to_string(t.id) + ")",
+                       "no floor cell receives the target's signal");
     std::printf("%s%d at (%.2f, %.2f) [%s]: %s in %.3f s\n", plan.spec.name.c_str(), t.id,
                 t.position.x(), t.position.y(), std::string(wdt::category_name(t.category)).c_str(),
                 from_cache ? "cached" : "traced", secs);

@@ -64,7 +64,7 @@ MethodSpec resolve_method(const std::string& name_or_path, const std::filesystem
   const fs::path file = is_path ? fs::path(name_or_path) : models_dir / (name_or_path + ".wdtm");
   if (fs::is_directory(file)) return unavailable(m, Error(file.string(), "", "is a folder, not a model file"));
   if (!fs::exists(file)) {
-    if (is_path) return unavailable(m, Error(file.string(), "", "model file not found"));
+    if (is_path || !named) return unavailable(m, Error(file.string(), "", "model file not found"));
     return unavailable(m, Error("", "--methods",
                                 "unknown method '" + name_or_path + "' (not oracle, wan or vslam, and no " +
                                     file.string() + ")"));

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <deque>
+#include <string>
 
 #include "wdt/core/error.hpp"
 
@@ -65,7 +66,9 @@ FloorGrid FloorGrid::build(const Scene& scene, const FloorGridOptions& options) 
   spec.width = static_cast<int>(std::ceil((b.hi.x() - spec.origin.x()) / options.cell));
   spec.height = static_cast<int>(std::ceil((b.hi.y() - spec.origin.y()) / options.cell));
   if (spec.width <= 0 || spec.height <= 0 || spec.size() > 16'000'000)
-    throw Error("floor grid: the mesh's horizontal extent gives an empty or huge grid (check units)");
+    throw Error("", "grid",
+                "the mesh's horizontal extent gives " + std::to_string(spec.width) + " x " +
+                    std::to_string(spec.height) + " cells (at most 16 million; check units and up_axis)");
   Grid2D<CellState> cells(spec, CellState::kOutside);
   for (int iy = 0; iy < spec.height; ++iy)
     for (int ix = 0; ix < spec.width; ++ix)

@@ -94,6 +94,7 @@ MapSpec load_map_spec(const std::filesystem::path& file_in) {
   const fs::path file = fs::absolute(file_in);
   const std::string fname = file_in.string();
   if (!fs::exists(file)) throw Error(fname, "", "map file not found");
+  if (fs::is_directory(file)) throw Error(fname, "", "is a folder, not a map file (give a .yaml file)");
   Reader r(fname);
   YAML::Node root;
   try {
@@ -247,7 +248,11 @@ FloorPlan load_floor_plan(const std::filesystem::path& file, const LoadOptions& 
   } catch (const Error& e) {
     throw Error(fname, "mesh", e.what());  // name the map file as well as the mesh
   }
-  plan.grid = FloorGrid::build(plan.scene, plan.spec.grid);
+  try {
+    plan.grid = FloorGrid::build(plan.scene, plan.spec.grid);
+  } catch (const Error& e) {
+    throw Error(fname, "", e.what());  // the grid's problem, with the map file that caused it
+  }
   const GridSpec& g = plan.grid.spec();
   auto where = [&](const Vec2& p) -> std::string {
     const GridIndex c = g.cell_of(p);
@@ -274,6 +279,9 @@ std::filesystem::path resolve_map(const std::string& name_or_path, const std::fi
   namespace fs = std::filesystem;
   if (name_or_path.size() > 5 && name_or_path.ends_with(".yaml")) return name_or_path;
   const fs::path p = maps_dir / (name_or_path + ".yaml");
+  std::error_code ec;
+  if (!fs::exists(p) && fs::is_directory(name_or_path, ec))
+    throw Error(name_or_path, "", "is a folder, not a map (give a map name or a .yaml file)");
   if (!fs::exists(p)) throw Error(maps_dir.string(), "", "unknown map '" + name_or_path + "' (no " + p.filename().string() + ")");
   return p;
 }

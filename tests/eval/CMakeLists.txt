@@ -6,4 +6,7 @@ if(TARGET wdt_bench)
            $<TARGET_FILE:wdt_bench> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wdt_bench_cli
            $<$<TARGET_EXISTS:wdt_lcm_echo>:$<TARGET_FILE:wdt_lcm_echo>>)
   set_tests_properties(wdt_bench_cli PROPERTIES LABELS integration)
+  add_test(NAME wdt_bench_hardening COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wdt_bench_hardening_test.sh
+           $<TARGET_FILE:wdt_bench> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wdt_bench_hardening)
+  set_tests_properties(wdt_bench_hardening PROPERTIES LABELS integration TIMEOUT 300)
 endif()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # wdt_bench end to end: bad command lines give one-line errors and exit 2; a tiny run writes every
-# report, reports a missing model as missing, and prints Tables I and II.
+# report and prints Tables I and II (missing and unloadable models: wdt_bench_hardening_test.sh).
 set -u
 BENCH="$1"; SRC="$2"; WORK="$3"; ECHO="${4:-}"
 rm -rf "$WORK"; mkdir -p "$WORK"
@@ -21,7 +21,7 @@ expect_error "--seeds" --maps P --seeds 0
 expect_error "--targets" --maps P --targets 11
 expect_error "--horizon" --maps P --horizon 0
 
-"$BENCH" --maps P --targets 1 --seeds 1 --methods oracle,no_such_model --out "$WORK/run" \
+"$BENCH" --maps P --targets 1 --seeds 1 --methods oracle --out "$WORK/run" \
   --maps-dir "$SRC/maps" --models-dir "$SRC/models" --cache-dir "$WORK/cache" --no-lcm --quiet >"$WORK/run.txt" 2>&1
 rc=$?
 if [[ $rc -ne 0 ]]; then echo "FAIL: tiny run exited $rc"; cat "$WORK/run.txt"; fail=1; fi
@@ -30,7 +30,6 @@ for f in table1.md table2.md table4.md results.json episodes.csv fig5.png trajec
 done
 grep -q "Table I" "$WORK/run.txt" || { echo "FAIL: Table I not printed"; fail=1; }
 grep -q "Table II" "$WORK/run.txt" || { echo "FAIL: Table II not printed"; fail=1; }
-grep -q "no_such_model.*missing" "$WORK/run/table1.md" || { echo "FAIL: missing model not reported"; fail=1; }
 [[ $(wc -l <"$WORK/run/episodes.csv") -eq 2 ]] || { echo "FAIL: episodes.csv rows"; fail=1; }
 ls "$WORK/run" | grep -q "\.tmp\." && { echo "FAIL: temporary files left"; fail=1; }
 # Telemetry of a real run, to a file:// log, decoded by wdt_lcm_echo: one WDT_EPISODE per episode.

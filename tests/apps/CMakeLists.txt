@@ -1,0 +1,15 @@
+# The command-line tools (src/apps) run for real on bad input: exit status and one-line errors.
+set(_wdt_tools "")
+foreach(t wdt_trace wdt_targets wdt_lcm_echo)
+  if(TARGET ${t})
+    list(APPEND _wdt_tools "${t}=$<TARGET_FILE:${t}>")
+  endif()
+endforeach()
+if(TARGET wdt_mapgen_cli)
+  list(APPEND _wdt_tools "wdt_mapgen=$<TARGET_FILE:wdt_mapgen_cli>")
+endif()
+if(_wdt_tools)
+  add_test(NAME tools_cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools_cli_test.sh
+           ${CMAKE_CURRENT_BINARY_DIR}/tools_cli ${PROJECT_SOURCE_DIR} ${_wdt_tools})
+  set_tests_properties(tools_cli_errors PROPERTIES LABELS unit TIMEOUT 120)
+endif()
