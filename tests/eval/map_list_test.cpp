@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "wdt/core/error.hpp"
 #include "wdt/eval/map_list.hpp"
 
@@ -17,6 +20,23 @@ TEST(MapList, RangesListsAndSplits) {
   EXPECT_EQ(parse_map_list("A..C, T"), (V{"A", "B", "C", "T"}));
   EXPECT_EQ(parse_map_list("P,P..Q"), (V{"P", "Q"}));
   EXPECT_EQ(parse_map_list("my_flat.yaml"), (V{"my_flat.yaml"}));
+}
+
+// Paths with spaces and commas: whole arguments, repeated --maps, or quoted inside a list.
+TEST(MapList, PathsWithSpacesAndCommas) {
+  const std::filesystem::path dir = std::filesystem::path(WDT_BINARY_DIR) / "test_tmp" / "map list, with spaces";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "my flat, v2.yaml").string();
+  std::ofstream(file) << "wdt_map: 1\n";
+  EXPECT_EQ(parse_map_args({file}), (V{file}));
+  EXPECT_EQ(parse_map_args({"P..Q", file, "A,C", "P"}), (V{"P", "Q", file, "A", "C"}));
+  EXPECT_EQ(parse_map_list("P,\"" + file + "\", T"), (V{"P", file, "T"}));
+  EXPECT_EQ(parse_map_list("\"dir with space/a.yaml\""), (V{"dir with space/a.yaml"}));
+  // Spaces inside an unquoted entry are kept (they belong to a path), around it dropped.
+  EXPECT_EQ(parse_map_list(" my dir/a.yaml , P"), (V{"my dir/a.yaml", "P"}));
+  EXPECT_THROW(parse_map_list("P,\"open"), Error);
+  EXPECT_THROW(parse_map_list("P,x\"a\""), Error);
+  EXPECT_THROW(parse_map_args({"P", ""}), Error);
 }
 
 TEST(MapList, BadInputIsRejectedClearly) {

@@ -146,6 +146,62 @@ TEST(FewestActionsCache, MemoryAndDisk) {
   EXPECT_NE(fewest_actions_key(g2, start, Vec2(2.125, 0.125), {}), key);
 }
 
+// A forged record whose plan still replays (a detour: the oracle's NPL changed silently before)
+// fails its checksum and is recomputed; so does a record whose checksum was recomputed but whose
+// plan stops short of the goal on the true grid.
+TEST(FewestActionsCache, ForgedRecordsAreRecomputed) {
+  const FloorGrid g = corridor();
+  const Pose2 start{0.125, 0.125, 0.0};
+  const Vec2 target(2.125, 0.125);
+  const std::filesystem::path dir = std::filesystem::path(WDT_BINARY_DIR) / "test_tmp" / "fewest_actions_forged";
+  std::filesystem::remove_all(dir);
+  {
+    FewestActionsCache cache(dir);
+    ASSERT_EQ(count_of(cache.get(g, start, target)), 6);
+  }
+  const auto key = fewest_actions_key(g, start, target, {});
+  const std::filesystem::path file = dir / (hex64(key) + ".fewest");
+  const std::string good = read_file(file);
+  ASSERT_NE(good.find("count 6\nactions FFFFFF\n"), std::string::npos) << good;
+  // Turn around twice on the spot first: 42 actions that replay to the goal.
+  std::string forged = good;
+  forged.replace(forged.find("count 6\nactions "), 17, "count 42\nactions " + std::string(36, 'L'));
+  write_file_atomic(file, forged);
+  EXPECT_TRUE(replay_reaches(g, start, target,
+                             [] {
+                               std::vector<Action> a(36, Action::kLeft);
+                               a.insert(a.end(), 6, Action::kForward);
+                               return a;
+                             }(),
+                             0.5));
+  {
+    FewestActionsCache cache(dir);
+    EXPECT_EQ(count_of(cache.get(g, start, target)), 6);
+    EXPECT_EQ(cache.computed(), 1u);
+  }
+  EXPECT_EQ(read_file(file), good);  // rewritten
+  // A consistent checksum does not make a plan that stops short acceptable.
+  const std::string body = std::string("wdt-fewest-actions 2\nkey ") + hex64(key) + "\ncount 2\nactions FF\n";
+  write_file_atomic(file, body + "checksum " + hex64(hash64(body, 0x66657773u)) + "\n");
+  {
+    FewestActionsCache cache(dir);
+    EXPECT_EQ(count_of(cache.get(g, start, target)), 6);
+    EXPECT_EQ(cache.computed(), 1u);
+  }
+}
+
+// A cache folder that cannot be written (here: a file) costs the disk copy, not the answer.
+TEST(FewestActionsCache, UnwritableFolderStillAnswers) {
+  const std::filesystem::path file = std::filesystem::path(WDT_BINARY_DIR) / "test_tmp" / "fewest_cache_is_a_file";
+  std::filesystem::create_directories(file.parent_path());
+  std::filesystem::remove_all(file);
+  write_file_atomic(file, "not a folder\n");
+  FewestActionsCache cache(file);
+  EXPECT_EQ(count_of(cache.get(corridor(), Pose2{0.125, 0.125, 0.0}, Vec2(2.125, 0.125))), 6);
+  EXPECT_EQ(count_of(cache.get(corridor(), Pose2{0.125, 0.125, 0.0}, Vec2(2.125, 0.125))), 6);
+  EXPECT_EQ(cache.computed(), 1u);
+}
+
 TEST(FewestActions, OfficeFloorPathReplays) {
   const FloorGrid g = test::office_floor();
   const Pose2 start{2.0, 2.0, 0.0};

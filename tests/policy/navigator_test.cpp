@@ -126,6 +126,33 @@ TEST(Learned, BadPolicyFilesAreRejectedWithTheirReason) {
   EXPECT_TRUE(resolve_method("const_heading", kPolicyData).factory);
 }
 
+// A method the user names must load: an unknown name, a truncated model or a missing path is an
+// Error naming it; a .wdtm path is a learned method named by its stem.
+TEST(Learned, NamedMethodsThatCannotLoadAreErrors) {
+  const fs::path dir = fs::path(WDT_BINARY_DIR) / "named_models";
+  fs::create_directories(dir);
+  const std::string bytes = read_file(kPolicyData / "const_heading.wdtm");
+  write_file_atomic(dir / "pirl.wdtm", bytes.substr(0, 100));
+  const auto error_of = [&](const std::string& name) -> std::string {
+    try {
+      resolve_method(name, dir, MethodRequest::kNamed);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error_of("pirl").find((dir / "pirl.wdtm").string()), std::string::npos) << error_of("pirl");
+  EXPECT_NE(error_of("no_such").find("--methods: unknown method 'no_such'"), std::string::npos) << error_of("no_such");
+  EXPECT_NE(error_of((dir / "absent.wdtm").string()).find("absent.wdtm: model file not found"), std::string::npos);
+  EXPECT_NE(error_of("wan").find("link_state.wdtm: not found"), std::string::npos) << error_of("wan");
+  const MethodSpec by_path = resolve_method((kPolicyData / "const_heading.wdtm").string(), dir, MethodRequest::kNamed);
+  EXPECT_EQ(by_path.name, "const_heading");
+  EXPECT_TRUE(by_path.factory);
+  // The default set still reports them as missing.
+  EXPECT_FALSE(resolve_method("pirl", dir).factory);
+  EXPECT_NE(resolve_method("nprl", dir).missing_reason.find("not found"), std::string::npos);
+}
+
 TEST(Wan, FollowsTheAoaWhenItBelievesLos) {
   auto los = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(kPolicyData / "always_los.wdtm"));
   WanNavigator wan(los);

@@ -153,6 +153,26 @@ TEST(Field, LoadOrTraceUsesTheCache) {
   EXPECT_TRUE(load_field(file, field_cache_key(plan.scene, plan.grid, Vec3(1, 1, 1.5), 1.0, small_config())).has_value());
 }
 
+// A cache that cannot be written (a file given as the folder) warns and returns the traced field.
+TEST(Field, UnwritableCacheStillGivesTheField) {
+  const Fixture& f = fixture();
+  FloorPlan plan;
+  plan.scene = f.scene;
+  plan.grid = f.grid;
+  plan.spec.tx_height = 1.5;
+  plan.spec.rx_height = 1.0;
+  ThreadPool pool(2);
+  const fs::path not_a_folder = fs::path(WDT_BINARY_DIR) / "tests" / "rf_cache_is_a_file";
+  fs::create_directories(not_a_folder.parent_path());
+  fs::remove_all(not_a_folder);
+  write_file_atomic(not_a_folder, "a file\n");
+  bool from_cache = true;
+  const WirelessField a = load_or_trace_field(plan, Vec2(1, 1), small_config(), not_a_folder, pool, nullptr, &from_cache);
+  EXPECT_FALSE(from_cache);
+  const WirelessField b = load_or_trace_field(plan, Vec2(1, 1), small_config(), {}, pool, nullptr, &from_cache);
+  EXPECT_TRUE(same_bits(a, b));
+}
+
 WirelessField hand_field(int w, int h) {
   WirelessField f;
   GridSpec s;

@@ -94,6 +94,29 @@ TEST(MapFile, EveryMalformedCaseNamesFileFieldAndProblem) {
   expect_error(write_map("bad_units", kHead + "units: furlong\n" + start + targets), {"units", "furlong"});
 }
 
+// A folder given as a map, and a mesh in the wrong units (a huge grid): one line naming the file.
+TEST(MapFile, FoldersAndHugeGridsNameTheFile) {
+  const fs::path folder = fs::path(WDT_BINARY_DIR) / "map_file_test" / "folder.yaml";
+  fs::create_directories(folder);
+  try {
+    load_floor_plan(folder);
+    ADD_FAILURE() << "a folder loaded as a map";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), folder.string() + ": is a folder, not a map file (give a .yaml file)");
+  }
+  const fs::path parent = folder.parent_path();
+  try {
+    resolve_map(parent.string(), kDir);
+    ADD_FAILURE() << "a folder resolved as a map";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(parent.string() + ": is a folder, not a map"), std::string::npos) << e.what();
+  }
+  // A grid of 0.5 mm cells over the 4 x 3 m room: 48 million cells.
+  const fs::path huge = write_map("huge", kHead + "grid: {cell: 0.0005}\nstart: {x: 0.6, y: 0.6, heading_deg: 0}\n" +
+                                              "targets: [{id: 1, x: 3.4, y: 2.4}]\n");
+  expect_error(huge, {"grid", "cells (at most 16 million; check units and up_axis)"});
+}
+
 TEST(MapFile, UnreachableTargetIsRejected) {
   // The fixture room plus a full-height wall across it at x in [2.9, 3.1]: the right part is
   // cut off from the start.
