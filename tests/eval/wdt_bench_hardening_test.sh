@@ -115,5 +115,13 @@ rows=$(($(wc -l <"$WORK/term/episodes.csv" 2>/dev/null || echo 1) - 1))
 # The lock is released on exit: the folder can be used again.
 "$BENCH" "${COMMON[@]}" --quiet "${TINY[@]}" --out "$WORK/term" >/dev/null 2>&1 || bad "lock not released after exit"
 
+# 10. docs/telemetry.md documents wdt_bench's telemetry options as the binary has them.
+"$BENCH" --help >"$WORK/help.txt" 2>&1
+doc_opts=$(sed -n '/^## Options (wdt_bench)/,/^## /p' "$SRC/docs/telemetry.md" | grep -o '^| `--[a-z-]*' | sed 's/^| `//')
+[[ -n "$doc_opts" ]] || bad "docs/telemetry.md has no wdt_bench option table"
+for o in $doc_opts; do grep -q -- "$o " "$WORK/help.txt" || bad "docs/telemetry.md documents $o, which wdt_bench lacks"; done
+default=$(grep -o -- '--lcm-step-every INT=[0-9]*' "$WORK/help.txt" | sed 's/.*=//')
+grep -q -- "--lcm-step-every N\` | .*(default $default;" "$SRC/docs/telemetry.md" || bad "docs/telemetry.md: --lcm-step-every default is not $default"
+
 [[ $fail -eq 0 ]] && echo "wdt_bench hardening: all checks passed"
 exit $fail
