@@ -118,11 +118,15 @@ int main(int argc, char** argv) {
     const auto request = named ? wdt::MethodRequest::kNamed : wdt::MethodRequest::kDefault;
     for (const auto& n : names) {
       cfg.methods.push_back(wdt::resolve_method(n, cfg.models_dir, request));
+      // Records are keyed by the method's name: two columns of one name would be merged.
+      for (std::size_t k = 0; k + 1 < cfg.methods.size(); ++k)
+        if (cfg.methods[k].name == cfg.methods.back().name)
+          throw wdt::Error("", "--methods", "two methods named '" + cfg.methods.back().name + "' (" + names[k] + ", " + n + ")");
       if (!cfg.methods.back().factory)
         wdt::log_warn("method " + n + " shows as missing: " + cfg.methods.back().missing_reason);
     }
     // Before any work: the output folder must be writable and not in use by another run.
-    wdt::StagedOutputDir out_dir(out);
+    wdt::StagedOutputDir out_dir(out, "results.json");
 
 #ifdef WDT_HAVE_TELEMETRY
     std::unique_ptr<wdt::TelemetryPublisher> telemetry;

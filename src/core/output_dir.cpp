@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "wdt/core/error.hpp"
 
@@ -22,7 +23,7 @@ fs::path sibling(const fs::path& dir, const std::string& what) {
 }
 }  // namespace
 
-StagedOutputDir::StagedOutputDir(fs::path dir, const char* option) {
+StagedOutputDir::StagedOutputDir(fs::path dir, const char* marker, const char* option) {
   if (dir.empty()) throw Error("", option, "must not be empty (give a folder)");
   // "results/latest/" has an empty filename; the folder is the part before the slash.
   dir = fs::absolute(dir).lexically_normal();
@@ -32,6 +33,15 @@ StagedOutputDir::StagedOutputDir(fs::path dir, const char* option) {
   std::error_code ec;
   if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec))
     throw Error(dir_.string(), option, "exists and is not a folder");
+  // The folder is replaced as a whole: never one that holds the current folder or other files.
+  const fs::path cwd = fs::current_path(ec);
+  const auto rel = cwd.lexically_relative(dir_);
+  if (!ec && !rel.empty() && *rel.begin() != "..")
+    throw Error(dir_.string(), option, "holds the current folder; give a results folder of its own");
+  if (fs::is_directory(dir_, ec) && !fs::is_empty(dir_, ec) && !fs::exists(dir_ / marker, ec))
+    throw Error(dir_.string(), option,
+                std::string("exists and holds other files (no ") + marker +
+                    "); it would be replaced as a whole: give a new folder or an earlier results folder");
   fs::create_directories(dir_.parent_path(), ec);
   if (ec) throw Error(dir_.parent_path().string(), option, "cannot create the folder: " + ec.message());
 
@@ -47,8 +57,20 @@ StagedOutputDir::StagedOutputDir(fs::path dir, const char* option) {
       throw Error(dir_.string(), option, "in use by another run (lock " + lock_file_.filename().string() + ")");
     throw Error(lock_file_.string(), option, std::string("cannot lock: ") + std::strerror(err));
   }
+  // Holding the lock, no other run uses the siblings: what is there was left by a killed run.
+  const std::string prefix = "." + dir_.filename().string() + ".";
+  std::vector<fs::path> stale_old;
+  for (const auto& e : fs::directory_iterator(dir_.parent_path(), ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind(prefix + "staging.", 0) == 0) fs::remove_all(e.path(), ec);
+    if (n.rfind(prefix + "old.", 0) == 0) stale_old.push_back(e.path());
+  }
+  for (const fs::path& old : stale_old) {
+    // Killed between the two renames of commit(): the previous results go back into place.
+    if (!fs::exists(dir_, ec)) fs::rename(old, dir_, ec);
+    else fs::remove_all(old, ec);
+  }
   staging_ = sibling(dir_, "staging");
-  fs::remove_all(staging_, ec);  // left by an earlier process with our pid that was killed
   if (!fs::create_directory(staging_, ec) || ec) {
     const std::string why = ec ? ec.message() : "already exists";
     ::close(lock_fd_);

@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/file.h>
-
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -73,7 +71,6 @@ TEST(Cli, ParseErrorsExit2WithOneLine) {
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::path(WDT_BINARY_DIR) / "test_tmp" / "output_dir" / name;
-  fs::remove_all(d.parent_path() / ("." + name + ".staging." + std::to_string(::getpid())));
   fs::remove_all(d);
   fs::create_directories(d.parent_path());
   return d;
@@ -82,7 +79,7 @@ fs::path fresh_dir(const std::string& name) {
 TEST(StagedOutputDir, ReplacesTheFolderAsOneSet) {
   const fs::path dir = fresh_dir("set");
   {
-    StagedOutputDir out(dir);
+    StagedOutputDir out(dir, "table1.md");
     write_file_atomic(out.staging() / "table1.md", "first\n");
     write_file_atomic(out.staging() / "trajectories" / "P1.png", "picture\n");
     EXPECT_FALSE(fs::exists(dir));  // nothing visible before the commit
@@ -90,14 +87,14 @@ TEST(StagedOutputDir, ReplacesTheFolderAsOneSet) {
   }
   EXPECT_EQ(read_file(dir / "table1.md"), "first\n");
   {
-    StagedOutputDir out(dir);
+    StagedOutputDir out(dir, "table1.md");
     write_file_atomic(out.staging() / "table1.md", "second\n");
     out.commit();
   }
   EXPECT_EQ(read_file(dir / "table1.md"), "second\n");
   EXPECT_FALSE(fs::exists(dir / "trajectories" / "P1.png"));  // no older picture beside new tables
   {
-    StagedOutputDir out(dir);  // a run that fails before commit leaves the previous results
+    StagedOutputDir out(dir, "table1.md");  // a run that fails before commit leaves the previous results
     write_file_atomic(out.staging() / "table1.md", "failed\n");
   }
   EXPECT_EQ(read_file(dir / "table1.md"), "second\n");
@@ -105,11 +102,28 @@ TEST(StagedOutputDir, ReplacesTheFolderAsOneSet) {
     EXPECT_EQ(e.path().filename().string().find(".staging."), std::string::npos) << e.path();
 }
 
+// A run killed mid-way (second Ctrl-C, SIGKILL) leaves its staging folder, or the previous results
+// renamed aside; the next run on the folder cleans up and restores them.
+TEST(StagedOutputDir, CleansUpAfterAKilledRun) {
+  const fs::path dir = fresh_dir("killed");
+  const fs::path stale = dir.parent_path() / ".killed.staging.999999";
+  const fs::path aside = dir.parent_path() / ".killed.old.999999";
+  write_file_atomic(stale / "table1.md", "half\n");
+  write_file_atomic(aside / "table1.md", "previous\n");
+  {
+    StagedOutputDir out(dir, "table1.md");
+    EXPECT_FALSE(fs::exists(stale));
+    EXPECT_FALSE(fs::exists(aside));
+    EXPECT_EQ(read_file(dir / "table1.md"), "previous\n");
+  }
+  EXPECT_EQ(read_file(dir / "table1.md"), "previous\n");
+}
+
 TEST(StagedOutputDir, RefusesAFolderInUse) {
   const fs::path dir = fresh_dir("busy");
-  StagedOutputDir first(dir);
+  StagedOutputDir first(dir, "table1.md");
   try {
-    StagedOutputDir second(dir);
+    StagedOutputDir second(dir, "table1.md");
     ADD_FAILURE() << "two runs on one folder";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("--out: in use by another run"), std::string::npos) << e.what();
@@ -121,7 +135,7 @@ TEST(StagedOutputDir, RefusesUnusablePathsBeforeAnyWork) {
   write_file_atomic(file, "x\n");
   const auto error_of = [](const fs::path& p) -> std::string {
     try {
-      StagedOutputDir out(p);
+      StagedOutputDir out(p, "table1.md");
     } catch (const Error& e) {
       return e.what();
     }
@@ -130,6 +144,13 @@ TEST(StagedOutputDir, RefusesUnusablePathsBeforeAnyWork) {
   EXPECT_EQ(error_of(""), "--out: must not be empty (give a folder)");
   EXPECT_EQ(error_of(file), file.string() + ": --out: exists and is not a folder");
   EXPECT_NE(error_of(file / "sub").find("--out: cannot create the folder"), std::string::npos) << error_of(file / "sub");
+  // A folder of other files (maps/, the source tree) is never replaced; nor one holding the cwd.
+  const fs::path others = fresh_dir("others");
+  write_file_atomic(others / "P.yaml", "wdt_map: 1\n");
+  EXPECT_NE(error_of(others).find("exists and holds other files (no table1.md)"), std::string::npos) << error_of(others);
+  EXPECT_TRUE(fs::exists(others / "P.yaml"));
+  EXPECT_NE(error_of(".").find("holds the current folder"), std::string::npos) << error_of(".");
+  EXPECT_NE(error_of(fs::current_path().parent_path()).find("holds the current folder"), std::string::npos);
 }
 
 }  // namespace

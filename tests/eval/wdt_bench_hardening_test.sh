@@ -45,6 +45,7 @@ cp "$SRC/models/pirl.wdtm" "$WORK/my_policy.wdtm"
 "$BENCH" "${COMMON[@]}" --quiet --maps P --targets 1 --seeds 1 --methods "$WORK/my_policy.wdtm" --out "$WORK/path" \
   >"$WORK/path.txt" 2>&1 || { bad ".wdtm path run failed"; cat "$WORK/path.txt"; }
 grep -q "^my_policy,P,1,0," "$WORK/path/episodes.csv" 2>/dev/null || bad ".wdtm path not run as method my_policy"
+expect_error "--methods: two methods named 'pirl'" "${TINY[@]:0:6}" --methods "pirl,$WORK/my_policy.wdtm,$SRC/models/pirl.wdtm"
 # The default set may still show a missing model, with a warning.
 mkdir -p "$WORK/no_models"
 "$BENCH" --maps-dir "$SRC/maps" --models-dir "$WORK/no_models" --cache-dir "$WORK/cache" --no-lcm --quiet \
@@ -75,6 +76,9 @@ grep -Eq "^(.*\[K)?tracing P1 .*cells/s" "$WORK/fresh.err" || { bad "no progress
 mkdir -p "$WORK/copy"; cp "$SRC/maps/P.yaml" "$SRC/maps/P.obj" "$SRC/maps/P.mtl" "$WORK/copy/" 2>/dev/null
 expect_error "$WORK/copy/P.yaml: name: map name 'P' is also the name of $SRC/maps/P.yaml" \
   --maps P --maps "$WORK/copy/P.yaml" --targets 1 --seeds 1 --methods oracle
+# The output folder is replaced as a whole, so a folder of other files is refused, untouched.
+expect_error "$WORK/copy: --out: exists and holds other files (no results.json)" "${TINY[@]}" --out "$WORK/copy"
+[[ -s "$WORK/copy/P.yaml" ]] || bad "a folder of other files was replaced"
 # ... but one file given twice is one map.
 "$BENCH" "${COMMON[@]}" --quiet --maps P --maps "$SRC/maps/P.yaml" --targets 1 --seeds 1 --methods oracle \
   --out "$WORK/twice" >/dev/null 2>&1 || bad "the same map given twice was refused"

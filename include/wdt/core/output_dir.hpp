@@ -11,9 +11,11 @@ namespace wdt {
 class StagedOutputDir {
  public:
   /// Checks that dir can be written before any work is done, takes the lock and creates the
-  /// staging folder. Throws Error (one line naming the folder) when dir is empty, is a file,
-  /// its parent cannot be written, or another process holds the lock.
-  explicit StagedOutputDir(std::filesystem::path dir, const char* option = "--out");
+  /// staging folder. Throws Error (one line naming the folder and the option) when dir is empty,
+  /// is a file, holds the current folder, is a non-empty folder without `marker` (a file every
+  /// earlier run wrote: only such a folder, or an empty one, may be replaced), its parent cannot
+  /// be written, or another process holds the lock.
+  explicit StagedOutputDir(std::filesystem::path dir, const char* marker, const char* option = "--out");
   /// Removes the staging folder unless committed; releases the lock.
   ~StagedOutputDir();
   StagedOutputDir(const StagedOutputDir&) = delete;

@@ -136,12 +136,17 @@ else:
     REASON = ""
 
 
+@pytest.fixture(scope="module")
+def field_cache(tmp_path_factory):
+    """Fields traced by these tests go to a temporary folder, never into the work tree."""
+    return str(tmp_path_factory.mktemp("fields"))
+
+
 @pytest.mark.skipif(native is None, reason=REASON or "no native")
-def test_observe_wireless_noise_statistics(tmp_path):
+def test_observe_wireless_noise_statistics(field_cache):
     """The binding draws the C++ noise model: at a LOS cell, AoA_1 spread 2 deg, SNR spread 1 dB."""
     plan = native.load_floor_plan(str(ROOT / "maps" / "A.yaml"))
-    cache = ROOT / ".cache" / "wdt" / "fields"
-    field = native.load_or_trace_field(plan, 0, str(cache) if cache.exists() else str(tmp_path))
+    field = native.load_or_trace_field(plan, 0, field_cache)
     link = np.asarray(field.link_state())
     ys, xs = np.nonzero(link == 0)
     ix, iy = int(xs[len(xs) // 2]), int(ys[len(ys) // 2])
@@ -160,23 +165,22 @@ def test_observe_wireless_noise_statistics(tmp_path):
 
 
 @pytest.mark.skipif(native is None or not (ROOT / "maps" / "A.yaml").exists(), reason=REASON or "maps/A.yaml missing")
-def test_interpret_tiny_end_to_end(tmp_path):
+def test_interpret_tiny_end_to_end(tmp_path, field_cache):
     torch.manual_seed(4)
     net = GruActorCritic(mlp=[8], hidden=4)
     cfg = {"mlp": [8], "hidden": 4, "activation": "tanh", "policy": "pirl"}
     torch.save({"net": net.state_dict(), "config": cfg}, tmp_path / "m.ckpt.pt")
-    cache = ROOT / ".cache" / "wdt" / "fields"
     plan = native.load_floor_plan(str(ROOT / "maps" / "A.yaml"))
     target = None
     for tid, *_ in plan.targets:  # the first target whose field has all three states
-        f = native.load_or_trace_field(plan, interpret_target_index(plan, tid), str(cache) if cache.exists() else str(tmp_path))
+        f = native.load_or_trace_field(plan, interpret_target_index(plan, tid), field_cache)
         if set(interpret.pick_positions(np.asarray(f.link_state()), np.asarray(f.snr_ascent()))) == {0, 1, 2}:
             target = int(tid)
             break
     if target is None:
         pytest.skip("no target of map A has all three link states")
     s = interpret.run(tmp_path / "m.ckpt.pt", ROOT / "maps" / "A.yaml", target, tmp_path / "out",
-                      field_cache=str(cache) if cache.exists() else str(tmp_path), samples=20)
+                      field_cache=field_cache, samples=20)
     out = tmp_path / "out"
     names = ["fig6a_los.png", "fig6b_nlos1.png", "fig6c_nlos2.png",
              "fig6d_los_grad.png", "fig6e_nlos1_grad.png", "fig6f_nlos2_grad.png", "fig6.json"]

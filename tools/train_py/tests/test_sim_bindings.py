@@ -15,9 +15,12 @@ ROOM = ROOT / "tests" / "data" / "scene" / "room.yaml"
 
 
 @pytest.fixture(scope="module")
-def room():
+def room(tmp_path_factory):
     plan = wdt.load_floor_plan(str(ROOM))
-    field = wdt.load_or_trace_field(plan, 0, rays=20000, max_depth=2, threads=1)
+    # An explicit cache folder: the binding's default cache_dir reaches Python as Path('.'), the
+    # current folder, and the traced field would be left in the work tree.
+    cache = tmp_path_factory.mktemp("fields")
+    field = wdt.load_or_trace_field(plan, 0, str(cache), rays=20000, max_depth=2, threads=1)
     return plan, field
 
 
