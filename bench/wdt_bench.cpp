@@ -75,10 +75,13 @@ int main(int argc, char** argv) {
   app.add_option("--targets", targets, "targets: all, 1..3, 1,4,7")->capture_default_str();
   bounded.add(app, "--seeds", cfg.seeds, 1, static_cast<int>(wdt::kMaxSeeds), "repeats per task");
   app.add_option("--methods", methods,
-                 "comma-separated navigators or .wdtm paths (default: oracle,wan,vslam,pirl,nprl,pirl_no_snr,pirl_no_ls)");
-  bounded.add(app, "--threads", threads, 0, static_cast<int>(wdt::kMaxThreads), "worker threads (0 = all cores)");
+                 "comma-separated navigators or .wdtm paths (default: "
+                 "oracle,wan,vslam,pirl,nprl,pirl_no_snr,pirl_no_ls)");
+  bounded.add(app, "--threads", threads, 0, static_cast<int>(wdt::kMaxThreads),
+              "worker threads (0 = all cores)");
   app.add_option("--out", out, "output folder")->capture_default_str();
-  bounded.add(app, "--horizon", cfg.sim.horizon, 1, static_cast<int>(wdt::kMaxHorizon), "primitive actions per episode");
+  bounded.add(app, "--horizon", cfg.sim.horizon, 1, static_cast<int>(wdt::kMaxHorizon),
+              "primitive actions per episode");
   app.add_option("--maps-dir", maps_dir, "folder of the map files")->capture_default_str();
   app.add_option("--models-dir", models_dir, "folder of the .wdtm models")->capture_default_str();
   app.add_option("--cache-dir", cache_dir, "cache of wireless fields and fewest-actions results")->capture_default_str();
@@ -121,7 +124,9 @@ int main(int argc, char** argv) {
       // Records are keyed by the method's name: two columns of one name would be merged.
       for (std::size_t k = 0; k + 1 < cfg.methods.size(); ++k)
         if (cfg.methods[k].name == cfg.methods.back().name)
-          throw wdt::Error("", "--methods", "two methods named '" + cfg.methods.back().name + "' (" + names[k] + ", " + n + ")");
+          throw wdt::Error(
+              "", "--methods",
+              "two methods named '" + cfg.methods.back().name + "' (" + names[k] + ", " + n + ")");
       if (!cfg.methods.back().factory)
         wdt::log_warn("method " + n + " shows as missing: " + cfg.methods.back().missing_reason);
     }
@@ -163,7 +168,9 @@ int main(int argc, char** argv) {
     in.interrupted = result.interrupted;
     // The tables go to the terminal first, so a failure to write the files loses nothing.
     const auto metrics = wdt::compute_metrics(in.records);
-    std::cout << "\n" << wdt::table1_markdown(in, metrics) << "\n" << wdt::table2_markdown(in, metrics) << std::flush;
+    std::cout << "\n"
+              << wdt::table1_markdown(in, metrics) << "\n"
+              << wdt::table2_markdown(in, metrics) << std::flush;
     wdt::write_reports(out_dir.staging(), in);
     if (!no_pictures && !result.interrupted) wdt::write_trajectory_pictures(out_dir.staging(), result);
     out_dir.commit();

@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "output folder")->capture_default_str();
   app.add_option("--maps", maps, "catalog maps to generate: A..U, A,C,F, A..C,P");
   wdt::BoundedOptions bounded;
-  bounded.add(app, "--seed", seed, std::uint64_t{0}, std::uint64_t{INT64_MAX}, "seed of a custom map (with --topology)");
+  bounded.add(app, "--seed", seed, std::uint64_t{0}, std::uint64_t{INT64_MAX},
+              "seed of a custom map (with --topology)");
   app.add_option("--topology", topology, "topology of a custom map: " + wdt::topology_names());
   app.add_option("--name", name, "file name of a custom map")->capture_default_str();
   app.add_option("--check", check, "load every maps/*.yaml in this folder and print a summary");
@@ -74,7 +75,8 @@ int main(int argc, char** argv) {
   return wdt::run_tool("wdt_mapgen", [&] {
     bounded.check();
     const int modes = (maps.empty() ? 0 : 1) + (topology.empty() ? 0 : 1) + (check.empty() ? 0 : 1);
-    if (modes != 1) throw wdt::Error("give exactly one of --maps LIST, --topology NAME (with --seed), --check DIR");
+    if (modes != 1)
+      throw wdt::Error("give exactly one of --maps LIST, --topology NAME (with --seed), --check DIR");
     if (!check.empty()) {
       const int failures = check_maps(check);
       return failures == 0 ? 0 : 2;
@@ -87,7 +89,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     const auto t = wdt::topology_from_name(topology);
-    if (!t) throw wdt::Error("--topology", "", "unknown topology '" + topology + "' (known: " + wdt::topology_names() + ")");
+    if (!t)
+      throw wdt::Error("--topology", "",
+                       "unknown topology '" + topology + "' (known: " + wdt::topology_names() + ")");
     const wdt::GeneratedMap m = wdt::generate_map(seed, *t, name, "");
     print_written(m, wdt::write_map_files(m, out));
     return 0;

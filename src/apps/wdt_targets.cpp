@@ -141,7 +141,8 @@ int run(int argc, char** argv) {
   wdt::BoundedOptions bounded;
   app.add_option("--maps", maps, "maps to process: A..U, a list A,C,P or a range")->capture_default_str();
   app.add_option("--maps-dir", maps_dir, "folder of the map files (rewritten in place)")->capture_default_str();
-  bounded.add(app, "--threads", threads, 0, static_cast<int>(wdt::kMaxThreads), "worker threads (0 = all cores)");
+  bounded.add(app, "--threads", threads, 0, static_cast<int>(wdt::kMaxThreads),
+              "worker threads (0 = all cores)");
   app.add_flag("--quiet", quiet, "print nothing but errors");
   if (const auto rc = wdt::parse_command_line(app, "wdt_targets", argc, argv)) return *rc;
   bounded.check();

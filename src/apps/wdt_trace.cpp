@@ -40,7 +40,8 @@ int run(int argc, char** argv) {
   app.add_flag("--all", all, "trace every target of the map");
   app.add_option("--out", out, "output folder for PNGs")->capture_default_str();
   app.add_option("--cache", cache, "field cache folder (default: <out>/cache; 'none' disables)");
-  bounded.add(app, "--threads", threads, 0, static_cast<int>(wdt::kMaxThreads), "worker threads (0 = all cores)");
+  bounded.add(app, "--threads", threads, 0, static_cast<int>(wdt::kMaxThreads),
+              "worker threads (0 = all cores)");
   bounded.add(app, "--depth", cfg.max_depth, 0, wdt::kMaxTraceDepth, "maximum reflections per path");
   bounded.add(app, "--rays", cfg.rays, 16, 100000000, "SBR rays from the Tx");
   app.add_flag("--no-diffraction", no_diffraction, "leave out wedge diffraction");

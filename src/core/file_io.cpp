@@ -33,7 +33,9 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view data)
   tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path.string(), "", std::string("cannot open temporary file for writing: ") + std::strerror(errno));
+    if (!out)
+      throw Error(path.string(), "",
+                  std::string("cannot open temporary file for writing: ") + std::strerror(errno));
     out.write(data.data(), static_cast<std::streamsize>(data.size()));
     out.flush();
     if (!out) {

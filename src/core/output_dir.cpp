@@ -28,7 +28,8 @@ StagedOutputDir::StagedOutputDir(fs::path dir, const char* marker, const char* o
   // "results/latest/" has an empty filename; the folder is the part before the slash.
   dir = fs::absolute(dir).lexically_normal();
   if (!dir.has_filename()) dir = dir.parent_path();
-  if (dir == dir.root_path()) throw Error(dir.string(), option, "cannot use the root folder as the output folder");
+  if (dir == dir.root_path())
+    throw Error(dir.string(), option, "cannot use the root folder as the output folder");
   dir_ = dir;
   std::error_code ec;
   if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec))
@@ -48,13 +49,15 @@ StagedOutputDir::StagedOutputDir(fs::path dir, const char* marker, const char* o
   lock_file_ = dir_.parent_path() / ("." + dir_.filename().string() + ".lock");
   lock_fd_ = ::open(lock_file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lock_fd_ < 0)
-    throw Error(dir_.parent_path().string(), option, std::string("cannot be written: ") + std::strerror(errno));
+    throw Error(dir_.parent_path().string(), option,
+                std::string("cannot be written: ") + std::strerror(errno));
   if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     ::close(lock_fd_);
     lock_fd_ = -1;
     if (err == EWOULDBLOCK)
-      throw Error(dir_.string(), option, "in use by another run (lock " + lock_file_.filename().string() + ")");
+      throw Error(dir_.string(), option,
+                  "in use by another run (lock " + lock_file_.filename().string() + ")");
     throw Error(lock_file_.string(), option, std::string("cannot lock: ") + std::strerror(err));
   }
   // Holding the lock, no other run uses the siblings: what is there was left by a killed run.
@@ -67,8 +70,10 @@ StagedOutputDir::StagedOutputDir(fs::path dir, const char* marker, const char* o
   }
   for (const fs::path& old : stale_old) {
     // Killed between the two renames of commit(): the previous results go back into place.
-    if (!fs::exists(dir_, ec)) fs::rename(old, dir_, ec);
-    else fs::remove_all(old, ec);
+    if (!fs::exists(dir_, ec))
+      fs::rename(old, dir_, ec);
+    else
+      fs::remove_all(old, ec);
   }
   staging_ = sibling(dir_, "staging");
   if (!fs::create_directory(staging_, ec) || ec) {

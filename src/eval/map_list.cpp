@@ -68,7 +68,8 @@ std::vector<MapEntry> split_map_entries(const std::string& spec) {
   };
   for (char c : spec) {
     if (c == '"') {
-      if (!in_quotes && !trim(raw).empty()) throw Error("", "--maps", "a quote must open an entry in '" + spec + "'");
+      if (!in_quotes && !trim(raw).empty())
+        throw Error("", "--maps", "a quote must open an entry in '" + spec + "'");
       if (!in_quotes) raw.clear();
       in_quotes = !in_quotes;
       was_quoted = true;

@@ -52,7 +52,8 @@ MethodSpec resolve_method(const std::string& name_or_path, const std::filesystem
   }
   if (!is_path && name_or_path == "wan") {
     const auto file = models_dir / "link_state.wdtm";
-    if (!fs::exists(file)) return unavailable(m, Error(file.string(), "", "not found (WAN's link-state classifier)"));
+    if (!fs::exists(file))
+      return unavailable(m, Error(file.string(), "", "not found (WAN's link-state classifier)"));
     try {
       auto classifier = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(file));
       m.factory = [classifier] { return std::make_unique<WanNavigator>(classifier); };
@@ -62,7 +63,8 @@ MethodSpec resolve_method(const std::string& name_or_path, const std::filesystem
     return m;
   }
   const fs::path file = is_path ? fs::path(name_or_path) : models_dir / (name_or_path + ".wdtm");
-  if (fs::is_directory(file)) return unavailable(m, Error(file.string(), "", "is a folder, not a model file"));
+  if (fs::is_directory(file))
+    return unavailable(m, Error(file.string(), "", "is a folder, not a model file"));
   if (!fs::exists(file)) {
     if (is_path || !named) return unavailable(m, Error(file.string(), "", "model file not found"));
     return unavailable(m, Error("", "--methods",
@@ -117,8 +119,9 @@ BenchResult run_benchmark(const BenchConfig& config) {
         same_file = true;  // "P" and "maps/P.yaml": one map given twice
         break;
       }
-      throw Error(file.string(), "name", "map name '" + spec.name + "' is also the name of " + p->spec.file.string() +
-                                             " (give each map file its own name)");
+      throw Error(file.string(), "name",
+                  "map name '" + spec.name + "' is also the name of " + p->spec.file.string() +
+                      " (give each map file its own name)");
     }
     if (same_file) continue;
     auto plan = std::make_shared<FloorPlan>(load_floor_plan(file));
@@ -146,8 +149,10 @@ BenchResult run_benchmark(const BenchConfig& config) {
                        config.progress);
       t.info.field = std::make_shared<const WirelessField>(load_or_trace_field(
           *plan, it->position, config.tracer, config.cache_dir / "fields", pool, &tracing, &cached));
-      if (cached) tracing.discard();
-      else tracing.finish();
+      if (cached)
+        tracing.discard();
+      else
+        tracing.finish();
       (cached ? result.fields_cached : result.fields_traced) += 1;
       if (it->category == TargetCategory::kCandidate) {
         // An unclassified target (a user's map) gets its category from the field at the start.

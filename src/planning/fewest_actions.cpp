@@ -236,7 +236,9 @@ constexpr const char* kMagic = "wdt-fewest-actions 2";
 
 // The checksum covers every line above it, so an edited count or plan is detected even when the
 // edited plan still replays (a longer plan would replay and silently inflate the NPL denominator).
-std::string checksum_line(std::string_view body) { return "checksum " + hex64(hash64(body, 0x66657773u)) + "\n"; }
+std::string checksum_line(std::string_view body) {
+  return "checksum " + hex64(hash64(body, 0x66657773u)) + "\n";
+}
 
 std::string encode(std::uint64_t key, const std::optional<FewestActionsResult>& r) {
   std::string s = std::string(kMagic) + "\nkey " + hex64(key) + "\n";
@@ -282,7 +284,8 @@ Decoded decode(const std::string& text, std::uint64_t key) {
     if (c == 'F') r.actions.push_back(Action::kForward);
     else if (c == 'L') r.actions.push_back(Action::kLeft);
     else if (c == 'R') r.actions.push_back(Action::kRight);
-    else return bad("bad action '" + std::string(1, c) + "'");
+    else
+      return bad("bad action '" + std::string(1, c) + "'");
   }
   if (static_cast<int>(r.actions.size()) != r.count) return bad("count does not match the actions");
   return Decoded{r, ""};
@@ -329,7 +332,8 @@ std::optional<FewestActionsResult> FewestActionsCache::get(const FloorGrid& grid
       write_file_atomic(file, encode(key, r));
     } catch (const Error& e) {
       // The answer is computed: an unwritable cache costs a recomputation next time, not this run.
-      if (!write_warned_.exchange(true)) log_warn(std::string("fewest-actions cache not written (warned once): ") + e.what());
+      if (!write_warned_.exchange(true))
+        log_warn(std::string("fewest-actions cache not written (warned once): ") + e.what());
     }
   }
   std::lock_guard<std::mutex> lock(mutex_);

@@ -60,7 +60,8 @@ TEST(Cli, BoundedOptionsRejectOutOfRangeValuesAlike) {
 }
 
 TEST(Cli, ParseErrorsExit2WithOneLine) {
-  for (const auto& args : std::vector<std::vector<std::string>>{{"--bogus"}, {"--threads", "x"}, {"--threads"}}) {
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{{"--bogus"}, {"--threads", "x"}, {"--threads"}}) {
     const Parsed p = parse(args);
     ASSERT_TRUE(p.rc);
     EXPECT_EQ(*p.rc, 2) << args[0];
@@ -143,11 +144,13 @@ TEST(StagedOutputDir, RefusesUnusablePathsBeforeAnyWork) {
   };
   EXPECT_EQ(error_of(""), "--out: must not be empty (give a folder)");
   EXPECT_EQ(error_of(file), file.string() + ": --out: exists and is not a folder");
-  EXPECT_NE(error_of(file / "sub").find("--out: cannot create the folder"), std::string::npos) << error_of(file / "sub");
+  EXPECT_NE(error_of(file / "sub").find("--out: cannot create the folder"), std::string::npos)
+      << error_of(file / "sub");
   // A folder of other files (maps/, the source tree) is never replaced; nor one holding the cwd.
   const fs::path others = fresh_dir("others");
   write_file_atomic(others / "P.yaml", "wdt_map: 1\n");
-  EXPECT_NE(error_of(others).find("exists and holds other files (no table1.md)"), std::string::npos) << error_of(others);
+  EXPECT_NE(error_of(others).find("exists and holds other files (no table1.md)"), std::string::npos)
+      << error_of(others);
   EXPECT_TRUE(fs::exists(others / "P.yaml"));
   EXPECT_NE(error_of(".").find("holds the current folder"), std::string::npos) << error_of(".");
   EXPECT_NE(error_of(fs::current_path().parent_path()).find("holds the current folder"), std::string::npos);

@@ -24,7 +24,8 @@ TEST(MapList, RangesListsAndSplits) {
 
 // Paths with spaces and commas: whole arguments, repeated --maps, or quoted inside a list.
 TEST(MapList, PathsWithSpacesAndCommas) {
-  const std::filesystem::path dir = std::filesystem::path(WDT_BINARY_DIR) / "test_tmp" / "map list, with spaces";
+  const std::filesystem::path dir =
+      std::filesystem::path(WDT_BINARY_DIR) / "test_tmp" / "map list, with spaces";
   std::filesystem::create_directories(dir);
   const std::string file = (dir / "my flat, v2.yaml").string();
   std::ofstream(file) << "wdt_map: 1\n";

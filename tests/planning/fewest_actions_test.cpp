@@ -153,7 +153,8 @@ TEST(FewestActionsCache, ForgedRecordsAreRecomputed) {
   const FloorGrid g = corridor();
   const Pose2 start{0.125, 0.125, 0.0};
   const Vec2 target(2.125, 0.125);
-  const std::filesystem::path dir = std::filesystem::path(WDT_BINARY_DIR) / "test_tmp" / "fewest_actions_forged";
+  const std::filesystem::path dir =
+      std::filesystem::path(WDT_BINARY_DIR) / "test_tmp" / "fewest_actions_forged";
   std::filesystem::remove_all(dir);
   {
     FewestActionsCache cache(dir);
@@ -167,13 +168,14 @@ TEST(FewestActionsCache, ForgedRecordsAreRecomputed) {
   std::string forged = good;
   forged.replace(forged.find("count 6\nactions "), 17, "count 42\nactions " + std::string(36, 'L'));
   write_file_atomic(file, forged);
-  EXPECT_TRUE(replay_reaches(g, start, target,
-                             [] {
-                               std::vector<Action> a(36, Action::kLeft);
-                               a.insert(a.end(), 6, Action::kForward);
-                               return a;
-                             }(),
-                             0.5));
+  EXPECT_TRUE(replay_reaches(
+      g, start, target,
+      [] {
+        std::vector<Action> a(36, Action::kLeft);
+        a.insert(a.end(), 6, Action::kForward);
+        return a;
+      }(),
+      0.5));
   {
     FewestActionsCache cache(dir);
     EXPECT_EQ(count_of(cache.get(g, start, target)), 6);
@@ -192,7 +194,8 @@ TEST(FewestActionsCache, ForgedRecordsAreRecomputed) {
 
 // A cache folder that cannot be written (here: a file) costs the disk copy, not the answer.
 TEST(FewestActionsCache, UnwritableFolderStillAnswers) {
-  const std::filesystem::path file = std::filesystem::path(WDT_BINARY_DIR) / "test_tmp" / "fewest_cache_is_a_file";
+  const std::filesystem::path file =
+      std::filesystem::path(WDT_BINARY_DIR) / "test_tmp" / "fewest_cache_is_a_file";
   std::filesystem::create_directories(file.parent_path());
   std::filesystem::remove_all(file);
   write_file_atomic(file, "not a folder\n");

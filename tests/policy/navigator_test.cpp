@@ -142,10 +142,13 @@ TEST(Learned, NamedMethodsThatCannotLoadAreErrors) {
     return "";
   };
   EXPECT_NE(error_of("pirl").find((dir / "pirl.wdtm").string()), std::string::npos) << error_of("pirl");
-  EXPECT_NE(error_of("no_such").find("--methods: unknown method 'no_such'"), std::string::npos) << error_of("no_such");
-  EXPECT_NE(error_of((dir / "absent.wdtm").string()).find("absent.wdtm: model file not found"), std::string::npos);
+  EXPECT_NE(error_of("no_such").find("--methods: unknown method 'no_such'"), std::string::npos)
+      << error_of("no_such");
+  EXPECT_NE(error_of((dir / "absent.wdtm").string()).find("absent.wdtm: model file not found"),
+            std::string::npos);
   EXPECT_NE(error_of("wan").find("link_state.wdtm: not found"), std::string::npos) << error_of("wan");
-  const MethodSpec by_path = resolve_method((kPolicyData / "const_heading.wdtm").string(), dir, MethodRequest::kNamed);
+  const MethodSpec by_path =
+      resolve_method((kPolicyData / "const_heading.wdtm").string(), dir, MethodRequest::kNamed);
   EXPECT_EQ(by_path.name, "const_heading");
   EXPECT_TRUE(by_path.factory);
   // The default set still reports them as missing.

@@ -167,9 +167,11 @@ TEST(Field, UnwritableCacheStillGivesTheField) {
   fs::remove_all(not_a_folder);
   write_file_atomic(not_a_folder, "a file\n");
   bool from_cache = true;
-  const WirelessField a = load_or_trace_field(plan, Vec2(1, 1), small_config(), not_a_folder, pool, nullptr, &from_cache);
+  const WirelessField a =
+      load_or_trace_field(plan, Vec2(1, 1), small_config(), not_a_folder, pool, nullptr, &from_cache);
   EXPECT_FALSE(from_cache);
-  const WirelessField b = load_or_trace_field(plan, Vec2(1, 1), small_config(), {}, pool, nullptr, &from_cache);
+  const WirelessField b =
+      load_or_trace_field(plan, Vec2(1, 1), small_config(), {}, pool, nullptr, &from_cache);
   EXPECT_TRUE(same_bits(a, b));
 }
 

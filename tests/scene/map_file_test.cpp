@@ -109,11 +109,13 @@ TEST(MapFile, FoldersAndHugeGridsNameTheFile) {
     resolve_map(parent.string(), kDir);
     ADD_FAILURE() << "a folder resolved as a map";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(parent.string() + ": is a folder, not a map"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(parent.string() + ": is a folder, not a map"), std::string::npos)
+        << e.what();
   }
   // A grid of 0.5 mm cells over the 4 x 3 m room: 48 million cells.
-  const fs::path huge = write_map("huge", kHead + "grid: {cell: 0.0005}\nstart: {x: 0.6, y: 0.6, heading_deg: 0}\n" +
-                                              "targets: [{id: 1, x: 3.4, y: 2.4}]\n");
+  const fs::path huge =
+      write_map("huge", kHead + "grid: {cell: 0.0005}\nstart: {x: 0.6, y: 0.6, heading_deg: 0}\n" +
+                            "targets: [{id: 1, x: 3.4, y: 2.4}]\n");
   expect_error(huge, {"grid", "cells (at most 16 million; check units and up_axis)"});
 }
 

@@ -77,11 +77,13 @@ inline std::string number_text(double v) {
 /// Throws out_of_range_error unless lo <= value <= hi (and value is finite).
 inline void check_in_range(const std::string& option, long long value, long long lo, long long hi) {
   if (value < lo || value > hi)
-    throw out_of_range_error(option, detail::number_text(lo), detail::number_text(hi), detail::number_text(value));
+    throw out_of_range_error(option, detail::number_text(lo), detail::number_text(hi),
+                             detail::number_text(value));
 }
 inline void check_in_range(const std::string& option, double value, double lo, double hi) {
   if (!std::isfinite(value) || value < lo || value > hi)
-    throw out_of_range_error(option, detail::number_text(lo), detail::number_text(hi), detail::number_text(value));
+    throw out_of_range_error(option, detail::number_text(lo), detail::number_text(hi),
+                             detail::number_text(value));
 }
 
 /// Numeric options with bounds. add() registers the option on the app, read into a wide signed
@@ -94,8 +96,9 @@ class BoundedOptions {
     static_assert(std::is_arithmetic_v<T>, "numeric options only");
     using Wide = std::conditional_t<std::is_floating_point_v<T>, double, long long>;
     auto wide = std::make_shared<Wide>(static_cast<Wide>(value));
-    CLI::Option* opt = app.add_option(name, *wide, help + " [" + detail::number_text(static_cast<Wide>(lo)) + ".." +
-                                                       detail::number_text(static_cast<Wide>(hi)) + "]");
+    CLI::Option* opt = app.add_option(name, *wide,
+                                      help + " [" + detail::number_text(static_cast<Wide>(lo)) + ".." +
+                                          detail::number_text(static_cast<Wide>(hi)) + "]");
     opt->default_str(detail::number_text(static_cast<Wide>(value)));
     const std::string option = opt->get_name();  // "--threads"
     checks_.push_back([wide, &value, lo, hi, option] {
