@@ -214,7 +214,9 @@ std::uint64_t field_cache_key(const Scene& scene, const FloorGrid& grid, const V
   for (const std::int64_t v : {std::int64_t{r.max_paths}, std::int64_t{c.max_depth},
                                std::int64_t{c.diffraction ? 1 : 0}, std::int64_t{c.rays},
                                std::int64_t{c.transmission ? 1 : 0},
-                               std::int64_t{c.transmission ? c.max_transmissions : 0}})
+                               std::int64_t{c.transmission ? c.max_transmissions : 0},
+                               std::int64_t{c.diffraction ? static_cast<int>(c.diffraction_model) : 0},
+                               std::int64_t{c.diffraction && c.reflection_diffraction ? 1 : 0}})
     h = hash64(&v, sizeof v, h);
   const GridSpec& g = grid.spec();
   for (const double v : {g.origin.x(), g.origin.y(), g.cell}) h = hash_double(h, v);

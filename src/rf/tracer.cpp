@@ -14,6 +14,7 @@
 #include "wdt/core/error.hpp"
 #include "wdt/core/progress.hpp"
 #include "wdt/core/thread_pool.hpp"
+#include "wdt/rf/diffraction.hpp"
 #include "wdt/rf/materials.hpp"
 
 namespace wdt {
@@ -30,6 +31,8 @@ void TracerConfig::validate() const {
           "max_depth + max_transmissions must be <= " + std::to_string(kMaxTraceDepth));
   require(reception_factor > 0.0 && reception_factor <= 10.0, "", "tracer.reception_factor",
           "must be in (0, 10]");
+  require(diffraction_model == DiffractionModel::kUtd || diffraction_model == DiffractionModel::kKnifeEdge,
+          "", "tracer.diffraction_model", "must be utd or knife_edge");
 }
 
 namespace {
@@ -41,6 +44,10 @@ constexpr std::uint32_t kNoFace = 0xFFFFFFFFu;
 constexpr double kMaxSlab = 1.0;      // m: thickest slab a path may pass through
 constexpr double kPruneMarginDb = 6.0;  // dB: SBR keeps branches whose bound is within this
 constexpr std::uint32_t kMaxFaces = 0xFFFFFu;  // face ids fit 20 bits of a SeqKey slot
+// Reflection + diffraction search bound: per edge, the kMaxEdgeFaces faces nearest to the edge
+// (horizontal distance of their bounding boxes, at most kEdgeFaceRadius) facing it.
+constexpr double kEdgeFaceRadius = 4.0;  // m
+constexpr std::size_t kMaxEdgeFaces = 8;
 
 struct RawHit {
   bool hit = false;
@@ -121,9 +128,20 @@ struct Tracer::Impl {
   std::vector<WedgeEdge> edges;
   std::array<Complex, kMaterialCount> eta{};
   std::vector<std::uint8_t> transmissible;  // per face: may be penetrated (not floor/ceiling)
+  // Diffraction models per edge, and the reflectors searched for reflection + diffraction.
+  std::vector<WedgeFrame> edge_frames;
+  std::vector<UtdWedge> edge_utd;
+  std::vector<Vec3> edge_push;                        // kEdgePush along the wedge's bisector
+  std::vector<Aabb3> face_boxes;
+  std::vector<std::vector<std::uint32_t>> edge_faces;  // candidate reflectors near each edge
+
+  /// A (edge, face) pair for Tx -> face -> edge paths, found once per Tx.
+  struct EdgeFace {
+    std::uint32_t edge, face;
+  };
 
   void build_faces();
-  void build_edges();
+  void build_edge_models();
 
   std::uint32_t face_of(std::uint32_t prim) const { return tri_face[prim]; }
   bool blocked(const Vec3& a, const Vec3& b) const {
@@ -147,12 +165,25 @@ struct Tracer::Impl {
   double snr_bound(double travelled, double loss_db) const {
     return path_snr_db(config.radio, std::max(travelled, 1e-3), loss_db);
   }
+  bool keller_point(const WedgeEdge& e, const Vec3& a, const Vec3& b, Vec3& q) const;
+  bool edge_field(std::uint32_t edge_id, const Vec3& source, const Vec3& q, const Vec3& observer,
+                  const Vec3c& e_in, Vec3c& out) const;
+  bool detectable(double length, double loss_db) const {
+    return path_snr_db(config.radio, length, loss_db) >= config.radio.detection_snr_db;
+  }
+  bool hits_face_at(const Vec3& from, const Vec3& p, std::uint32_t face, std::uint64_t& checks) const;
   bool diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_id, TracedPath& path,
                 std::uint64_t& checks) const;
+  bool reflect_diffract(const Vec3& tx, const Vec3& rx, EdgeFace ef, TracedPath& path,
+                        std::uint64_t& checks) const;
+  bool diffract_reflect(const Vec3& tx, const Vec3& rx, EdgeFace ef, TracedPath& path,
+                        std::uint64_t& checks) const;
   std::vector<std::uint32_t> visible_edges(const Vec3& tx, double rx_z, std::uint64_t& checks) const;
+  std::vector<EdgeFace> reflecting_edges(const Vec3& tx, double rx_z, std::uint64_t& checks) const;
   void finish(TracedPath& p) const;
   void trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys, std::size_t n_keys,
-                  const std::vector<std::uint32_t>& vis_edges, std::vector<TracedPath>& out,
+                  const std::vector<std::uint32_t>& vis_edges,
+                  const std::vector<EdgeFace>& refl_edges, std::vector<TracedPath>& out,
                   std::uint64_t& checks) const;
 };
 
@@ -288,11 +319,60 @@ void Tracer::Impl::build_faces() {
     e.b = a.z() <= b.z() ? b : a;
     e.n1 = n1;
     e.n2 = n2;
+    e.f1 = tri_face[t1];
+    e.f2 = tri_face[t2];
+    e.interior_angle = kPi - std::acos(std::clamp(n1.dot(n2), -1.0, 1.0));
     found.emplace_back(key, e);
   }
   // Deterministic order (hash-map iteration order is not).
   std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   for (auto& [key, e] : found) edges.push_back(e);
+}
+
+void Tracer::Impl::build_edge_models() {
+  const TriangleMesh& mesh = scene.mesh();
+  face_boxes.assign(faces.size(), Aabb3{});
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      face_boxes[tri_face[t]].extend(mesh.vertices[static_cast<std::size_t>(mesh.triangles[t][k])].cast<double>());
+  for (const WedgeEdge& e : edges) {
+    edge_frames.push_back(make_wedge_frame(e.b - e.a, e.n1, e.n2));
+    UtdWedge w;
+    w.n = edge_frames.back().n;
+    w.face0.eta = eta[static_cast<std::size_t>(faces[e.f1].material)];
+    w.facen.eta = eta[static_cast<std::size_t>(faces[e.f2].material)];
+    edge_utd.push_back(w);
+    edge_push.push_back(kEdgePush * (e.n1 + e.n2).normalized());
+    // Candidate reflectors: facing the edge, near it, not its own two faces (UTD's reflection
+    // terms already hold those), not wholly inside the wedge's interior angle.
+    const WedgeFrame& fr = edge_frames.back();
+    const Vec3 mid = 0.5 * (e.a + e.b);
+    std::vector<std::pair<double, std::uint32_t>> near;
+    for (std::uint32_t f = 0; f < faces.size(); ++f) {
+      if (f == e.f1 || f == e.f2) continue;
+      const PlanarFace& pf = faces[f];
+      const Aabb3& box = face_boxes[f];
+      if (pf.normal.dot(mid) - pf.offset < 1e-3) continue;
+      if (box.hi.z() < e.a.z() - 1e-3 || box.lo.z() > e.b.z() + 1e-3) continue;
+      const double dx = std::max({box.lo.x() - mid.x(), 0.0, mid.x() - box.hi.x()});
+      const double dy = std::max({box.lo.y() - mid.y(), 0.0, mid.y() - box.hi.y()});
+      const double d = std::hypot(dx, dy);
+      if (d > kEdgeFaceRadius) continue;
+      if (std::abs(pf.normal.z()) < 0.5 && d > 1e-6) {
+        bool outside = false;
+        for (int c = 0; c < 4 && !outside; ++c) {
+          const Vec3 corner((c & 1) ? box.hi.x() : box.lo.x(), (c & 2) ? box.hi.y() : box.lo.y(), mid.z());
+          outside = fr.angle(corner - mid) <= fr.n * kPi;
+        }
+        if (!outside) continue;
+      }
+      near.emplace_back(d, f);
+    }
+    std::sort(near.begin(), near.end());
+    if (near.size() > kMaxEdgeFaces) near.resize(kMaxEdgeFaces);
+    edge_faces.emplace_back();
+    for (const auto& [d, f] : near) edge_faces.back().push_back(f);
+  }
 }
 
 Tracer::Tracer(const Scene& scene, const TracerConfig& config) : impl_(std::make_unique<Impl>()) {
@@ -306,6 +386,7 @@ Tracer::Tracer(const Scene& scene, const TracerConfig& config) : impl_(std::make
         relative_permittivity(static_cast<Material>(m), config.radio.frequency_hz);
   impl_->build_faces();
   if (impl_->faces.size() >= kMaxFaces) throw Error("tracer: more than 2^20 planar faces");
+  impl_->build_edge_models();
   // Floor and ceiling slabs are not penetrated: nothing is traced on their far side.
   impl_->transmissible.resize(impl_->faces.size());
   for (std::size_t f = 0; f < impl_->faces.size(); ++f)
@@ -637,39 +718,166 @@ bool Tracer::Impl::direct_through(const Vec3& tx, const Vec3& rx, TracedPath& pa
   return true;
 }
 
-bool Tracer::Impl::diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_id, TracedPath& path,
-                            std::uint64_t& checks) const {
-  const WedgeEdge& e = edges[edge_id];
+bool Tracer::Impl::keller_point(const WedgeEdge& e, const Vec3& a, const Vec3& b, Vec3& q) const {
   const Vec3 axis = e.b - e.a;
   const double elen = axis.norm();
   const Vec3 u = axis / elen;
-  const double ta = (tx - e.a).dot(u), tb = (rx - e.a).dot(u);
-  const double ra = (tx - e.a - ta * u).norm(), rb = (rx - e.a - tb * u).norm();
+  const double ta = (a - e.a).dot(u), tb = (b - e.a).dot(u);
+  const double ra = (a - e.a - ta * u).norm(), rb = (b - e.a - tb * u).norm();
   if (ra + rb < 1e-9 || ra < 1e-6 || rb < 1e-6) return false;
   // Keller's law: equal angles with the edge <=> the unfolded straight line.
   const double t = ta + (tb - ta) * ra / (ra + rb);
   if (t < 1e-3 || t > elen - 1e-3) return false;
-  const Vec3 q = e.a + t * u;
-  // Geometric shadow of this wedge: the direct line passes through its interior.
-  const Vec3 dl = rx - tx;
-  const double s = std::clamp((q - tx).dot(dl) / dl.squaredNorm(), 0.0, 1.0);
-  const Vec3 v = tx + s * dl - q;
-  if (!(e.n1.dot(v) < 0.0 && e.n2.dot(v) < 0.0)) return false;  // lit side: no extra path
-  const double h = v.norm();
-  const Vec3 q_air = q + kEdgePush * (e.n1 + e.n2).normalized();
+  q = e.a + t * u;
+  return true;
+}
+
+bool Tracer::Impl::edge_field(std::uint32_t edge_id, const Vec3& source, const Vec3& q,
+                              const Vec3& observer, const Vec3c& e_in, Vec3c& out) const {
+  if (config.diffraction_model == DiffractionModel::kUtd)
+    return utd_edge_field(edge_frames[edge_id], edge_utd[edge_id], source, q, observer, e_in,
+                          2.0 * kPi / config.radio.wavelength_m(), out);
+  // Knife edge: only in the wedge's geometric shadow (the direct line passes through the wedge).
+  const WedgeEdge& e = edges[edge_id];
+  const Vec3 dl = observer - source;
+  const double s = std::clamp((q - source).dot(dl) / dl.squaredNorm(), 0.0, 1.0);
+  const Vec3 v = source + s * dl - q;
+  if (!(e.n1.dot(v) < 0.0 && e.n2.dot(v) < 0.0)) return false;
+  const double d1 = (q - source).norm(), d2 = (observer - q).norm();
+  const double nu = fresnel_kirchhoff_nu(v.norm(), d1, d2, config.radio.wavelength_m());
+  const double a = std::pow(10.0, -knife_edge_loss_db(nu) / 20.0);
+  out = diffract_field(e_in, (q - source) / d1, (observer - q) / d2, edge_frames[edge_id].edge, a, a);
+  return true;
+}
+
+bool Tracer::Impl::hits_face_at(const Vec3& from, const Vec3& p, std::uint32_t face,
+                                std::uint64_t& checks) const {
+  const Vec3 d = p - from;
+  const double len = d.norm();
+  if (len < 1e-6) return false;
+  ++checks;
+  const RawHit h = raw_intersect(rtc, from, d / len, kSegEps, len + kHitTol);
+  return h.hit && face_of(h.prim) == face && h.t >= len - kHitTol;
+}
+
+bool Tracer::Impl::diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_id, TracedPath& path,
+                            std::uint64_t& checks) const {
+  Vec3 q;
+  if (!keller_point(edges[edge_id], tx, rx, q)) return false;
+  const Vec3 k_in = (q - tx).normalized();
+  Vec3c e;
+  if (!edge_field(edge_id, tx, q, rx, vertical_polarisation(k_in).cast<Complex>(), e)) return false;
+  const double power = e.squaredNorm();
+  if (!(power > 0.0)) return false;
+  const double loss = -10.0 * std::log10(power);
+  // UTD paths exist on the lit side too: skip the Embree checks of undetectable ones.
+  const bool utd = config.diffraction_model == DiffractionModel::kUtd;
+  if (utd && !detectable((q - tx).norm() + (rx - q).norm(), loss)) return false;
+  const Vec3 q_air = q + edge_push[edge_id];
   checks += 1;
   if (blocked(tx, q_air)) return false;
   checks += 1;
   if (blocked(q_air, rx)) return false;
-  const double d1 = (q - tx).norm(), d2 = (rx - q).norm();
-  const double nu = fresnel_kirchhoff_nu(h, d1, d2, config.radio.wavelength_m());
   path.n_interactions = 1;
   path.points[0] = tx;
   path.points[1] = q;
   path.points[2] = rx;
   path.kinds[0] = Interaction::kDiffraction;
   path.ids[0] = edge_id;
-  path.interaction_loss_db = knife_edge_loss_db(nu);
+  path.interaction_loss_db = loss;
+  finish(path);
+  return true;
+}
+
+namespace {
+bool in_box(const Aabb3& b, const Vec3& p, double tol) {
+  return (p.array() >= b.lo.array() - tol).all() && (p.array() <= b.hi.array() + tol).all();
+}
+}  // namespace
+
+bool Tracer::Impl::reflect_diffract(const Vec3& tx, const Vec3& rx, EdgeFace ef, TracedPath& path,
+                                    std::uint64_t& checks) const {
+  // Image method: mirror the Tx in the face, Keller point for the image, reflection point where
+  // the image -> edge line crosses the face plane.
+  const PlanarFace& pf = faces[ef.face];
+  const double dt = pf.normal.dot(tx) - pf.offset;
+  if (dt <= 1e-6) return false;
+  const Vec3 img = tx - 2.0 * dt * pf.normal;
+  Vec3 q;
+  if (!keller_point(edges[ef.edge], img, rx, q)) return false;
+  const double dq = pf.normal.dot(q) - pf.offset;
+  if (dq <= 1e-6) return false;
+  const Vec3 p = img + dt / (dt + dq) * (q - img);
+  if (!in_box(face_boxes[ef.face], p, kHitTol)) return false;
+  const Vec3 k0 = (p - tx).normalized();
+  const Vec3c e1 = reflect_field(vertical_polarisation(k0).cast<Complex>(), k0, pf.normal,
+                                 eta[static_cast<std::size_t>(pf.material)]);
+  Vec3c e2;
+  if (!edge_field(ef.edge, img, q, rx, e1, e2)) return false;
+  const double power = e2.squaredNorm();
+  if (!(power > 0.0)) return false;
+  const double loss = -10.0 * std::log10(power);
+  if (!detectable((q - img).norm() + (rx - q).norm(), loss)) return false;
+  const Vec3 q_air = q + edge_push[ef.edge];
+  if (!hits_face_at(tx, p, ef.face, checks)) return false;
+  ++checks;
+  if (blocked(p, q_air)) return false;
+  ++checks;
+  if (blocked(q_air, rx)) return false;
+  path.n_interactions = 2;
+  path.points[0] = tx;
+  path.points[1] = p;
+  path.points[2] = q;
+  path.points[3] = rx;
+  path.kinds[0] = Interaction::kReflection;
+  path.kinds[1] = Interaction::kDiffraction;
+  path.ids[0] = ef.face;
+  path.ids[1] = ef.edge;
+  path.thickness[0] = path.thickness[1] = 0.0f;
+  path.interaction_loss_db = loss;
+  finish(path);
+  return true;
+}
+
+bool Tracer::Impl::diffract_reflect(const Vec3& tx, const Vec3& rx, EdgeFace ef, TracedPath& path,
+                                    std::uint64_t& checks) const {
+  // Image method on the Rx side: mirror the Rx in the face, Keller point for Tx -> image.
+  const PlanarFace& pf = faces[ef.face];
+  const double dr = pf.normal.dot(rx) - pf.offset;
+  if (dr <= 1e-6) return false;
+  const Vec3 img = rx - 2.0 * dr * pf.normal;
+  Vec3 q;
+  if (!keller_point(edges[ef.edge], tx, img, q)) return false;
+  const double dq = pf.normal.dot(q) - pf.offset;
+  if (dq <= 1e-6) return false;
+  const Vec3 p = q + dq / (dq + dr) * (img - q);
+  if (!in_box(face_boxes[ef.face], p, kHitTol)) return false;
+  const Vec3 k_in = (q - tx).normalized();
+  Vec3c e1;
+  if (!edge_field(ef.edge, tx, q, img, vertical_polarisation(k_in).cast<Complex>(), e1)) return false;
+  const Vec3c e2 = reflect_field(e1, (img - q).normalized(), pf.normal,
+                                 eta[static_cast<std::size_t>(pf.material)]);
+  const double power = e2.squaredNorm();
+  if (!(power > 0.0)) return false;
+  const double loss = -10.0 * std::log10(power);
+  if (!detectable((q - tx).norm() + (img - q).norm(), loss)) return false;
+  const Vec3 q_air = q + edge_push[ef.edge];
+  ++checks;
+  if (blocked(tx, q_air)) return false;
+  if (!hits_face_at(q_air, p, ef.face, checks)) return false;
+  ++checks;
+  if (blocked(p, rx)) return false;
+  path.n_interactions = 2;
+  path.points[0] = tx;
+  path.points[1] = q;
+  path.points[2] = p;
+  path.points[3] = rx;
+  path.kinds[0] = Interaction::kDiffraction;
+  path.kinds[1] = Interaction::kReflection;
+  path.ids[0] = ef.edge;
+  path.ids[1] = ef.face;
+  path.thickness[0] = path.thickness[1] = 0.0f;
+  path.interaction_loss_db = loss;
   finish(path);
   return true;
 }
@@ -682,7 +890,7 @@ std::vector<std::uint32_t> Tracer::Impl::visible_edges(const Vec3& tx, double rx
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const WedgeEdge& e = edges[i];
     if (e.b.z() < zlo || e.a.z() > zhi) continue;  // Keller points lie between the two heights
-    const Vec3 push = kEdgePush * (e.n1 + e.n2).normalized();
+    const Vec3& push = edge_push[i];
     bool vis = false;
     for (int k = 0; k <= 4 && !vis; ++k) {
       const double z = std::clamp(zlo + (zhi - zlo) * k / 4.0, e.a.z() + 1e-3, e.b.z() - 1e-3);
@@ -695,8 +903,43 @@ std::vector<std::uint32_t> Tracer::Impl::visible_edges(const Vec3& tx, double rx
   return out;
 }
 
+std::vector<Tracer::Impl::EdgeFace> Tracer::Impl::reflecting_edges(const Vec3& tx, double rx_z,
+                                                                    std::uint64_t& checks) const {
+  // (edge, face) pairs where the Tx's reflection in the face reaches the edge, tested at five
+  // heights of the Keller point as visible_edges(); the exact path is built per cell.
+  std::vector<EdgeFace> out;
+  if (!config.diffraction || !config.reflection_diffraction) return out;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const WedgeEdge& e = edges[i];
+    for (const std::uint32_t f : edge_faces[i]) {
+      const PlanarFace& pf = faces[f];
+      const double dt = pf.normal.dot(tx) - pf.offset;
+      if (dt <= 1e-6) continue;
+      const Vec3 img = tx - 2.0 * dt * pf.normal;
+      // The Keller point of the image lies between the image's and the Rx's heights.
+      const double lo = std::min(img.z(), rx_z), hi = std::max(img.z(), rx_z);
+      if (e.b.z() < lo || e.a.z() > hi) continue;
+      bool vis = false;
+      for (int k = 0; k <= 4 && !vis; ++k) {
+        const double z = std::clamp(lo + (hi - lo) * k / 4.0, e.a.z() + 1e-3, e.b.z() - 1e-3);
+        const Vec3 q = Vec3(e.a.x(), e.a.y(), z) + edge_push[i];
+        const double dq = pf.normal.dot(q) - pf.offset;
+        if (dq <= 1e-6) continue;
+        const Vec3 p = img + dt / (dt + dq) * (q - img);
+        if (!in_box(face_boxes[f], p, kHitTol)) continue;
+        if (!hits_face_at(tx, p, f, checks)) continue;
+        ++checks;
+        vis = !blocked(p, q);
+      }
+      if (vis) out.push_back(EdgeFace{static_cast<std::uint32_t>(i), f});
+    }
+  }
+  return out;
+}
+
 void Tracer::Impl::trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys, std::size_t n_keys,
                               const std::vector<std::uint32_t>& vis_edges,
+                              const std::vector<EdgeFace>& refl_edges,
                               std::vector<TracedPath>& out, std::uint64_t& checks) const {
   TracedPath p;
   ++checks;
@@ -718,6 +961,15 @@ void Tracer::Impl::trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys
   for (const std::uint32_t e : vis_edges) {
     TracedPath d;
     if (diffract(tx, rx, e, d, checks)) out.push_back(d);
+    if (!config.reflection_diffraction) continue;
+    for (const std::uint32_t f : edge_faces[e]) {
+      TracedPath dr;
+      if (diffract_reflect(tx, rx, EdgeFace{e, f}, dr, checks)) out.push_back(dr);
+    }
+  }
+  for (const EdgeFace& ef : refl_edges) {
+    TracedPath rd;
+    if (reflect_diffract(tx, rx, ef, rd, checks)) out.push_back(rd);
   }
 }
 
@@ -762,6 +1014,7 @@ std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const Gr
   // 3. Refine per receiver cell.
   std::uint64_t vis_edge_checks = 0;
   const std::vector<std::uint32_t> vis = im.visible_edges(tx, rx_z, vis_edge_checks);
+  const std::vector<Impl::EdgeFace> refl_edges = im.reflecting_edges(tx, rx_z, vis_edge_checks);
   std::vector<std::size_t> cells;
   for (std::size_t i = 0; i < grid.size(); ++i)
     if (mask[i] != 0) cells.push_back(i);
@@ -773,7 +1026,7 @@ std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const Gr
     SeqKey* ke = keys.data() + offset[lin + 1];
     std::sort(kb, ke);
     im.trace_cell(tx, Vec3(c.x(), c.y(), rx_z), kb, static_cast<std::size_t>(ke - kb), vis,
-                  result[lin], checks[j]);
+                  refl_edges, result[lin], checks[j]);
     if (progress != nullptr) progress->tick();
   }, 16);
   if (counters != nullptr) {

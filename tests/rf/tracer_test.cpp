@@ -1,8 +1,11 @@
-// Tracer checks against closed forms: image method, Fresnel loss, knife-edge loss, link state.
+// Tracer checks against closed forms: image method, Fresnel loss, UTD and knife-edge diffraction
+// (Kouyoumjian-Pathak / Luebbers via wdt/rf/diffraction.hpp, ITU-R P.526), reflection +
+// diffraction paths by the image method, link state.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "wdt/rf/diffraction.hpp"
 #include "wdt/rf/materials.hpp"
 #include "wdt/rf/tracer.hpp"
 
@@ -172,11 +175,13 @@ TEST(Tracer, OccluderRemovesLos) {
   }
 }
 
-TEST(Tracer, WedgeDiffractionInShadow) {
+TEST(Tracer, KnifeEdgeOptionDiffractsInShadowOnly) {
   // A half-wall ending at x = 0 (edge along z at (0, 0)); metal so that nothing depends on
   // the material. Tx below the wall, Rx beyond its end but in its geometric shadow.
   const Scene scene = make_scene({{Vec3(-10, 0, 0), Vec3(0, 0.1, 3)}}, Material::kMetal);
   TracerConfig cfg;
+  cfg.diffraction_model = DiffractionModel::kKnifeEdge;
+  cfg.reflection_diffraction = false;
   const Tracer tracer(scene, cfg);
   const Vec3 tx(-1, -3, 1.5), rx(0.3, 3, 1.5);
   ASSERT_TRUE(scene.segment_blocked(tx, rx));
@@ -208,6 +213,114 @@ TEST(Tracer, WedgeDiffractionInShadow) {
   cfg.diffraction = false;
   const auto off = Tracer(scene, cfg).trace(tx, rx);
   for (const auto& p : off) EXPECT_NE(p.kinds[0], Interaction::kDiffraction);
+}
+
+const TracedPath* find_kinds(const std::vector<TracedPath>& paths,
+                             std::initializer_list<Interaction> kinds);
+
+// Independent restatement of the UTD loss of a horizontal ray (beta0 = 90 deg, E along the
+// vertical edge: soft) at the metal half-wall's corner (0, 0): material in x < 0, 0 < y < 0.1;
+// face 0 = the side y = 0 (angles from -x towards -y), face n = the end x = 0 (n = 1.5).
+double expected_corner_utd_db(const Vec3& source, const Vec3& rx) {
+  auto angle = [](const Vec3& d) {
+    const double a = std::atan2(-d.y(), -d.x());
+    return a < 0 ? a + 2 * kPi : a;
+  };
+  const Vec3 q(0, 0, source.z());
+  const double sp = (q - source).norm(), s = (rx - q).norm();
+  UtdWedge w;
+  w.n = 1.5;
+  w.face0.eta = w.facen.eta = relative_permittivity(Material::kMetal, kF);
+  const double k = 2 * kPi * kF / kSpeedOfLight;
+  const UtdCoefficients d = utd_coefficients(w, angle(rx - q), angle(source - q), kPi / 2, s * sp / (s + sp), k);
+  return -20.0 * std::log10(std::abs(d.soft) * std::sqrt((s + sp) / (s * sp)));
+}
+
+TEST(Tracer, UtdWedgeDiffractionShadowAndLitSide) {
+  const Scene scene = make_scene({{Vec3(-10, 0, 0), Vec3(0, 0.1, 3)}}, Material::kMetal);
+  TracerConfig cfg;
+  ASSERT_EQ(cfg.diffraction_model, DiffractionModel::kUtd);  // the default
+  const Tracer tracer(scene, cfg);
+  const Vec3 tx(-1, -3, 1.5);
+  const Vec3 edge(0, 0, 1.5);
+  // Shadow (no LOS) and lit side (LOS present): a diffracted path at the edge point either way,
+  // with the UTD loss; the lit-side one is far weaker but still detected here.
+  for (const Vec3& rx : {Vec3(0.3, 3, 1.5), Vec3(1.5, 3, 1.5)}) {
+    const auto paths = tracer.trace(tx, rx);
+    const TracedPath* d = find_kinds(paths, {Interaction::kDiffraction});
+    ASSERT_NE(d, nullptr) << rx.transpose();
+    EXPECT_NEAR((d->points[1] - edge).norm(), 0.0, 1e-9);
+    const double len = (edge - tx).norm() + (rx - edge).norm();
+    EXPECT_NEAR(d->length_m, len, 1e-9);
+    const double loss = expected_corner_utd_db(tx, rx);
+    EXPECT_NEAR(d->interaction_loss_db, loss, 1e-6);
+    EXPECT_NEAR(d->snr_db, path_snr_db(cfg.radio, len, loss), 1e-6);
+    EXPECT_NEAR(d->aoa, std::atan2(-rx.y(), -rx.x()), 1e-9);
+    EXPECT_NEAR(d->aod, std::atan2(3.0, 1.0), 1e-9);
+  }
+  const bool lit_has_los = find_kinds(tracer.trace(tx, Vec3(1.5, 3, 1.5)), {}) != nullptr;
+  EXPECT_TRUE(lit_has_los);
+  // The right-angle metal corner loses more than the knife edge in the shadow.
+  const Vec3 rx(0.3, 3, 1.5);
+  const Vec3 dir = (rx - tx).normalized();
+  const double h = ((edge - tx) - (edge - tx).dot(dir) * dir).norm();
+  const double nu = fresnel_kirchhoff_nu(h, (edge - tx).norm(), (rx - edge).norm(), kSpeedOfLight / kF);
+  EXPECT_GT(expected_corner_utd_db(tx, rx), knife_edge_loss_db(nu));
+}
+
+TEST(Tracer, ReflectionAndDiffractionAroundACorner) {
+  // The metal half-wall of the test above, a concrete mirror x = -3 on the Tx side and a
+  // concrete mirror y = 2 on the Rx side (no floor: only these surfaces). Both images lie in
+  // the corner's shadow, away from the metal faces (where the soft field vanishes).
+  TriangleMesh mesh;
+  mesh.add_box(Vec3(-10, 0, 0), Vec3(0, 0.1, 3), Material::kMetal);
+  mesh.add_box(Vec3(-3.2, -8, 0), Vec3(-3, -0.5, 3), Material::kConcrete);
+  mesh.add_box(Vec3(-1.5, 2, 0), Vec3(3, 2.2, 3), Material::kConcrete);
+  const Scene scene(std::move(mesh));
+  const Tracer tracer(scene, TracerConfig{});
+  const Vec3 tx(-1, -3, 1.5), rx(0.6, 0.6, 1.5), edge(0, 0, 1.5);
+  const Complex concrete = relative_permittivity(Material::kConcrete, kF);
+  const auto paths = tracer.trace(tx, rx);
+  {
+    // Tx -> mirror x = -3 -> edge -> Rx: image (-5, -3); the image -> edge line crosses x = -3
+    // at t = 2/5, y = -1.8.
+    const TracedPath* p = find_kinds(paths, {Interaction::kReflection, Interaction::kDiffraction});
+    ASSERT_NE(p, nullptr);
+    const Vec3 img(-5, -3, 1.5), refl(-3, -1.8, 1.5);
+    EXPECT_NEAR((p->points[1] - refl).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((p->points[2] - edge).norm(), 0.0, 1e-9);
+    EXPECT_NEAR(p->length_m, (edge - img).norm() + (rx - edge).norm(), 1e-9);
+    EXPECT_NEAR(p->aod, std::atan2(refl.y() - tx.y(), refl.x() - tx.x()), 1e-9);
+    EXPECT_NEAR(p->aoa, std::atan2(-rx.y(), -rx.x()), 1e-9);
+    // Horizontal: TE at the mirror (incidence angle from its normal x), soft at the edge.
+    const Vec3 k = (refl - tx).normalized();
+    const double refl_db = -20.0 * std::log10(std::abs(fresnel_te(concrete, std::acos(std::abs(k.x())))));
+    EXPECT_NEAR(p->interaction_loss_db, refl_db + expected_corner_utd_db(img, rx), 1e-6);
+    EXPECT_EQ(tracer.faces()[p->ids[0]].material, Material::kConcrete);
+    EXPECT_EQ(p->ids[1], find_kinds(paths, {Interaction::kDiffraction})->ids[0]);
+  }
+  {
+    // Tx -> edge -> mirror y = 2 -> Rx: Rx image (0.6, 3.4); edge -> image crosses y = 2 at
+    // t = 2 / 3.4.
+    const TracedPath* p = find_kinds(paths, {Interaction::kDiffraction, Interaction::kReflection});
+    ASSERT_NE(p, nullptr);
+    const Vec3 img(0.6, 3.4, 1.5), refl(0.6 * 2.0 / 3.4, 2, 1.5);
+    EXPECT_NEAR((p->points[1] - edge).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((p->points[2] - refl).norm(), 0.0, 1e-9);
+    EXPECT_NEAR(p->length_m, (edge - tx).norm() + (img - edge).norm(), 1e-9);
+    EXPECT_NEAR(p->aod, std::atan2(3.0, 1.0), 1e-9);
+    EXPECT_NEAR(p->aoa, std::atan2(refl.y() - rx.y(), refl.x() - rx.x()), 1e-9);
+    const Vec3 k = (refl - edge).normalized();
+    const double refl_db = -20.0 * std::log10(std::abs(fresnel_te(concrete, std::acos(std::abs(k.y())))));
+    EXPECT_NEAR(p->interaction_loss_db, expected_corner_utd_db(tx, img) + refl_db, 1e-6);
+  }
+  // Two interactions: 2+-NLOS if they were the only detected paths; switched off they vanish.
+  TracerConfig cfg;
+  cfg.reflection_diffraction = false;
+  const auto off = Tracer(scene, cfg).trace(tx, rx);
+  EXPECT_EQ(find_kinds(off, {Interaction::kReflection, Interaction::kDiffraction}), nullptr);
+  EXPECT_EQ(find_kinds(off, {Interaction::kDiffraction, Interaction::kReflection}), nullptr);
+  EXPECT_NE(find_kinds(off, {Interaction::kDiffraction}), nullptr);
 }
 
 TracedPath fake(int n, double snr) {

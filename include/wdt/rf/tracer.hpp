@@ -1,7 +1,8 @@
 #pragma once
 /// The ray tracer (docs/physics.md): LOS, specular reflections up to max_depth,
-/// transmission through wall slabs (up to max_transmissions per path) and first-order diffraction at vertical wedge edges (ITU-R P.526 knife-edge loss), on the
-/// scene's triangles through Embree. Candidate interaction sequences come from shooting-and-
+/// transmission through wall slabs (up to max_transmissions per path), first-order diffraction at
+/// vertical wedge edges (UTD, or the ITU-R P.526 knife edge as an option) and the 2-interaction
+/// reflection-then-diffraction / diffraction-then-reflection paths, on the scene's triangles through Embree. Candidate interaction sequences come from shooting-and-
 /// bouncing rays (Fibonacci sphere) with reception spheres around each receiver; every candidate
 /// is refined by the image method into an exact path whose segments are all checked for
 /// occlusion. World frame, metres, radians, seconds, dB.
@@ -25,11 +26,23 @@ class Progress;
 /// Deepest reflection order the tracer supports (max_depth is validated against it).
 inline constexpr int kMaxTraceDepth = 6;
 
+/// Loss model of diffracted paths (docs/physics.md, "Diffraction").
+enum class DiffractionModel : std::uint8_t {
+  /// Kouyoumjian-Pathak UTD with Luebbers' lossy faces, shadow and lit side (default).
+  kUtd = 0,
+  /// ITU-R P.526 single knife edge J(nu), geometric shadow only (the former model).
+  kKnifeEdge = 1,
+};
+
 /// Tracer settings. Part of the field cache key: change any field and cached fields are stale.
 struct TracerConfig {
   RadioConfig radio;
   int max_depth = 3;              ///< maximum number of specular reflections per path (0..6)
   bool diffraction = true;        ///< first-order diffraction at vertical wedge edges
+  DiffractionModel diffraction_model = DiffractionModel::kUtd;
+  /// With diffraction: also Tx -> face -> edge -> Rx and Tx -> edge -> face -> Rx paths (image
+  /// method; candidate faces bounded per edge, see docs/physics.md).
+  bool reflection_diffraction = true;
   /// Transmission through slabs (wall boxes: enter one face, leave the parallel opposite face)
   /// with the P.2040 slab coefficient; each penetration is one interaction. On by default (see
   /// docs/physics.md).
@@ -59,6 +72,8 @@ struct PlanarFace {
 struct WedgeEdge {
   Vec3 a{0, 0, 0}, b{0, 0, 0};    ///< end points, m
   Vec3 n1{1, 0, 0}, n2{0, 1, 0};  ///< outward unit normals of the two faces
+  std::uint32_t f1 = 0, f2 = 0;   ///< planar face ids of the two faces (their materials: UTD)
+  double interior_angle = 0.0;    ///< angle inside the material between the faces, rad (0..pi)
 };
 
 /// One exact propagation path.
