@@ -33,6 +33,8 @@ int run(int argc, char** argv) {
   wdt::TracerConfig cfg;
   bool no_diffraction = false;
   bool no_transmission = false;
+  bool no_reflection_diffraction = false;
+  std::string diffraction_model = "utd";
   app.add_option("map", map, "map name (A..U) or path to a map .yaml")->required();
   app.add_option("--maps-dir", maps_dir, "folder of map files")->capture_default_str();
   app.add_option("--target", target, "target id (1-based; default 1)");
@@ -43,6 +45,10 @@ int run(int argc, char** argv) {
   app.add_option("--depth", cfg.max_depth, "maximum reflections per path")->capture_default_str();
   app.add_option("--rays", cfg.rays, "SBR rays from the Tx")->capture_default_str();
   app.add_flag("--no-diffraction", no_diffraction, "leave out wedge diffraction");
+  app.add_option("--diffraction-model", diffraction_model, "utd (UTD, shadow and lit side) or knife_edge (P.526, shadow only)")
+      ->capture_default_str();
+  app.add_flag("--no-reflection-diffraction", no_reflection_diffraction,
+               "leave out reflection-then-diffraction and diffraction-then-reflection paths");
   app.add_flag("--no-transmission", no_transmission, "leave out transmission through walls");
   app.add_option("--max-transmissions", cfg.max_transmissions, "maximum wall penetrations per path")
       ->capture_default_str();
@@ -52,6 +58,10 @@ int run(int argc, char** argv) {
     return app.exit(e);
   }
   cfg.diffraction = !no_diffraction;
+  if (diffraction_model != "utd" && diffraction_model != "knife_edge")
+    throw wdt::Error("--diffraction-model must be utd or knife_edge, got '" + diffraction_model + "'");
+  cfg.diffraction_model = diffraction_model == "knife_edge" ? wdt::DiffractionModel::kKnifeEdge : wdt::DiffractionModel::kUtd;
+  cfg.reflection_diffraction = !no_reflection_diffraction;
   cfg.transmission = !no_transmission;
   cfg.validate();
   if (all && target != 0) throw wdt::Error("--target and --all exclude each other");
