@@ -87,12 +87,19 @@ BENCHMARK(BM_RawIntersect1);
 
 // A full field: depth 3 + diffraction, default settings, on `threads` threads. Reports the
 // tracer's Embree queries per second (rays_per_s, all threads; rays_per_s_per_thread) and the
-// time per field.
+// time per field. Second argument: 0 = defaults (UTD, reflection + diffraction paths), 1 = the
+// former diffraction model (knife edge in the shadow only, no reflection + diffraction), the
+// baseline of the UTD's cost in the same run.
 void BM_FullField(benchmark::State& state) {
   const BenchScene& b = bench_scene();
   const auto threads = static_cast<std::size_t>(state.range(0));
   wdt::ThreadPool pool(threads);
-  const wdt::Tracer tracer(b.scene, wdt::TracerConfig{});
+  wdt::TracerConfig cfg;
+  if (state.range(1) == 1) {
+    cfg.diffraction_model = wdt::DiffractionModel::kKnifeEdge;
+    cfg.reflection_diffraction = false;
+  }
+  const wdt::Tracer tracer(b.scene, cfg);
   wdt::TraceCounters counters;
   std::size_t fields = 0;
   for (auto _ : state) {
@@ -109,7 +116,14 @@ void BM_FullField(benchmark::State& state) {
   state.counters["cells"] = static_cast<double>(b.grid.free_count());
   state.SetLabel(b.name);
 }
-BENCHMARK(BM_FullField)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_FullField)
+    ->ArgNames({"threads", "knife_edge"})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 }  // namespace
 

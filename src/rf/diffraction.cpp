@@ -11,6 +11,7 @@ namespace wdt {
 namespace {
 
 constexpr Complex kJ{0.0, 1.0};
+const Complex kE4{std::sqrt(0.5), std::sqrt(0.5)};  // e^{j pi/4}
 
 /// Continued fraction of Numerical Recipes' frenel() for |x| > 1.5: returns h such that
 /// C + jS = (1 + j)/2 (1 - e^{j pi x^2 / 2} h).
@@ -67,24 +68,39 @@ Complex cot_term(double n, int sign, double b, double kl) {
   const double s = sign;
   const double big_n = std::round((b + s * kPi) / (2.0 * kPi * n));
   const double eps = kPi + s * (b - 2.0 * kPi * n * big_n);  // 0 on the boundary
-  const Complex e4 = std::exp(Complex(0.0, kPi / 4.0));
   if (std::abs(eps) < 1e-9) {
     const double sg = eps > 0 ? 1.0 : eps < 0 ? -1.0 : 0.0;
-    return n * (std::sqrt(2.0 * kPi * kl) * sg - 2.0 * kl * eps * e4) * e4;
+    return n * (std::sqrt(2.0 * kPi * kl) * sg - 2.0 * kl * eps * kE4) * kE4;
   }
   const double c = std::cos(0.5 * (2.0 * kPi * n * big_n - b));
   const double arg = (kPi + s * b) / (2.0 * n);
   return std::cos(arg) / std::sin(arg) * utd_transition(kl * 2.0 * c * c);
 }
 
-/// Incidence angle from the normal of a ray at grazing angle psi to a face (Luebbers' R0 / Rn
-/// arguments), folded into [0, pi/2] for rays that do not illuminate the face's front.
-double incidence_from_grazing(double psi) { return std::min(std::abs(0.5 * kPi - psi), 0.5 * kPi); }
+/// |cot_term| bounded with |F(x)| <= min(1, sqrt(pi x)) (tested): no Fresnel integral.
+double cot_term_bound(double n, int sign, double b, double kl) {
+  const double s = sign;
+  const double big_n = std::round((b + s * kPi) / (2.0 * kPi * n));
+  const double eps = kPi + s * (b - 2.0 * kPi * n * big_n);
+  if (std::abs(eps) < 1e-9) return n * (std::sqrt(2.0 * kPi * kl) + 2.0 * kl * std::abs(eps));
+  const double c = std::cos(0.5 * (2.0 * kPi * n * big_n - b));
+  const double arg = (kPi + s * b) / (2.0 * n);
+  return std::abs(std::cos(arg) / std::sin(arg)) * std::min(1.0, std::sqrt(kPi * kl * 2.0 * c * c));
+}
 
-Complex reflection_factor(const WedgeFace& f, double psi, bool soft) {
-  if (f.perfect) return soft ? -1.0 : 1.0;
-  const double theta = incidence_from_grazing(psi);
-  return soft ? fresnel_te(f.eta, theta) : fresnel_tm(f.eta, theta);
+/// Luebbers' reflection factors of a face at grazing angle psi: fresnel_te (soft) and fresnel_tm
+/// (hard) at the incidence angle theta = |pi/2 - psi| from the normal (folded into [0, pi/2] for
+/// rays that do not illuminate the face's front). The same formulas as materials.hpp, sharing
+/// the square root: cos t = |sin psi|, sin^2 t = cos^2 psi.
+struct FacePair {
+  Complex soft, hard;
+};
+FacePair reflection_factors(const WedgeFace& f, double psi) {
+  if (f.perfect) return {-1.0, 1.0};
+  const double theta = std::min(std::abs(0.5 * kPi - psi), 0.5 * kPi);
+  const double c = std::cos(theta), s2 = 1.0 - c * c;
+  const Complex root = std::sqrt(f.eta - s2);
+  return {(c - root) / (c + root), (f.eta * c - root) / (f.eta * c + root)};
 }
 
 }  // namespace
@@ -122,18 +138,25 @@ UtdCoefficients utd_coefficients(const UtdWedge& w, double phi, double phi_p, do
                                  double distance_param, double k) {
   const double n = w.n;
   const double kl = k * distance_param;
-  const Complex pre = -std::exp(Complex(0.0, -kPi / 4.0)) /
-                      (2.0 * n * std::sqrt(2.0 * kPi * k) * std::sin(beta0));
+  const Complex pre = -std::conj(kE4) / (2.0 * n * std::sqrt(2.0 * kPi * k) * std::sin(beta0));
   const double bm = phi - phi_p, bp = phi + phi_p;
   const Complex incident = cot_term(n, +1, bm, kl) + cot_term(n, -1, bm, kl);
   const Complex refl0 = cot_term(n, -1, bp, kl), refln = cot_term(n, +1, bp, kl);
   const double psi0 = phi_p, psin = n * kPi - phi;  // Luebbers' grazing angles
+  const FacePair r0 = reflection_factors(w.face0, psi0), rn = reflection_factors(w.facen, psin);
   UtdCoefficients d;
-  d.soft = pre * (incident + reflection_factor(w.face0, psi0, true) * refl0 +
-                  reflection_factor(w.facen, psin, true) * refln);
-  d.hard = pre * (incident + reflection_factor(w.face0, psi0, false) * refl0 +
-                  reflection_factor(w.facen, psin, false) * refln);
+  d.soft = pre * (incident + r0.soft * refl0 + rn.soft * refln);
+  d.hard = pre * (incident + r0.hard * refl0 + rn.hard * refln);
   return d;
+}
+
+double utd_coefficient_bound(double n, double phi, double phi_p, double beta0, double distance_param,
+                             double k) {
+  const double kl = k * distance_param;
+  const double bm = phi - phi_p, bp = phi + phi_p;
+  const double sum = cot_term_bound(n, +1, bm, kl) + cot_term_bound(n, -1, bm, kl) +
+                     cot_term_bound(n, -1, bp, kl) + cot_term_bound(n, +1, bp, kl);
+  return sum / (2.0 * n * std::sqrt(2.0 * kPi * k) * std::sin(beta0));
 }
 
 double WedgeFrame::angle(const Vec3& d) const {
@@ -172,7 +195,8 @@ Vec3c diffract_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& k_out, con
 }
 
 bool utd_edge_field(const WedgeFrame& frame, const UtdWedge& wedge, const Vec3& source,
-                    const Vec3& q, const Vec3& observer, const Vec3c& e_in, double k, Vec3c& out) {
+                    const Vec3& q, const Vec3& observer, const Vec3c& e_in, double k, Vec3c& out,
+                    double min_power) {
   const Vec3 din = q - source, dout = observer - q;
   const double sp = din.norm(), s = dout.norm();
   if (sp < 1e-3 || s < 1e-3) return false;
@@ -184,9 +208,14 @@ bool utd_edge_field(const WedgeFrame& frame, const UtdWedge& wedge, const Vec3& 
   if (phi_p > limit || phi > limit) return false;
   const double beta0 = std::asin(std::min(1.0, sin_b0));
   const double l = s * sp * sin_b0 * sin_b0 / (s + sp);
-  const UtdCoefficients d = utd_coefficients(wedge, std::min(phi, frame.n * kPi),
-                                             std::min(phi_p, frame.n * kPi), beta0, l, k);
-  out = diffract_field(e_in, k_in, k_out, frame.edge, d.soft, d.hard) * std::sqrt((s + sp) / (s * sp));
+  const double ph = std::min(phi, frame.n * kPi), php = std::min(phi_p, frame.n * kPi);
+  const double spread2 = (s + sp) / (s * sp);
+  if (min_power > 0.0) {
+    const double b = utd_coefficient_bound(wedge.n, ph, php, beta0, l, k);
+    if (b * b * spread2 * e_in.squaredNorm() < min_power) return false;
+  }
+  const UtdCoefficients d = utd_coefficients(wedge, ph, php, beta0, l, k);
+  out = diffract_field(e_in, k_in, k_out, frame.edge, d.soft, d.hard) * std::sqrt(spread2);
   return true;
 }
 

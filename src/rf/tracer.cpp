@@ -167,9 +167,13 @@ struct Tracer::Impl {
   }
   bool keller_point(const WedgeEdge& e, const Vec3& a, const Vec3& b, Vec3& q) const;
   bool edge_field(std::uint32_t edge_id, const Vec3& source, const Vec3& q, const Vec3& observer,
-                  const Vec3c& e_in, Vec3c& out) const;
+                  const Vec3c& e_in, Vec3c& out, double min_power = 0.0) const;
   bool detectable(double length, double loss_db) const {
     return path_snr_db(config.radio, length, loss_db) >= config.radio.detection_snr_db;
+  }
+  /// |E|^2 (relative to free space) a path of this unfolded length needs to be detected.
+  double detectable_power(double length) const {
+    return std::pow(10.0, (config.radio.detection_snr_db - path_snr_db(config.radio, length, 0.0)) / 10.0);
   }
   bool hits_face_at(const Vec3& from, const Vec3& p, std::uint32_t face, std::uint64_t& checks) const;
   bool diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_id, TracedPath& path,
@@ -733,10 +737,11 @@ bool Tracer::Impl::keller_point(const WedgeEdge& e, const Vec3& a, const Vec3& b
 }
 
 bool Tracer::Impl::edge_field(std::uint32_t edge_id, const Vec3& source, const Vec3& q,
-                              const Vec3& observer, const Vec3c& e_in, Vec3c& out) const {
+                              const Vec3& observer, const Vec3c& e_in, Vec3c& out,
+                              double min_power) const {
   if (config.diffraction_model == DiffractionModel::kUtd)
     return utd_edge_field(edge_frames[edge_id], edge_utd[edge_id], source, q, observer, e_in,
-                          2.0 * kPi / config.radio.wavelength_m(), out);
+                          2.0 * kPi / config.radio.wavelength_m(), out, min_power);
   // Knife edge: only in the wedge's geometric shadow (the direct line passes through the wedge).
   const WedgeEdge& e = edges[edge_id];
   const Vec3 dl = observer - source;
@@ -765,14 +770,18 @@ bool Tracer::Impl::diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_i
   Vec3 q;
   if (!keller_point(edges[edge_id], tx, rx, q)) return false;
   const Vec3 k_in = (q - tx).normalized();
+  // UTD paths exist on the lit side too: skip the Embree checks (and, by a bound, the full
+  // coefficient) of undetectable ones.
+  const bool utd = config.diffraction_model == DiffractionModel::kUtd;
+  const double len = (q - tx).norm() + (rx - q).norm();
   Vec3c e;
-  if (!edge_field(edge_id, tx, q, rx, vertical_polarisation(k_in).cast<Complex>(), e)) return false;
+  if (!edge_field(edge_id, tx, q, rx, vertical_polarisation(k_in).cast<Complex>(), e,
+                  utd ? detectable_power(len) : 0.0))
+    return false;
   const double power = e.squaredNorm();
   if (!(power > 0.0)) return false;
   const double loss = -10.0 * std::log10(power);
-  // UTD paths exist on the lit side too: skip the Embree checks of undetectable ones.
-  const bool utd = config.diffraction_model == DiffractionModel::kUtd;
-  if (utd && !detectable((q - tx).norm() + (rx - q).norm(), loss)) return false;
+  if (utd && !detectable(len, loss)) return false;
   const Vec3 q_air = q + edge_push[edge_id];
   checks += 1;
   if (blocked(tx, q_air)) return false;
@@ -812,12 +821,13 @@ bool Tracer::Impl::reflect_diffract(const Vec3& tx, const Vec3& rx, EdgeFace ef,
   const Vec3 k0 = (p - tx).normalized();
   const Vec3c e1 = reflect_field(vertical_polarisation(k0).cast<Complex>(), k0, pf.normal,
                                  eta[static_cast<std::size_t>(pf.material)]);
+  const double len = (q - img).norm() + (rx - q).norm();
   Vec3c e2;
-  if (!edge_field(ef.edge, img, q, rx, e1, e2)) return false;
+  if (!edge_field(ef.edge, img, q, rx, e1, e2, detectable_power(len))) return false;
   const double power = e2.squaredNorm();
   if (!(power > 0.0)) return false;
   const double loss = -10.0 * std::log10(power);
-  if (!detectable((q - img).norm() + (rx - q).norm(), loss)) return false;
+  if (!detectable(len, loss)) return false;
   const Vec3 q_air = q + edge_push[ef.edge];
   if (!hits_face_at(tx, p, ef.face, checks)) return false;
   ++checks;
@@ -853,14 +863,16 @@ bool Tracer::Impl::diffract_reflect(const Vec3& tx, const Vec3& rx, EdgeFace ef,
   const Vec3 p = q + dq / (dq + dr) * (img - q);
   if (!in_box(face_boxes[ef.face], p, kHitTol)) return false;
   const Vec3 k_in = (q - tx).normalized();
-  Vec3c e1;
-  if (!edge_field(ef.edge, tx, q, img, vertical_polarisation(k_in).cast<Complex>(), e1)) return false;
+  const double len = (q - tx).norm() + (img - q).norm();
+  Vec3c e1;  // the reflection after it loses power (|R| <= 1): the same bound holds
+  if (!edge_field(ef.edge, tx, q, img, vertical_polarisation(k_in).cast<Complex>(), e1, detectable_power(len)))
+    return false;
   const Vec3c e2 = reflect_field(e1, (img - q).normalized(), pf.normal,
                                  eta[static_cast<std::size_t>(pf.material)]);
   const double power = e2.squaredNorm();
   if (!(power > 0.0)) return false;
   const double loss = -10.0 * std::log10(power);
-  if (!detectable((q - tx).norm() + (img - q).norm(), loss)) return false;
+  if (!detectable(len, loss)) return false;
   const Vec3 q_air = q + edge_push[ef.edge];
   ++checks;
   if (blocked(tx, q_air)) return false;

@@ -59,6 +59,14 @@ TEST(Fresnel, TransitionFunctionAsymptotes) {
   EXPECT_EQ(utd_transition(0.0), Complex(0.0, 0.0));
 }
 
+TEST(Fresnel, TransitionFunctionBoundUsedForRejection) {
+  // utd_coefficient_bound() relies on |F(x)| <= min(1, sqrt(pi x)) for every x >= 0.
+  for (int i = 0; i <= 4000; ++i) {
+    const double x = std::pow(10.0, -10.0 + 20.0 * i / 4000.0);
+    EXPECT_LE(std::abs(utd_transition(x)), std::min(1.0, std::sqrt(kPi * x)) * (1.0 + 1e-12)) << x;
+  }
+}
+
 TEST(Wedge, FrameOfABoxCorner) {
   // Box corner at the origin, material in x < 0, y < 0: faces x = 0 (normal +x), y = 0 (+y).
   const WedgeFrame f = make_wedge_frame(Vec3(0, 0, 2), Vec3(1, 0, 0), Vec3(0, 1, 0));
@@ -221,6 +229,22 @@ TEST(Utd, NoRayInsideTheWedgeOrAlongTheEdge) {
   EXPECT_FALSE(utd_edge_field(sc.frame, sc.wedge, sc.src(), Vec3::Zero(), Vec3(1, -1, 0), Vec3c(0, 0, 1), kK, out));
   // Along the edge (caustic of the Keller cone): none either.
   EXPECT_FALSE(utd_edge_field(sc.frame, sc.wedge, Vec3(0, 0, -2), Vec3::Zero(), Vec3(0, 0, 3), Vec3c(1, 0, 0), kK, out));
+}
+
+TEST(Utd, CoefficientBoundHoldsEverywhere) {
+  // The bound is >= |D_s|, |D_h| for perfect and lossy faces at any angles, near boundaries too.
+  UtdWedge lossy;
+  lossy.n = 1.5;
+  lossy.face0.eta = lossy.facen.eta = relative_permittivity(Material::kPlasterboard, kF);
+  for (const UtdWedge& w : {perfect(1.5), perfect(2.0), lossy})
+    for (int i = 0; i <= 60; ++i)
+      for (int j = 0; j <= 60; ++j)
+        for (const double l : {0.01, 1.0, 30.0}) {
+          const double phi = w.n * kPi * i / 60.0, phip = w.n * kPi * j / 60.0;
+          const UtdCoefficients d = utd_coefficients(w, phi, phip, 0.4 * kPi, l, kK);
+          const double b = utd_coefficient_bound(w.n, phi, phip, 0.4 * kPi, l, kK);
+          EXPECT_LE(std::max(std::abs(d.soft), std::abs(d.hard)), b * (1.0 + 1e-9)) << phi << " " << phip;
+        }
 }
 
 }  // namespace

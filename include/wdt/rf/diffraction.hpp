@@ -57,6 +57,12 @@ struct UtdCoefficients {
 UtdCoefficients utd_coefficients(const UtdWedge& wedge, double phi, double phi_p, double beta0,
                                  double distance_param, double k);
 
+/// An upper bound of max(|D_s|, |D_h|) for any passive faces (|R0|, |Rn| <= 1), from
+/// |F(x)| <= min(1, sqrt(pi x)): the four cotangents and a+- only, no Fresnel integral. For
+/// rejecting undetectable rays before the full coefficient.
+double utd_coefficient_bound(double n, double phi, double phi_p, double beta0, double distance_param,
+                             double k);
+
 /// Orientation of a wedge: the unit edge direction, the unit direction along face 0 away from
 /// the edge and face 0's outward normal (angles run from face0_dir towards normal0).
 struct WedgeFrame {
@@ -86,8 +92,9 @@ Vec3c diffract_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& k_out, con
 /// from E^d = E^i(Q) D sqrt(s' / (s (s + s'))) e^{-jks} with E^i(Q) = e^{-jks'} / s'. e_in is the
 /// incident field at q (unit for a direct ray). Returns false (no diffracted ray) if either end
 /// lies inside the wedge, or at a caustic / grazing incidence along the edge (sin b0 < 1e-3, or
-/// s, s' < 1 mm).
+/// s, s' < 1 mm), or if utd_coefficient_bound() proves |E|^2 < min_power (0: never).
 bool utd_edge_field(const WedgeFrame& frame, const UtdWedge& wedge, const Vec3& source,
-                    const Vec3& q, const Vec3& observer, const Vec3c& e_in, double k, Vec3c& out);
+                    const Vec3& q, const Vec3& observer, const Vec3c& e_in, double k, Vec3c& out,
+                    double min_power = 0.0);
 
 }  // namespace wdt
