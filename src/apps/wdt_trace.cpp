@@ -45,7 +45,8 @@ int run(int argc, char** argv) {
   app.add_option("--depth", cfg.max_depth, "maximum reflections per path")->capture_default_str();
   app.add_option("--rays", cfg.rays, "SBR rays from the Tx")->capture_default_str();
   app.add_flag("--no-diffraction", no_diffraction, "leave out wedge diffraction");
-  app.add_option("--diffraction-model", diffraction_model, "utd (UTD, shadow and lit side) or knife_edge (P.526, shadow only)")
+  app.add_option("--diffraction-model", diffraction_model,
+                 "utd (UTD, shadow and lit side) or knife_edge (P.526, shadow only)")
       ->capture_default_str();
   app.add_flag("--no-reflection-diffraction", no_reflection_diffraction,
                "leave out reflection-then-diffraction and diffraction-then-reflection paths");
@@ -60,7 +61,8 @@ int run(int argc, char** argv) {
   cfg.diffraction = !no_diffraction;
   if (diffraction_model != "utd" && diffraction_model != "knife_edge")
     throw wdt::Error("--diffraction-model must be utd or knife_edge, got '" + diffraction_model + "'");
-  cfg.diffraction_model = diffraction_model == "knife_edge" ? wdt::DiffractionModel::kKnifeEdge : wdt::DiffractionModel::kUtd;
+  cfg.diffraction_model = diffraction_model == "knife_edge" ? wdt::DiffractionModel::kKnifeEdge
+                                                            : wdt::DiffractionModel::kUtd;
   cfg.reflection_diffraction = !no_reflection_diffraction;
   cfg.transmission = !no_transmission;
   cfg.validate();

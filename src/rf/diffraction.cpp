@@ -183,8 +183,8 @@ WedgeFrame make_wedge_frame(const Vec3& edge, const Vec3& normal1, const Vec3& n
   return f;
 }
 
-Vec3c diffract_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& k_out, const Vec3& edge,
-                     Complex soft, Complex hard) {
+Vec3c diffract_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& k_out, const Vec3& edge, Complex soft,
+                     Complex hard) {
   const Vec3 phi_in = -edge.cross(k_in).normalized();
   const Vec3 beta_in = k_in.cross(phi_in);
   const Vec3 phi_out = edge.cross(k_out).normalized();
@@ -194,9 +194,8 @@ Vec3c diffract_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& k_out, con
   return -soft * eb * beta_out.cast<Complex>() - hard * ep * phi_out.cast<Complex>();
 }
 
-bool utd_edge_field(const WedgeFrame& frame, const UtdWedge& wedge, const Vec3& source,
-                    const Vec3& q, const Vec3& observer, const Vec3c& e_in, double k, Vec3c& out,
-                    double min_power) {
+bool utd_edge_field(const WedgeFrame& frame, const UtdWedge& wedge, const Vec3& source, const Vec3& q,
+                    const Vec3& observer, const Vec3c& e_in, double k, Vec3c& out, double min_power) {
   const Vec3 din = q - source, dout = observer - q;
   const double sp = din.norm(), s = dout.norm();
   if (sp < 1e-3 || s < 1e-3) return false;

@@ -338,7 +338,8 @@ void Tracer::Impl::build_edge_models() {
   face_boxes.assign(faces.size(), Aabb3{});
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k)
-      face_boxes[tri_face[t]].extend(mesh.vertices[static_cast<std::size_t>(mesh.triangles[t][k])].cast<double>());
+      face_boxes[tri_face[t]].extend(
+          mesh.vertices[static_cast<std::size_t>(mesh.triangles[t][k])].cast<double>());
   for (const WedgeEdge& e : edges) {
     edge_frames.push_back(make_wedge_frame(e.b - e.a, e.n1, e.n2));
     UtdWedge w;
@@ -865,7 +866,8 @@ bool Tracer::Impl::diffract_reflect(const Vec3& tx, const Vec3& rx, EdgeFace ef,
   const Vec3 k_in = (q - tx).normalized();
   const double len = (q - tx).norm() + (img - q).norm();
   Vec3c e1;  // the reflection after it loses power (|R| <= 1): the same bound holds
-  if (!edge_field(ef.edge, tx, q, img, vertical_polarisation(k_in).cast<Complex>(), e1, detectable_power(len)))
+  if (!edge_field(ef.edge, tx, q, img, vertical_polarisation(k_in).cast<Complex>(), e1,
+                  detectable_power(len)))
     return false;
   const Vec3c e2 = reflect_field(e1, (img - q).normalized(), pf.normal,
                                  eta[static_cast<std::size_t>(pf.material)]);

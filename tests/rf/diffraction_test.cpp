@@ -3,13 +3,14 @@
 // region), the half-plane limit against ITU-R P.526's knife-edge asymptote, the 90 deg perfectly
 // conducting wedge against Keller's GTD coefficient, and the continuity of the total field across
 // the shadow and reflection boundaries.
+#include "wdt/rf/diffraction.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
 #include "wdt/core/error.hpp"
-#include "wdt/rf/diffraction.hpp"
 #include "wdt/rf/materials.hpp"
 #include "wdt/rf/radio.hpp"
 
@@ -49,8 +50,8 @@ TEST(Fresnel, TransitionFunctionAsymptotes) {
   }
   // Large argument: F(x) ~ 1 + j/(2x) - 3/(4x^2) - j 15/(8x^3) + 75/(16x^4).
   for (const double x : {50.0, 200.0, 2e4, 2e8}) {  // next term ~ 30/x^5
-    const Complex want = 1.0 + j / (2 * x) - 3.0 / (4 * x * x) - j * 15.0 / (8 * x * x * x) +
-                         75.0 / (16 * x * x * x * x);
+    const Complex want =
+        1.0 + j / (2 * x) - 3.0 / (4 * x * x) - j * 15.0 / (8 * x * x * x) + 75.0 / (16 * x * x * x * x);
     EXPECT_LT(std::abs(utd_transition(x) - want), 1e-6) << x;
   }
   // Continuous across the switch from the series to the continued fraction (z = 1.5).
@@ -170,7 +171,8 @@ struct Scene2d {
   Complex go(double phi, bool soft) const {
     Complex u = 0.0;
     if (phi < kPi + phip) u += spherical((obs(phi) - src()).norm());
-    if (phi < kPi - phip) u += face0_r(phi, soft) * spherical((obs(phi) - Vec3(src().x(), -src().y(), 0)).norm());
+    if (phi < kPi - phip)
+      u += face0_r(phi, soft) * spherical((obs(phi) - Vec3(src().x(), -src().y(), 0)).norm());
     return u;
   }
   Complex diffracted(double phi, bool soft) const {
@@ -182,7 +184,9 @@ struct Scene2d {
     const UtdCoefficients d = utd_coefficients(wedge, phi, phip, 0.5 * kPi, s * sp / (s + sp), kK);
     return d.hard * spherical(sp) * std::sqrt(sp / (s * (s + sp))) * std::exp(Complex(0.0, -kK * s));
   }
-  double total_db(double phi, bool soft) const { return 20.0 * std::log10(std::abs(go(phi, soft) + diffracted(phi, soft))); }
+  double total_db(double phi, bool soft) const {
+    return 20.0 * std::log10(std::abs(go(phi, soft) + diffracted(phi, soft)));
+  }
   double go_db(double phi, bool soft) const { return 20.0 * std::log10(std::abs(go(phi, soft)) + 1e-30); }
 };
 
@@ -224,11 +228,14 @@ TEST(Utd, NoRayInsideTheWedgeOrAlongTheEdge) {
   sc.wedge.face0.eta = sc.wedge.facen.eta = relative_permittivity(Material::kPlasterboard, kF);
   sc.sp = sc.s = 3.0;
   Vec3c out;
-  EXPECT_TRUE(utd_edge_field(sc.frame, sc.wedge, sc.src(), Vec3::Zero(), sc.obs(1.4 * kPi), Vec3c(0, 0, 1), kK, out));
+  EXPECT_TRUE(
+      utd_edge_field(sc.frame, sc.wedge, sc.src(), Vec3::Zero(), sc.obs(1.4 * kPi), Vec3c(0, 0, 1), kK, out));
   // Inside the wedge: no diffracted ray.
-  EXPECT_FALSE(utd_edge_field(sc.frame, sc.wedge, sc.src(), Vec3::Zero(), Vec3(1, -1, 0), Vec3c(0, 0, 1), kK, out));
+  EXPECT_FALSE(
+      utd_edge_field(sc.frame, sc.wedge, sc.src(), Vec3::Zero(), Vec3(1, -1, 0), Vec3c(0, 0, 1), kK, out));
   // Along the edge (caustic of the Keller cone): none either.
-  EXPECT_FALSE(utd_edge_field(sc.frame, sc.wedge, Vec3(0, 0, -2), Vec3::Zero(), Vec3(0, 0, 3), Vec3c(1, 0, 0), kK, out));
+  EXPECT_FALSE(utd_edge_field(sc.frame, sc.wedge, Vec3(0, 0, -2), Vec3::Zero(), Vec3(0, 0, 3), Vec3c(1, 0, 0),
+                              kK, out));
 }
 
 TEST(Utd, CoefficientBoundHoldsEverywhere) {

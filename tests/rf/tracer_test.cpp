@@ -232,7 +232,8 @@ double expected_corner_utd_db(const Vec3& source, const Vec3& rx) {
   w.n = 1.5;
   w.face0.eta = w.facen.eta = relative_permittivity(Material::kMetal, kF);
   const double k = 2 * kPi * kF / kSpeedOfLight;
-  const UtdCoefficients d = utd_coefficients(w, angle(rx - q), angle(source - q), kPi / 2, s * sp / (s + sp), k);
+  const UtdCoefficients d =
+      utd_coefficients(w, angle(rx - q), angle(source - q), kPi / 2, s * sp / (s + sp), k);
   return -20.0 * std::log10(std::abs(d.soft) * std::sqrt((s + sp) / (s * sp)));
 }
 

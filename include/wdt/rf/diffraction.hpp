@@ -22,14 +22,14 @@ Complex utd_transition(double x);
 
 /// Electrical description of one wedge face for Luebbers' reflection factors.
 struct WedgeFace {
-  Complex eta{1.0, 0.0};          ///< complex relative permittivity (ignored if perfect)
-  bool perfect = false;           ///< perfect conductor: R = -1 (soft), +1 (hard)
+  Complex eta{1.0, 0.0};  ///< complex relative permittivity (ignored if perfect)
+  bool perfect = false;   ///< perfect conductor: R = -1 (soft), +1 (hard)
 };
 
 /// A wedge of exterior angle n pi (n = 1 a flat face, 1.5 a right-angle corner, 2 a half-plane).
 struct UtdWedge {
   double n = 1.5;
-  WedgeFace face0, facen;         ///< the face at angle 0 and the face at angle n pi
+  WedgeFace face0, facen;  ///< the face at angle 0 and the face at angle n pi
 };
 
 /// Exterior angle factor n = (2 pi - interior) / pi of a wedge with the given interior angle.
@@ -83,8 +83,8 @@ WedgeFrame make_wedge_frame(const Vec3& edge, const Vec3& normal1, const Vec3& n
 /// edge-fixed basis: phi'^ = -(e x s')/|e x s'|, b0'^ = s' x phi'^, phi^ = (e x s)/|e x s|,
 /// b0^ = s x phi^ (s', s the incident and diffracted unit directions, e the edge):
 /// E_d = -D_s (E_i . b0'^) b0^ - D_h (E_i . phi'^) phi^.
-Vec3c diffract_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& k_out, const Vec3& edge,
-                     Complex soft, Complex hard);
+Vec3c diffract_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& k_out, const Vec3& edge, Complex soft,
+                     Complex hard);
 
 /// The field of a point source's ray source -> q (on the edge) -> observer, relative to the free
 /// field over the unfolded length s' + s (so that -10 log10 |E|^2 is the loss beyond free space
@@ -93,8 +93,7 @@ Vec3c diffract_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& k_out, con
 /// incident field at q (unit for a direct ray). Returns false (no diffracted ray) if either end
 /// lies inside the wedge, or at a caustic / grazing incidence along the edge (sin b0 < 1e-3, or
 /// s, s' < 1 mm), or if utd_coefficient_bound() proves |E|^2 < min_power (0: never).
-bool utd_edge_field(const WedgeFrame& frame, const UtdWedge& wedge, const Vec3& source,
-                    const Vec3& q, const Vec3& observer, const Vec3c& e_in, double k, Vec3c& out,
-                    double min_power = 0.0);
+bool utd_edge_field(const WedgeFrame& frame, const UtdWedge& wedge, const Vec3& source, const Vec3& q,
+                    const Vec3& observer, const Vec3c& e_in, double k, Vec3c& out, double min_power = 0.0);
 
 }  // namespace wdt
