@@ -92,6 +92,8 @@ int run(int argc, char** argv) {
   wdt::TracerConfig cfg;
   bool no_diffraction = false;
   bool no_transmission = false;
+  bool no_reflection_diffraction = false;
+  std::string diffraction_model = "utd";
   bool stats = false;
   std::string table;
   wdt::BoundedOptions bounded;
@@ -109,6 +111,11 @@ int run(int argc, char** argv) {
   bounded.add(app, "--depth", cfg.max_depth, 0, wdt::kMaxTraceDepth, "maximum reflections per path");
   bounded.add(app, "--rays", cfg.rays, 16, 100000000, "SBR rays from the Tx");
   app.add_flag("--no-diffraction", no_diffraction, "leave out wedge diffraction");
+  app.add_option("--diffraction-model", diffraction_model,
+                 "utd (UTD, shadow and lit side) or knife_edge (P.526, shadow only)")
+      ->capture_default_str();
+  app.add_flag("--no-reflection-diffraction", no_reflection_diffraction,
+               "leave out reflection-then-diffraction and diffraction-then-reflection paths");
   app.add_flag("--no-transmission", no_transmission, "leave out transmission through walls");
   bounded.add(app, "--max-transmissions", cfg.max_transmissions, 0, wdt::kMaxTraceDepth,
               "maximum wall penetrations per path");
@@ -116,6 +123,11 @@ int run(int argc, char** argv) {
   bounded.check();
   if (out.empty()) throw wdt::Error("", "--out", "must not be empty (give a folder)");
   cfg.diffraction = !no_diffraction;
+  if (diffraction_model != "utd" && diffraction_model != "knife_edge")
+    throw wdt::Error("", "--diffraction-model", "must be utd or knife_edge (got '" + diffraction_model + "')");
+  cfg.diffraction_model = diffraction_model == "knife_edge" ? wdt::DiffractionModel::kKnifeEdge
+                                                            : wdt::DiffractionModel::kUtd;
+  cfg.reflection_diffraction = !no_reflection_diffraction;
   cfg.transmission = !no_transmission;
   cfg.validate();
   const bool target_given = app.count("--target") > 0;
