@@ -42,11 +42,24 @@ CellState classify_cell(const Scene& scene, const Vec2& c, const FloorGridOption
       if (scene.occluded(p, down, 0.0, span)) return CellState::kObstacle;
     }
   }
+  // Horizontal probes: the spokes and the rim of the 16-gon circumscribed about the robot's disc.
+  // Spokes alone leave gaps between them near the rim where a box corner (or the end of a thin
+  // pane or door leaf) reaches well inside the disc unseen; with the rim, any box that reaches
+  // inside the disc at a probe height crosses a spoke or a rim edge, whatever its thickness
+  // (a box larger than one 22.5 degree sector). The price: geometry up to
+  // robot_radius / cos(pi / 16) (2 % more) from the centre may block the cell.
+  const double rim = o.robot_radius / std::cos(kPi / kRingDirections);
   for (double z : {z_clear + 0.02, 0.5 * (z_clear + z_top), z_top - 0.02}) {
     for (int k = 0; k < kRingDirections; ++k) {
       const double a = 2.0 * kPi * k / kRingDirections;
-      if (scene.occluded(Vec3(c.x(), c.y(), z), Vec3(std::cos(a), std::sin(a), 0), 0.0, o.robot_radius))
-        return CellState::kObstacle;
+      const double b = 2.0 * kPi * (k + 1) / kRingDirections;
+      const Vec3 centre(c.x(), c.y(), z);
+      const Vec3 spoke(std::cos(a), std::sin(a), 0);
+      if (scene.occluded(centre, spoke, 0.0, rim)) return CellState::kObstacle;
+      if (rim <= 0.0) continue;  // a point robot has no rim
+      const Vec3 corner = centre + rim * spoke;
+      const Vec3 edge = rim * Vec3(std::cos(b) - std::cos(a), std::sin(b) - std::sin(a), 0);
+      if (scene.occluded(corner, edge.normalized(), 0.0, edge.norm())) return CellState::kObstacle;
     }
   }
   return CellState::kFree;

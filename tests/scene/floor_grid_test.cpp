@@ -64,6 +64,42 @@ TEST(FloorGrid, RobotRadiusMatters) {
   EXPECT_EQ(grid.free_count(), 16u * 12u - 4u);
 }
 
+TEST(FloorGrid, ThinBoxesBlockEveryCellWithinTheRadiusWhereverTheyLie) {
+  // A glass pane (10 mm), a window pane unit (24 mm) and a door leaf (40 mm), tall and alone on a
+  // floor slab, at many offsets against the cell lattice: every cell whose centre lies within the
+  // robot's radius of the box is blocked (the probes' rim closes the gaps between their spokes),
+  // and every cell beyond the circumscribed probe polygon is free.
+  const FloorGridOptions o;
+  const double rim = o.robot_radius / std::cos(kPi / 16.0);
+  int checked_near = 0;
+  for (double t : {0.010, 0.024, 0.040}) {
+    for (int i = 0; i < 15; ++i) {
+      for (int j = 0; j < 14; ++j) {
+        const Vec2 lo(0.6 + 0.017 * i, 0.5 + 0.019 * j);
+        const Vec2 hi = lo + Vec2(t, 0.9);
+        TriangleMesh mesh;
+        mesh.add_box(Vec3(-0.5, -0.5, -0.2), Vec3(2.5, 2.5, 0.0), Material::kConcrete);
+        mesh.add_box(Vec3(lo.x(), lo.y(), 0.0), Vec3(hi.x(), hi.y(), 2.0), Material::kWoodDoor);
+        const FloorGrid grid = FloorGrid::build(Scene(std::move(mesh)), o);
+        for (int iy = 0; iy < grid.spec().height; ++iy)
+          for (int ix = 0; ix < grid.spec().width; ++ix) {
+            const Vec2 c = grid.spec().center({ix, iy});
+            if (c.x() < -0.4 || c.x() > 2.4 || c.y() < -0.4 || c.y() > 2.4) continue;  // slab edge
+            const double d = rect_distance(c, lo, hi);
+            if (d < o.robot_radius) {
+              ++checked_near;
+              EXPECT_FALSE(grid.free(GridIndex{ix, iy})) << "t " << t << " box at " << lo.transpose() << ": cell "
+                                                         << c.transpose() << " at " << d << " m is free";
+            } else if (d > rim + 1e-6) {
+              EXPECT_TRUE(grid.free(GridIndex{ix, iy})) << "t " << t << ": cell " << c.transpose() << " at " << d;
+            }
+          }
+      }
+    }
+  }
+  EXPECT_GT(checked_near, 3 * 15 * 14 * 4);  // the sweep did test near cells
+}
+
 TEST(FloorGrid, ReachabilityAndSegments) {
   // A 6 x 3 grid with a wall column at ix = 3 except a gap at iy = 2.
   GridSpec spec;

@@ -2,6 +2,9 @@
 /// The floor grid: 2D occupancy truth at robot height, derived by casting rays against the mesh
 /// (so any user mesh gets one). A cell is free when a floor surface lies under its centre and no
 /// geometry lies within the robot's radius between the floor clearance and the robot's height.
+/// Horizontal probes run along the spokes and the rim of the 16-gon circumscribed about the robot's
+/// disc, so every box reaching inside the disc is seen, however thin (a 10 mm glass pane, a 40 mm
+/// door leaf); geometry between the radius and the 16-gon (at most 2 % farther) may block too.
 #include <cstdint>
 #include <optional>
 #include <vector>
