@@ -62,8 +62,10 @@ class Reader {
     const std::string name = text(n, field);
     auto m = material_from_name(name);
     if (!m) {
-      fail(field, "unknown material '" + name +
-                      "' (known: concrete, brick, plasterboard, wood, glass, ceiling_board, metal)");
+      std::string known;
+      for (int i = 0; i < kMaterialCount; ++i)
+        known += (i ? ", " : "") + std::string(material_name(static_cast<Material>(i)));
+      fail(field, "unknown material '" + name + "' (known: " + known + ")");
     }
     return *m;
   }
