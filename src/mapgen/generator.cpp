@@ -115,8 +115,8 @@ struct Edge {
   bool vline = false;  // the shared boundary is the line x = coord (else y = coord)
   int coord = 0, s0 = 0, s1 = 0;
   bool open = false;
-  Material material = Material::kPlasterboard;
-  int thickness = 100;
+  Material material = Material::kDrywallPartition;
+  int thickness = MapgenLimits::kPartition;
   std::vector<std::pair<int, int>> doors;  // [d0, d1] along the line
   int length() const { return s1 - s0; }
 };
@@ -303,6 +303,7 @@ class Builder {
     raster_.init(out_.boxes, l_.blocks);
     for (const MapBox& b : out_.boxes) raster_.mark(b, 1);
     if (!raster_.connected()) return false;
+    door_leaves();
     partitions();
     furniture();
     return start_and_targets();
@@ -313,21 +314,23 @@ class Builder {
   bool doors() {
     edges_ = adjacency(l_.spaces);
     const auto& sp = l_.spaces;
-    std::map<std::pair<bool, int>, Material> line_material;
     for (Edge& e : edges_) {
       const Space& a = sp[static_cast<std::size_t>(e.i)];
       const Space& b = sp[static_cast<std::size_t>(e.j)];
       e.open = a.circulation && b.circulation;
       if (e.open) continue;
-      // One material per wall line, so a corridor wall is one material along its length.
-      auto key = std::make_pair(e.vline, e.coord);
-      auto it = line_material.find(key);
-      if (it == line_material.end())
-        it = line_material.emplace(key, chance(rng_, l_.p_brick) ? Material::kBrick : Material::kPlasterboard).first;
-      e.material = it->second;
+      // As built: stud partitions between rooms, masonry where the building needs it (around a
+      // core, between dwellings and from a dwelling to the common hallway), glazing on the
+      // circulation side of glass-fronted rooms.
       const bool glass = (a.circulation && b.glass_front) || (b.circulation && a.glass_front);
-      if (glass) e.material = Material::kGlass;
-      e.thickness = e.material == Material::kBrick ? 200 : 100;
+      const bool masonry = a.core || b.core || a.unit != b.unit;
+      if (glass) {
+        e.material = Material::kSingleGlazing;
+        e.thickness = MapgenLimits::kSingleGlazingPane;
+      } else if (masonry) {
+        e.material = Material::kBrick;
+        e.thickness = MapgenLimits::kMasonry;
+      }
     }
     UnionFind uf(sp.size());
     for (const Edge& e : edges_)
@@ -363,8 +366,10 @@ class Builder {
       const double p = (a.circulation || b.circulation) ? 0.1 : l_.p_extra_door;
       if (chance(rng_, p)) place_door(e, rng_);
     }
-    for (const Edge& e : edges_) {
+    for (std::size_t k = 0; k < edges_.size(); ++k) {
+      const Edge& e = edges_[k];
       for (const auto& [d0, d1] : e.doors) {
+        door_edges_.emplace_back(k, d0);
         MapDoor d;
         d.along_x = !e.vline;
         d.width = d1 - d0;
@@ -559,10 +564,68 @@ class Builder {
       case PieceKind::kLintel: box_of(p, p.thickness, MapgenLimits::kDoorHeight, top, p.material, BoxKind::kLintel); break;
       case PieceKind::kWindow:
         box_of(p, p.thickness, 0, kSill, p.material, BoxKind::kWall);
-        box_of(p, 100, kSill, MapgenLimits::kDoorHeight, Material::kGlass, BoxKind::kWindowGlass);
+        box_of(p, MapgenLimits::kDoubleGlazingPane, kSill, MapgenLimits::kDoorHeight, Material::kDoubleGlazing,
+               BoxKind::kWindowGlass);
         box_of(p, p.thickness, MapgenLimits::kDoorHeight, top, p.material, BoxKind::kWall);
         break;
     }
+  }
+
+  // ---- door leaves ------------------------------------------------------------------------
+  /// A leaf for every doorway into a room: open at 90 degrees inside the room, hinged at one
+  /// jamb, as wide as the opening, beside it so the clear width stays. Tried in the room(s) and at
+  /// both jambs in a seeded order; kept only where it is clear of the other doorways and leaves,
+  /// leaves a passage to the far wall and keeps the floor connected. Otherwise a bare doorway.
+  void door_leaves() {
+    const std::size_t n_doors = out_.doors.size();
+    for (std::size_t k = 0; k < n_doors; ++k) {
+      const Edge& e = edges_[door_edges_[k].first];
+      const int d0 = door_edges_[k].second, w = out_.doors[k].width;
+      std::vector<int> rooms;
+      for (int si : {e.i, e.j})
+        if (!l_.spaces[static_cast<std::size_t>(si)].circulation) rooms.push_back(si);
+      if (rooms.size() == 2 && chance(rng_, 0.5)) std::swap(rooms[0], rooms[1]);
+      const bool d0_first = chance(rng_, 0.5);
+      for (int si : rooms) {
+        bool placed = false;
+        for (bool at_d0 : {d0_first, !d0_first}) {
+          if (try_leaf(k, e, l_.spaces[static_cast<std::size_t>(si)].r, d0, w, at_d0)) {
+            placed = true;
+            break;
+          }
+        }
+        if (placed) break;
+      }
+    }
+  }
+
+  bool try_leaf(std::size_t door, const Edge& e, const MapRect& room, int d0, int w, bool at_d0) {
+    constexpr int kPassage = 900;  // mm from the leaf's free edge to the room's far wall line
+    constexpr int kClear = 300;    // mm kept between the leaf and other doorways, leaves, furniture
+    const int leaf = MapgenLimits::kDoorLeaf;
+    // Across the wall: from the room-side face (plus the hinge gap) w into the room.
+    const int lo_edge = e.vline ? room.x0 : room.y0, hi_edge = e.vline ? room.x1 : room.y1;
+    const int side = lo_edge == e.coord ? 1 : -1;  // the room lies on the +normal side
+    const int near = e.coord + side * (e.thickness / 2 + MapgenLimits::kHingeGap);
+    const int far = near + side * w;
+    const int far_wall = side > 0 ? hi_edge : lo_edge;
+    if (side * (far_wall - far) < kPassage) return false;
+    // Along the wall: beside the jamb, outside the opening.
+    const int u0 = at_d0 ? d0 - leaf : d0 + w, u1 = u0 + leaf;
+    const int a0 = std::min(near, far), a1 = std::max(near, far);
+    const MapRect r = e.vline ? MapRect{a0, u0, a1, u1} : MapRect{u0, a0, u1, a1};
+    for (std::size_t z = 0; z < door_zones_.size(); ++z)
+      if (z != door && overlaps(grow(r, kClear), door_zones_[z])) return false;
+    MapBox b{{r.x0, r.y0, 0}, {r.x1, r.y1, MapgenLimits::kDoorLeafHeight}, Material::kWoodDoor, BoxKind::kDoor};
+    raster_.mark(b, 1);
+    if (!raster_.connected()) {
+      raster_.mark(b, -1);
+      return false;
+    }
+    out_.doors[door].leaf = static_cast<int>(out_.boxes.size());
+    out_.boxes.push_back(b);
+    door_zones_.push_back(grow(r, kClear));
+    return true;
   }
 
   // ---- partitions and furniture -----------------------------------------------------------
@@ -574,7 +637,7 @@ class Builder {
     for (const MapRect& f : placed_)
       if (overlaps(grow(r, gap), f)) return false;
     MapBox b{{r.x0, r.y0, 0}, {r.x1, r.y1, height}, m, BoxKind::kFurniture};
-    if (m == Material::kGlass || height == MapgenLimits::kWallHeight) b.kind = BoxKind::kWall;
+    if (height == MapgenLimits::kWallHeight) b.kind = BoxKind::kWall;
     raster_.mark(b, 1);
     if (!raster_.connected()) {
       raster_.mark(b, -1);
@@ -596,7 +659,9 @@ class Builder {
       const MapRect in = inset(space, 1500);
       const bool along_x = chance(rng_, 0.5);
       const int len = pick(rng_, 3000, 7000);
-      const Material m = chance(rng_, 0.6) ? Material::kGlass : Material::kPlasterboard;
+      const bool glass = chance(rng_, 0.6);
+      const Material m = glass ? Material::kSingleGlazing : Material::kDrywallPartition;
+      const int half_t = (glass ? MapgenLimits::kSingleGlazingPane : MapgenLimits::kPartition) / 2;
       // Half of them start at a facade (touching its inner face), dividing the floor into bays.
       const bool attach = chance(rng_, 0.5);
       const bool at_lo = chance(rng_, 0.5);
@@ -610,7 +675,7 @@ class Builder {
         else if (attach && !at_lo && space.x1 == out_.width) x = out_.width - half - len;
         else if (in.width() >= len) x = pick(rng_, in.x0, in.x1 - len);
         else continue;
-        r = {x, y - 50, x + len, y + 50};
+        r = {x, y - half_t, x + len, y + half_t};
       } else {
         if (in.width() < 0) continue;
         const int x = pick(rng_, in.x0, in.x1);
@@ -619,7 +684,7 @@ class Builder {
         else if (attach && !at_lo && space.y1 == out_.depth) y = out_.depth - half - len;
         else if (in.height() >= len) y = pick(rng_, in.y0, in.y1 - len);
         else continue;
-        r = {x - 50, y, x + 50, y + len};
+        r = {x - half_t, y, x + half_t, y + len};
       }
       if (try_add(r, MapgenLimits::kWallHeight, m, 1500)) ++added;
     }
@@ -679,7 +744,7 @@ class Builder {
 
   void cabinet(const MapRect& r, double p_metal) {
     if (chance(rng_, p_metal)) wall_item(r, pick(rng_, 800, 1200), 500, 1200, Material::kMetal);
-    else wall_item(r, pick(rng_, 800, 1400), pick(rng_, 400, 500), pick(rng_, 900, 1000), Material::kWood);
+    else wall_item(r, pick(rng_, 800, 1400), pick(rng_, 400, 500), pick(rng_, 900, 1000), Material::kWoodShell);
   }
 
   void furniture() {
@@ -690,25 +755,25 @@ class Builder {
       switch (s.use) {
         case RoomUse::kCorridor: break;
         case RoomUse::kHall:
-          free_item(r, pick(rng_, 2000, 3000), 700, 1000, Material::kWood, false);  // counter
-          free_item(r, pick(rng_, 1600, 2000), 500, 500, Material::kWood, false);   // bench
+          free_item(r, pick(rng_, 2000, 3000), 700, 1000, Material::kWoodShell, false);  // counter
+          free_item(r, pick(rng_, 1600, 2000), 500, 500, Material::kWoodShell, false);   // bench
           if (chance(rng_, 0.4)) cabinet(r, 0.5);
           break;
         case RoomUse::kOpenOffice: {
           const int n = std::max(1, clusters / 2 + static_cast<int>(area / 60));
           for (int i = 0; i < n && clusters > 0; ++i)
-            if (free_item(r, pick(rng_, 2400, 3200), pick(rng_, 1400, 1600), 750, Material::kWood, false)) --clusters;
+            if (free_item(r, pick(rng_, 2400, 3200), pick(rng_, 1400, 1600), 750, Material::kWoodShell, false)) --clusters;
           if (chance(rng_, 0.5)) cabinet(r, 0.5);
           break;
         }
         case RoomUse::kOffice:
-          wall_item(r, pick(rng_, 1200, 1600), pick(rng_, 600, 800), 750, Material::kWood);
-          if (area > 20) wall_item(r, pick(rng_, 1200, 1600), pick(rng_, 600, 800), 750, Material::kWood);
+          wall_item(r, pick(rng_, 1200, 1600), pick(rng_, 600, 800), 750, Material::kWoodShell);
+          if (area > 20) wall_item(r, pick(rng_, 1200, 1600), pick(rng_, 600, 800), 750, Material::kWoodShell);
           if (chance(rng_, 0.6)) cabinet(r, 0.25);
           break;
         case RoomUse::kMeeting: {
           const int along = std::max(r.width(), r.height()) - 2 * 1300;
-          free_item(r, std::clamp(along / 100 * 100, 1800, 3600), pick(rng_, 1000, 1200), 750, Material::kWood, true);
+          free_item(r, std::clamp(along / 100 * 100, 1800, 3600), pick(rng_, 1000, 1200), 750, Material::kWoodShell, true);
           if (chance(rng_, 0.3)) cabinet(r, 0.3);
           break;
         }
@@ -716,20 +781,20 @@ class Builder {
           for (int i = 0; i < 1 + static_cast<int>(rng_.below(3)); ++i) cabinet(r, 0.5);
           break;
         case RoomUse::kKitchen:
-          wall_item(r, pick(rng_, 1800, 3000), 600, 900, Material::kWood);
-          free_item(r, pick(rng_, 1600, 2400), pick(rng_, 900, 1000), 900, Material::kWood, true);
+          wall_item(r, pick(rng_, 1800, 3000), 600, 900, Material::kWoodShell);
+          free_item(r, pick(rng_, 1600, 2400), pick(rng_, 900, 1000), 900, Material::kWoodShell, true);
           break;
         case RoomUse::kLiving:
-          wall_item(r, pick(rng_, 1800, 2400), 900, 800, Material::kWood);  // sofa
-          free_item(r, pick(rng_, 1000, 1200), 600, 500, Material::kWood, true);
+          wall_item(r, pick(rng_, 1800, 2400), 900, 800, Material::kWoodShell);  // sofa
+          free_item(r, pick(rng_, 1000, 1200), 600, 500, Material::kWoodShell, true);
           if (chance(rng_, 0.5)) cabinet(r, 0.1);
           break;
         case RoomUse::kBedroom:
-          if (!wall_item(r, 1600, 2000, 500, Material::kWood)) wall_item(r, 2000, 1400, 500, Material::kWood);
-          wall_item(r, pick(rng_, 1000, 1800), 600, 1000, Material::kWood);  // wardrobe
+          if (!wall_item(r, 1600, 2000, 500, Material::kWoodShell)) wall_item(r, 2000, 1400, 500, Material::kWoodShell);
+          wall_item(r, pick(rng_, 1000, 1800), 600, 1000, Material::kWoodShell);  // wardrobe
           break;
         case RoomUse::kBath:
-          wall_item(r, 600, 500, 900, Material::kWood);
+          wall_item(r, 600, 500, 900, Material::kWoodShell);
           break;
       }
     }
@@ -817,7 +882,8 @@ class Builder {
   Rng& rng_;
   GeneratedMap& out_;
   std::vector<Edge> edges_;
-  std::vector<MapRect> door_zones_;
+  std::vector<MapRect> door_zones_;                 // parallel to out_.doors, then leaf zones
+  std::vector<std::pair<std::size_t, int>> door_edges_;  // per door: its edge and its jamb d0
   std::vector<MapRect> placed_;
   Raster raster_;
 };

@@ -9,21 +9,14 @@
 
 namespace wdt::detail {
 
-/// A free-standing wall (open-plan partitions): both ends free.
-struct Partition {
-  bool along_x = true;
-  int coord = 0;      ///< mm, the wall's centre line (y for along_x, else x)
-  int a = 0, b = 0;   ///< mm, extent along the wall
-  Material material = Material::kGlass;
-  int thickness = 100;
-};
-
 /// A space of the layout before walls exist.
 struct Space {
   MapRect r;
   RoomUse use = RoomUse::kOffice;
   bool circulation = false;
   bool glass_front = false;  ///< its walls to circulation are glass
+  int unit = -1;             ///< dwelling it belongs to (apartments; -1: none); party walls are masonry
+  bool core = false;         ///< a masonry core (stairs, shafts, WC in an open plan)
 };
 
 /// Everything a topology decides; the common pipeline turns it into walls, doors and boxes.
@@ -31,7 +24,6 @@ struct Layout {
   std::vector<MapRect> blocks;   ///< footprint, non-overlapping
   std::vector<Space> spaces;     ///< tile the footprint exactly
   double p_extra_door = 0.15;    ///< extra room-room doors (loops)
-  double p_brick = 0.2;          ///< inner wall lines in brick (else plasterboard)
   double p_window = 0.6;         ///< exterior room sides with a window band
   bool glazed_circulation = false;  ///< circulation facades fully glazed (courtyard corridors)
   int partitions_wanted = 0;     ///< free-standing partitions to try in open areas

@@ -1,5 +1,6 @@
 #include "wdt/mapgen/map_writer.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <string>
@@ -34,9 +35,23 @@ constexpr std::array<MtlColour, kMaterialCount> kColours = {{
     {Material::kGlass, "0.55 0.78 0.90"},
     {Material::kCeilingBoard, "0.95 0.95 0.93"},
     {Material::kMetal, "0.45 0.48 0.52"},
+    {Material::kDrywallPartition, "0.90 0.88 0.82"},
+    {Material::kSingleGlazing, "0.55 0.78 0.90"},
+    {Material::kDoubleGlazing, "0.45 0.68 0.85"},
+    {Material::kWoodDoor, "0.50 0.30 0.16"},
+    {Material::kWoodShell, "0.60 0.44 0.26"},
 }};
 
 }  // namespace
+
+std::vector<Material> materials_used(const GeneratedMap& map) {
+  std::array<bool, kMaterialCount> used{};
+  for (const MapBox& b : map.boxes) used[static_cast<std::size_t>(b.material)] = true;
+  std::vector<Material> out;
+  for (int i = 0; i < kMaterialCount; ++i)
+    if (used[static_cast<std::size_t>(i)]) out.push_back(static_cast<Material>(i));
+  return out;
+}
 
 std::string map_to_obj(const GeneratedMap& map, const std::string& mtl_name) {
   std::string o;
@@ -83,9 +98,12 @@ std::string map_to_obj(const GeneratedMap& map, const std::string& mtl_name) {
   return o;
 }
 
-std::string map_mtl() {
-  std::string o = "# WDT materials: ITU-R P.2040 names (colours are for viewers only)\n";
+std::string map_mtl(const GeneratedMap& map) {
+  std::string o =
+      "# WDT materials: P.2040 solids and built assemblies (docs/formats.md); colours are for viewers only\n";
+  const std::vector<Material> used = materials_used(map);
   for (const MtlColour& c : kColours) {
+    if (std::find(used.begin(), used.end(), c.m) == used.end()) continue;
     o += "newmtl " + std::string(material_name(c.m)) + "\n";
     o += std::string("Kd ") + c.kd + "\n";
     o += "Ka 0.00 0.00 0.00\nKs 0.00 0.00 0.00\nd 1.0\nillum 1\n\n";
@@ -101,10 +119,7 @@ MapSpec map_to_spec(const GeneratedMap& map, const std::filesystem::path& out_di
   spec.name = map.name;
   spec.split = map.split;
   spec.mesh = dir / (map.name + ".obj");
-  for (int i = 0; i < kMaterialCount; ++i) {
-    const auto m = static_cast<Material>(i);
-    spec.import.material_map[std::string(material_name(m))] = m;
-  }
+  for (Material m : materials_used(map)) spec.import.material_map[std::string(material_name(m))] = m;
   spec.start = map.start;
   for (std::size_t i = 0; i < map.targets.size(); ++i) {
     Target t;
@@ -127,7 +142,7 @@ MapFiles write_map_files(const GeneratedMap& map, const std::filesystem::path& o
   f.yaml = out_dir / (map.name + ".yaml");
   f.png = out_dir / (map.name + ".png");
   write_file_atomic(f.obj, map_to_obj(map, map.name + ".mtl"));
-  write_file_atomic(f.mtl, map_mtl());
+  write_file_atomic(f.mtl, map_mtl(map));
   write_file_atomic(f.yaml, map_spec_to_yaml(map_to_spec(map, out_dir)));
   const std::vector<std::uint8_t> png = map_to_png(map);
   write_file_atomic(f.png, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));

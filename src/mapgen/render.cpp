@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "wdt/core/error.hpp"
 #include "wdt/mapgen/map_writer.hpp"
@@ -17,7 +18,7 @@ namespace {
 constexpr int kPxPerM = 40;
 constexpr int kMargin = 40;   // px around the building
 constexpr int kTitle = 34;    // px band for the title
-constexpr int kLegend = 30;   // px band for the legend
+constexpr int kLegend = 52;   // px band for the legend: materials, then start / targets
 
 cv::Scalar colour(Material m) {  // BGR
   switch (m) {
@@ -29,9 +30,9 @@ cv::Scalar colour(Material m) {  // BGR
     case Material::kCeilingBoard: return {230, 230, 230};
     case Material::kMetal: return {90, 60, 40};
     case Material::kDrywallPartition: return {150, 175, 190};
-    case Material::kSingleGlazing:
-    case Material::kDoubleGlazing: return {235, 190, 60};
-    case Material::kWoodDoor: return {40, 90, 140};
+    case Material::kSingleGlazing: return {235, 190, 60};
+    case Material::kDoubleGlazing: return {200, 140, 40};
+    case Material::kWoodDoor: return {20, 50, 120};
     case Material::kWoodShell: return {60, 115, 160};
   }
   return {0, 0, 0};
@@ -61,8 +62,12 @@ std::vector<std::uint8_t> map_to_png(const GeneratedMap& map,
     return cv::Point(kMargin + static_cast<int>(std::lround(x_mm * kPxPerM / 1000.0)),
                      kTitle + h_px - kMargin - static_cast<int>(std::lround(y_mm * kPxPerM / 1000.0)));
   };
+  // At least 2 px wide, so a 10 mm pane or a 40 mm leaf stays visible.
   auto fill = [&](int x0, int y0, int x1, int y1, const cv::Scalar& c) {
-    cv::rectangle(img, cv::Rect(px(x0, y1), px(x1, y0)), c, cv::FILLED);
+    cv::Rect r(px(x0, y1), px(x1, y0));
+    if (r.width < 2) { r.x -= (2 - r.width) / 2; r.width = 2; }
+    if (r.height < 2) { r.y -= (2 - r.height) / 2; r.height = 2; }
+    cv::rectangle(img, r, c, cv::FILLED);
   };
   for (const MapRect& b : map.footprint) fill(b.x0, b.y0, b.x1, b.y1, {215, 232, 240});
   for (const MapRoom& r : map.rooms)
@@ -74,7 +79,29 @@ std::vector<std::uint8_t> map_to_png(const GeneratedMap& map,
   for (const MapBox& b : map.boxes)
     if (b.kind == BoxKind::kWall) fill(b.lo[0], b.lo[1], b.hi[0], b.hi[1], colour(b.material));
   for (const MapBox& b : map.boxes)
-    if (b.kind == BoxKind::kWindowGlass) fill(b.lo[0], b.lo[1], b.hi[0], b.hi[1], colour(Material::kGlass));
+    if (b.kind == BoxKind::kWindowGlass) fill(b.lo[0], b.lo[1], b.hi[0], b.hi[1], colour(b.material));
+  // Door leaves, open at 90 degrees, with the quarter circle they swing through.
+  for (const MapDoor& d : map.doors) {
+    if (d.leaf < 0) continue;
+    const MapBox& b = map.boxes[static_cast<std::size_t>(d.leaf)];
+    fill(b.lo[0], b.lo[1], b.hi[0], b.hi[1], colour(b.material));
+    const int along = d.along_x ? 0 : 1, across = 1 - along;
+    const int centre = d.along_x ? d.x : d.y, wall = d.along_x ? d.y : d.x;
+    const bool before = b.hi[along] <= centre;      // the leaf stands beside the opening's low jamb
+    const bool inside_hi = b.lo[across] > wall;     // the room lies on the +normal side
+    const int hinge_u = before ? b.hi[along] : b.lo[along];
+    const int hinge_v = inside_hi ? b.lo[across] : b.hi[across];
+    std::vector<cv::Point> arc;
+    for (int deg = 0; deg <= 90; deg += 5) {
+      const double t = deg * kPi / 180.0;
+      const double u = hinge_u + (before ? 1 : -1) * d.width * std::sin(t);
+      const double v = hinge_v + (inside_hi ? 1 : -1) * d.width * std::cos(t);
+      const int x = static_cast<int>(std::lround(along == 0 ? u : v));
+      const int y = static_cast<int>(std::lround(along == 0 ? v : u));
+      arc.push_back(px(x, y));
+    }
+    cv::polylines(img, arc, false, colour(b.material), 1, cv::LINE_AA);
+  }
   for (const MapBox& b : map.boxes) {
     if (b.kind != BoxKind::kFurniture) continue;
     fill(b.lo[0], b.lo[1], b.hi[0], b.hi[1], colour(b.material));
@@ -102,19 +129,20 @@ std::vector<std::uint8_t> map_to_png(const GeneratedMap& map,
                 map.split.empty() ? "custom" : map.split.c_str(), std::string(topology_name(map.topology)).c_str(),
                 static_cast<unsigned long long>(map.seed), map.width / 1000.0, map.depth / 1000.0);
   cv::putText(img, title, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {20, 20, 20}, 1, cv::LINE_AA);
-  // Legend.
+  // Legend: the materials the map uses (the ceiling is not drawn), then the start and targets.
   int lx = 10;
-  const int ly = kTitle + h_px + 8;
-  for (int i = 0; i < kMaterialCount; ++i) {
-    const auto m = static_cast<Material>(i);
+  int ly = kTitle + h_px + 6;
+  for (Material m : materials_used(map)) {
     if (m == Material::kCeilingBoard) continue;
     cv::rectangle(img, cv::Rect(lx, ly, 14, 14), colour(m), cv::FILLED);
     const std::string name(material_name(m));
     cv::putText(img, name, {lx + 18, ly + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.42, {20, 20, 20}, 1, cv::LINE_AA);
     lx += 26 + 8 * static_cast<int>(name.size());
   }
+  lx = 0;
+  ly += 22;
   if (categories.empty()) {
-    cv::putText(img, "arrow: start   discs: candidate targets   grid: 1 m", {lx + 10, ly + 12},
+    cv::putText(img, "arrow: start   discs: candidate targets   arcs: door swings   grid: 1 m", {lx + 10, ly + 12},
                 cv::FONT_HERSHEY_SIMPLEX, 0.42, {20, 20, 20}, 1, cv::LINE_AA);
   } else {
     cv::putText(img, "arrow: start   targets:", {lx + 10, ly + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.42,

@@ -150,7 +150,6 @@ Layout layout_corridor(Rng& rng) {
   fill_block(l, rng, {xs, 0, W, yc}, Side::kNorth, 3000, 6000);
   fill_block(l, rng, {xs, yc + cw, W, H}, Side::kSouth, 3000, 6000);
   l.p_extra_door = 0.2;
-  l.p_brick = 0.25;
   return l;
 }
 
@@ -188,7 +187,6 @@ Layout layout_offices(Rng& rng) {
     }
   }
   l.p_extra_door = 0.12;
-  l.p_brick = 0.15;
   return l;
 }
 
@@ -219,6 +217,7 @@ Layout layout_open_plan(Rng& rng) {
     Space s;
     s.r = core;
     s.use = RoomUse::kStorage;
+    s.core = true;
     l.spaces.push_back(s);
   } else {
     add_circ(l, open, RoomUse::kOpenOffice);
@@ -226,7 +225,6 @@ Layout layout_open_plan(Rng& rng) {
   l.partitions_wanted = 4 + static_cast<int>(rng.below(4));
   l.desk_clusters_wanted = 6 + static_cast<int>(rng.below(6));
   l.p_extra_door = 0.1;
-  l.p_brick = 0.3;
   l.p_window = 0.8;
   return l;
 }
@@ -256,7 +254,6 @@ Layout layout_hall(Rng& rng) {
   fill_block(l, rng, {hx0, hy1, cxn, H}, Side::kEast, 3000, 5000);
   fill_block(l, rng, {cxn + cw, hy1, hx1, H}, Side::kWest, 3000, 5000);
   l.p_extra_door = 0.15;
-  l.p_brick = 0.3;
   return l;
 }
 
@@ -278,7 +275,6 @@ Layout layout_l_shape(Rng& rng) {
   fill_row(l, rng, {xc + cw, wy, wx, H}, false, 3000, 5500);
   fill_row(l, rng, {xc + cw + hwid, yc + cw, W, wy}, true, 3000, 5500);
   l.p_extra_door = 0.2;
-  l.p_brick = 0.35;
   return l;
 }
 
@@ -300,12 +296,20 @@ Layout layout_u_shape(Rng& rng) {
   fill_row(l, rng, {W - wr + cw, wb - cw, W, H}, false, 3000, 5500);
   l.glazed_circulation = true;
   l.p_extra_door = 0.2;
-  l.p_brick = 0.3;
   return l;
 }
 
 Layout layout_apartment(Rng& rng) {
   Layout l;
+  // Each block off the hallway is one dwelling: walls between dwellings and to the hallway are
+  // masonry party walls, walls inside a dwelling are stud partitions.
+  int units = 0;
+  auto dwelling = [&](const MapRect& r) {
+    const std::size_t first = l.spaces.size();
+    fill_bsp(l, rng, r);
+    for (std::size_t i = first; i < l.spaces.size(); ++i) l.spaces[i].unit = units;
+    ++units;
+  };
   const int W = pick(rng, 18000, 24000), H = pick(rng, 18000, 24000);
   int hm = H;
   if (chance(rng, 0.7)) {
@@ -313,7 +317,7 @@ Layout layout_apartment(Rng& rng) {
     hm = H - nh;
     l.blocks.push_back({0, 0, W, hm});
     l.blocks.push_back({0, hm, W - nw, H});
-    fill_bsp(l, rng, {0, hm, W - nw, H});
+    dwelling({0, hm, W - nw, H});
   } else {
     l.blocks.push_back({0, 0, W, H});
   }
@@ -323,13 +327,12 @@ Layout layout_apartment(Rng& rng) {
   const int xv = pick(rng, xa + 2500, xb - hw - 2500);
   add_circ(l, {xa, yh, xb, yh + hw}, RoomUse::kCorridor);
   add_circ(l, {xv, yh + hw, xv + hw, hm}, RoomUse::kCorridor);
-  fill_bsp(l, rng, {0, 0, xa, hm});
-  fill_bsp(l, rng, {xb, 0, W, hm});
-  fill_bsp(l, rng, {xa, 0, xb, yh});
-  fill_bsp(l, rng, {xa, yh + hw, xv, hm});
-  fill_bsp(l, rng, {xv + hw, yh + hw, xb, hm});
+  dwelling({0, 0, xa, hm});
+  dwelling({xb, 0, W, hm});
+  dwelling({xa, 0, xb, yh});
+  dwelling({xa, yh + hw, xv, hm});
+  dwelling({xv + hw, yh + hw, xb, hm});
   l.p_extra_door = 0.35;
-  l.p_brick = 0.55;
   l.p_window = 0.75;
   return l;
 }

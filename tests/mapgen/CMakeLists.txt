@@ -1,5 +1,6 @@
 wdt_add_test(mapgen_generator_test SOURCES generator_test.cpp DEPS wdt::mapgen LABEL unit)
 wdt_add_test(mapgen_writer_test SOURCES writer_test.cpp DEPS wdt::mapgen LABEL unit)
+wdt_add_test(mapgen_assemblies_test SOURCES assemblies_test.cpp DEPS wdt::mapgen LABEL unit)
 
 # The committed maps/ must be exactly what the pipeline makes: regenerate A..U into a temporary
 # folder with wdt_mapgen, choose the categorised targets with wdt_targets (when it is built), and

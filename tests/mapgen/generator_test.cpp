@@ -85,16 +85,22 @@ TEST(MapgenStructure, SizesDoorsWallsAndMaterials) {
           EXPECT_LE(b.hi[2], MapgenLimits::kWallHeight);
           wall_thickness.insert(std::min(b.hi[0] - b.lo[0], b.hi[1] - b.lo[1]));
         }
-        if (b.kind == BoxKind::kFurniture && b.material == Material::kWood) {
+        if (b.kind == BoxKind::kFurniture && b.material == Material::kWoodShell) {
           EXPECT_GE(b.hi[2], 500);
           EXPECT_LE(b.hi[2], 1000);
         }
       }
       EXPECT_TRUE(mats.count(Material::kConcrete));
       EXPECT_TRUE(mats.count(Material::kCeilingBoard));
-      EXPECT_TRUE(mats.count(Material::kWood));
-      EXPECT_TRUE(mats.count(Material::kGlass));
-      EXPECT_TRUE(mats.count(Material::kPlasterboard) || mats.count(Material::kBrick));
+      EXPECT_TRUE(mats.count(Material::kWoodShell));
+      EXPECT_TRUE(mats.count(Material::kDoubleGlazing));
+      EXPECT_TRUE(mats.count(Material::kDrywallPartition));
+      EXPECT_TRUE(mats.count(Material::kWoodDoor));
+      // The homogeneous stand-ins of the old generator are gone: walls, glass and furniture are
+      // built assemblies now.
+      EXPECT_FALSE(mats.count(Material::kPlasterboard));
+      EXPECT_FALSE(mats.count(Material::kGlass));
+      EXPECT_FALSE(mats.count(Material::kWood));
       EXPECT_TRUE(wall_thickness.count(MapgenLimits::kOuterWall));
       EXPECT_LT(map_to_obj(m, "X.mtl").size(), 300u * 1024u);
       // Targets: ten, spaced at least 3 m from each other and from the start.

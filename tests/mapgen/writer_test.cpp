@@ -65,10 +65,23 @@ TEST(MapgenWriter, SpecAndFiles) {
   EXPECT_NE(yaml.find("  - {id: 1, x: 1.125, y: 0.625, category: candidate}"), std::string::npos);
   const MapSpec spec = load_map_spec(f.yaml);
   EXPECT_EQ(spec.mesh, fs::absolute(f.obj).lexically_normal());
-  EXPECT_EQ(spec.import.material_map.size(), static_cast<std::size_t>(kMaterialCount));
+  // Only the materials the map uses: the YAML maps brick, the MTL defines brick and nothing else.
+  ASSERT_EQ(spec.import.material_map.size(), 1u);
+  EXPECT_EQ(spec.import.material_map.at("brick"), Material::kBrick);
   const std::string mtl = read_file(f.mtl);
-  for (int i = 0; i < kMaterialCount; ++i)
-    EXPECT_NE(mtl.find("newmtl " + std::string(material_name(static_cast<Material>(i))) + "\n"), std::string::npos);
+  EXPECT_NE(mtl.find("newmtl brick\n"), std::string::npos);
+  EXPECT_EQ(mtl.find("newmtl concrete\n"), std::string::npos);
+  GeneratedMap two = one_box();
+  two.boxes.push_back({{0, 0, 0}, {40, 900, 2000}, Material::kWoodDoor, BoxKind::kDoor});
+  two.boxes.push_back({{500, 500, 0}, {900, 900, 750}, Material::kWoodShell, BoxKind::kFurniture});
+  EXPECT_EQ(materials_used(two), (std::vector<Material>{Material::kBrick, Material::kWoodDoor, Material::kWoodShell}));
+  const std::string mtl2 = map_mtl(two);
+  std::size_t defs = 0;
+  for (std::size_t at = mtl2.find("newmtl "); at != std::string::npos; at = mtl2.find("newmtl ", at + 1)) ++defs;
+  EXPECT_EQ(defs, 3u);
+  EXPECT_NE(mtl2.find("newmtl wood_door\n"), std::string::npos);
+  EXPECT_NE(mtl2.find("newmtl wood_shell\n"), std::string::npos);
+  EXPECT_NE(map_to_obj(two, "T.mtl").find("usemtl wood_door\n"), std::string::npos);
   const std::string png = read_file(f.png);
   ASSERT_GT(png.size(), 8u);
   EXPECT_EQ(png.substr(1, 3), "PNG");

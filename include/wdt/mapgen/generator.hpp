@@ -40,7 +40,8 @@ std::optional<Topology> topology_from_name(std::string_view name);
 std::string topology_names();
 
 /// What a box of the generated mesh is (for drawing and tests; the mesh only keeps materials).
-enum class BoxKind : std::uint8_t { kFloor, kCeiling, kWall, kWindowGlass, kLintel, kFurniture };
+/// kDoor: a door leaf standing open beside its doorway.
+enum class BoxKind : std::uint8_t { kFloor, kCeiling, kWall, kWindowGlass, kLintel, kFurniture, kDoor };
 
 /// An axis-aligned box [lo, hi], integer millimetres, world frame.
 struct MapBox {
@@ -72,11 +73,14 @@ struct MapRoom {
   bool circulation = false;  ///< corridors, halls, open areas: joined to each other without walls
 };
 
-/// A doorway: a full-width gap in a wall (with a lintel above 2.1 m).
+/// A doorway: a full-width gap in a wall (with a lintel above 2.1 m). A doorway into a room has
+/// a door leaf, open at 90 degrees inside the room (hinged at one jamb, along the wall's normal);
+/// doorways whose leaf would not fit stay bare openings.
 struct MapDoor {
   int x = 0, y = 0;          ///< mm, centre of the gap on the wall's centre line
   bool along_x = true;       ///< the wall runs along x (the door is crossed along y)
   int width = 0;             ///< mm, clear width of the gap
+  int leaf = -1;             ///< index into GeneratedMap::boxes of its leaf (BoxKind::kDoor), -1: none
 };
 
 /// A generated floor plan. Plain data; the mesh is derived from `boxes`.
@@ -104,6 +108,13 @@ struct MapgenLimits {
   static constexpr int kWallHeight = 3000;       ///< mm
   static constexpr int kSlabThickness = 200;     ///< mm, floor and ceiling slabs
   static constexpr int kOuterWall = 300;         ///< mm, concrete facade
+  static constexpr int kPartition = 100;         ///< mm, stud partition (drywall_partition)
+  static constexpr int kMasonry = 200;           ///< mm, brick party / core wall (175 mm + plaster)
+  static constexpr int kSingleGlazingPane = 10;  ///< mm, glass partition pane (single_glazing)
+  static constexpr int kDoubleGlazingPane = 24;  ///< mm, window pane unit (double_glazing)
+  static constexpr int kDoorLeaf = 40;           ///< mm, door leaf (wood_door)
+  static constexpr int kDoorLeafHeight = 2000;   ///< mm
+  static constexpr int kHingeGap = 10;           ///< mm between the wall face and the open leaf
   static constexpr int kDoorMin = 900;           ///< mm, narrowest doorway
   static constexpr int kDoorMax = 1400;          ///< mm, widest doorway
   static constexpr int kDoorHeight = 2100;       ///< mm, lintel bottom

@@ -15,12 +15,16 @@ namespace wdt {
 /// The OBJ text: `mtllib <mtl_name>`, vertices in metres with 3 decimals, triangles grouped by
 /// `usemtl <material>` in Material order. Every box becomes 8 vertices and 12 triangles.
 std::string map_to_obj(const GeneratedMap& map, const std::string& mtl_name);
-/// The MTL text: one `newmtl` per P.2040 material with a display colour.
-std::string map_mtl();
+/// The materials the map's boxes use, in Material order (what the MTL, the YAML's `materials:`
+/// and the picture's legend list).
+std::vector<Material> materials_used(const GeneratedMap& map);
+/// The MTL text: one `newmtl` per material the map uses, with a display colour.
+std::string map_mtl(const GeneratedMap& map);
 /// The map spec for a map written into out_dir as <name>.yaml / <name>.obj: identity material
-/// mapping, start, targets (category "candidate"), seed and topology. Paths are absolute.
+/// mapping of the materials it uses, start, targets (category "candidate"), seed and topology. Paths are absolute.
 MapSpec map_to_spec(const GeneratedMap& map, const std::filesystem::path& out_dir);
-/// PNG bytes of a top-down picture: walls coloured by material, doorways as gaps, furniture,
+/// PNG bytes of a top-down picture: walls coloured by material, doorways as gaps with their open
+/// door leaves and swing arcs, furniture, a legend of the materials used,
 /// the start as an arrow, candidate targets numbered. About 40 px per metre.
 std::vector<std::uint8_t> map_to_png(const GeneratedMap& map);
 /// Same picture with the targets coloured by category (categories[i] for map.targets[i]; LOS
