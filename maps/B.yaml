@@ -8,26 +8,27 @@ mesh: B.obj
 units: m
 up_axis: z
 materials:
-  brick: brick
   ceiling_board: ceiling_board
   concrete: concrete
-  glass: glass
+  double_glazing: double_glazing
+  drywall_partition: drywall_partition
   metal: metal
-  plasterboard: plasterboard
-  wood: wood
+  single_glazing: single_glazing
+  wood_door: wood_door
+  wood_shell: wood_shell
 material_rules: {floor: concrete, ceiling: ceiling_board, wall: plasterboard}
 floor_z: 0.000
 grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0.050}
 radio: {tx_height: 1.500, rx_height: 1.000}
-start: {x: 14.125, y: 11.625, heading_deg: 180.000}
+start: {x: 5.875, y: 10.625, heading_deg: 90.000}
 targets:
-  - {id: 1, x: 7.375, y: 11.375, category: los}
-  - {id: 2, x: 17.875, y: 12.875, category: los}
-  - {id: 3, x: 1.625, y: 9.875, category: los}
-  - {id: 4, x: 16.125, y: 4.625, category: nlos1}
-  - {id: 5, x: 10.875, y: 7.125, category: nlos1}
-  - {id: 6, x: 15.875, y: 20.625, category: nlos1}
-  - {id: 7, x: 1.875, y: 13.125, category: nlos2}
-  - {id: 8, x: 19.125, y: 7.875, category: nlos2}
-  - {id: 9, x: 11.875, y: 17.875, category: nlos2}
-  - {id: 10, x: 17.625, y: 1.125, category: nlos2}
+  - {id: 1, x: 14.375, y: 11.625, category: los}
+  - {id: 2, x: 5.625, y: 18.375, category: los}
+  - {id: 3, x: 5.625, y: 2.375, category: los}
+  - {id: 4, x: 8.375, y: 7.625, category: nlos1}
+  - {id: 5, x: 1.375, y: 0.625, category: nlos1}
+  - {id: 6, x: 10.125, y: 13.125, category: nlos1}
+  - {id: 7, x: 13.875, y: 7.875, category: nlos2}
+  - {id: 8, x: 17.375, y: 6.125, category: nlos2}
+  - {id: 9, x: 1.375, y: 17.375, category: nlos2}
+  - {id: 10, x: 9.375, y: 2.875, category: nlos2}

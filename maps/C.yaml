@@ -8,26 +8,27 @@ mesh: C.obj
 units: m
 up_axis: z
 materials:
-  brick: brick
   ceiling_board: ceiling_board
   concrete: concrete
-  glass: glass
+  double_glazing: double_glazing
+  drywall_partition: drywall_partition
   metal: metal
-  plasterboard: plasterboard
-  wood: wood
+  single_glazing: single_glazing
+  wood_door: wood_door
+  wood_shell: wood_shell
 material_rules: {floor: concrete, ceiling: ceiling_board, wall: plasterboard}
 floor_z: 0.000
 grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0.050}
 radio: {tx_height: 1.500, rx_height: 1.000}
-start: {x: 4.125, y: 12.875, heading_deg: -90.000}
+start: {x: 2.625, y: 15.375, heading_deg: 0.000}
 targets:
-  - {id: 1, x: 17.125, y: 1.125, category: los}
-  - {id: 2, x: 9.125, y: 4.625, category: los}
-  - {id: 3, x: 4.875, y: 21.875, category: los}
-  - {id: 4, x: 17.625, y: 16.125, category: nlos1}
-  - {id: 5, x: 10.625, y: 16.125, category: nlos1}
-  - {id: 6, x: 1.625, y: 3.375, category: nlos1}
-  - {id: 7, x: 17.875, y: 21.875, category: nlos2}
-  - {id: 8, x: 19.375, y: 8.125, category: nlos2}
-  - {id: 9, x: 13.875, y: 21.875, category: nlos2}
-  - {id: 10, x: 20.375, y: 18.875, category: nlos2}
+  - {id: 1, x: 0.625, y: 2.375, category: los}
+  - {id: 2, x: 12.625, y: 6.625, category: los}
+  - {id: 3, x: 5.375, y: 22.125, category: los}
+  - {id: 4, x: 13.375, y: 14.875, category: nlos1}
+  - {id: 5, x: 7.375, y: 17.375, category: nlos1}
+  - {id: 6, x: 14.875, y: 1.875, category: nlos1}
+  - {id: 7, x: 18.375, y: 20.375, category: nlos2}
+  - {id: 8, x: 17.875, y: 5.125, category: nlos2}
+  - {id: 9, x: 13.375, y: 19.125, category: nlos2}
+  - {id: 10, x: 17.625, y: 14.625, category: nlos2}

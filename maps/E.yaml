@@ -8,26 +8,26 @@ mesh: E.obj
 units: m
 up_axis: z
 materials:
-  brick: brick
   ceiling_board: ceiling_board
   concrete: concrete
-  glass: glass
+  double_glazing: double_glazing
+  drywall_partition: drywall_partition
   metal: metal
-  plasterboard: plasterboard
-  wood: wood
+  wood_door: wood_door
+  wood_shell: wood_shell
 material_rules: {floor: concrete, ceiling: ceiling_board, wall: plasterboard}
 floor_z: 0.000
 grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0.050}
 radio: {tx_height: 1.500, rx_height: 1.000}
-start: {x: 17.875, y: 9.375, heading_deg: 180.000}
+start: {x: 6.125, y: 9.375, heading_deg: 0.000}
 targets:
-  - {id: 1, x: 8.875, y: 9.625, category: los}
-  - {id: 2, x: 17.875, y: 4.625, category: los}
-  - {id: 3, x: 13.375, y: 9.125, category: los}
-  - {id: 4, x: 3.625, y: 6.625, category: nlos1}
-  - {id: 5, x: 17.625, y: 15.875, category: nlos1}
-  - {id: 6, x: 13.375, y: 2.625, category: nlos1}
-  - {id: 7, x: 3.875, y: 12.625, category: nlos2}
-  - {id: 8, x: 8.875, y: 0.625, category: nlos2}
-  - {id: 9, x: 8.125, y: 19.625, category: nlos2}
-  - {id: 10, x: 18.875, y: 19.375, category: nlos2}
+  - {id: 1, x: 18.125, y: 9.625, category: los}
+  - {id: 2, x: 7.375, y: 4.875, category: los}
+  - {id: 3, x: 10.375, y: 9.125, category: los}
+  - {id: 4, x: 0.875, y: 5.125, category: nlos1}
+  - {id: 5, x: 6.125, y: 16.375, category: nlos1}
+  - {id: 6, x: 14.875, y: 6.625, category: nlos1}
+  - {id: 7, x: 0.625, y: 16.625, category: nlos2}
+  - {id: 8, x: 18.125, y: 18.125, category: nlos2}
+  - {id: 9, x: 11.375, y: 0.625, category: nlos2}
+  - {id: 10, x: 15.125, y: 15.375, category: nlos2}

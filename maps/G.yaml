@@ -11,23 +11,25 @@ materials:
   brick: brick
   ceiling_board: ceiling_board
   concrete: concrete
-  glass: glass
+  double_glazing: double_glazing
+  drywall_partition: drywall_partition
   metal: metal
-  plasterboard: plasterboard
-  wood: wood
+  single_glazing: single_glazing
+  wood_door: wood_door
+  wood_shell: wood_shell
 material_rules: {floor: concrete, ceiling: ceiling_board, wall: plasterboard}
 floor_z: 0.000
 grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0.050}
 radio: {tx_height: 1.500, rx_height: 1.000}
-start: {x: 2.625, y: 18.875, heading_deg: -90.000}
+start: {x: 11.125, y: 4.625, heading_deg: 90.000}
 targets:
-  - {id: 1, x: 2.125, y: 1.375, category: los}
-  - {id: 2, x: 1.875, y: 10.625, category: los}
-  - {id: 3, x: 0.625, y: 6.375, category: los}
-  - {id: 4, x: 8.125, y: 5.875, category: nlos1}
-  - {id: 5, x: 7.625, y: 15.125, category: nlos1}
-  - {id: 6, x: 6.375, y: 19.125, category: nlos1}
-  - {id: 7, x: 16.625, y: 17.375, category: nlos2}
-  - {id: 8, x: 15.625, y: 9.875, category: nlos2}
-  - {id: 9, x: 11.375, y: 19.375, category: nlos2}
-  - {id: 10, x: 15.375, y: 2.625, category: nlos2}
+  - {id: 1, x: 16.875, y: 11.125, category: los}
+  - {id: 2, x: 12.625, y: 17.625, category: los}
+  - {id: 3, x: 18.625, y: 5.875, category: los}
+  - {id: 4, x: 8.625, y: 11.625, category: nlos1}
+  - {id: 5, x: 18.875, y: 18.125, category: nlos1}
+  - {id: 6, x: 4.125, y: 19.375, category: nlos1}
+  - {id: 7, x: 1.625, y: 5.375, category: nlos2}
+  - {id: 8, x: 0.875, y: 17.375, category: nlos2}
+  - {id: 9, x: 7.625, y: 19.625, category: nlos2}
+  - {id: 10, x: 2.625, y: 1.625, category: nlos2}

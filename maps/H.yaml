@@ -8,26 +8,26 @@ mesh: H.obj
 units: m
 up_axis: z
 materials:
-  brick: brick
   ceiling_board: ceiling_board
   concrete: concrete
-  glass: glass
+  double_glazing: double_glazing
+  drywall_partition: drywall_partition
   metal: metal
-  plasterboard: plasterboard
-  wood: wood
+  wood_door: wood_door
+  wood_shell: wood_shell
 material_rules: {floor: concrete, ceiling: ceiling_board, wall: plasterboard}
 floor_z: 0.000
 grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0.050}
 radio: {tx_height: 1.500, rx_height: 1.000}
-start: {x: 12.375, y: 7.375, heading_deg: 90.000}
+start: {x: 9.125, y: 11.125, heading_deg: 0.000}
 targets:
-  - {id: 1, x: 11.875, y: 16.875, category: los}
-  - {id: 2, x: 23.375, y: 17.625, category: los}
-  - {id: 3, x: 5.625, y: 10.625, category: los}
-  - {id: 4, x: 3.125, y: 20.625, category: nlos1}
-  - {id: 5, x: 18.125, y: 14.125, category: nlos1}
-  - {id: 6, x: 13.875, y: 1.625, category: nlos1}
-  - {id: 7, x: 3.375, y: 3.375, category: nlos2}
-  - {id: 8, x: 21.125, y: 4.875, category: nlos2}
-  - {id: 9, x: 18.625, y: 0.625, category: nlos2}
-  - {id: 10, x: 0.875, y: 0.625, category: nlos2}
+  - {id: 1, x: 22.875, y: 10.625, category: los}
+  - {id: 2, x: 17.625, y: 13.625, category: los}
+  - {id: 3, x: 12.875, y: 6.875, category: los}
+  - {id: 4, x: 8.625, y: 20.125, category: nlos1}
+  - {id: 5, x: 3.125, y: 14.375, category: nlos1}
+  - {id: 6, x: 1.875, y: 1.125, category: nlos1}
+  - {id: 7, x: 22.875, y: 5.875, category: nlos2}
+  - {id: 8, x: 13.875, y: 19.625, category: nlos2}
+  - {id: 9, x: 19.125, y: 1.125, category: nlos2}
+  - {id: 10, x: 6.125, y: 0.625, category: nlos2}

@@ -8,26 +8,26 @@ mesh: I.obj
 units: m
 up_axis: z
 materials:
-  brick: brick
   ceiling_board: ceiling_board
   concrete: concrete
-  glass: glass
+  double_glazing: double_glazing
+  drywall_partition: drywall_partition
   metal: metal
-  plasterboard: plasterboard
-  wood: wood
+  wood_door: wood_door
+  wood_shell: wood_shell
 material_rules: {floor: concrete, ceiling: ceiling_board, wall: plasterboard}
 floor_z: 0.000
 grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0.050}
 radio: {tx_height: 1.500, rx_height: 1.000}
-start: {x: 22.125, y: 10.125, heading_deg: 180.000}
+start: {x: 15.375, y: 10.375, heading_deg: 180.000}
 targets:
-  - {id: 1, x: 7.125, y: 10.625, category: los}
-  - {id: 2, x: 19.375, y: 13.625, category: los}
-  - {id: 3, x: 11.375, y: 10.375, category: los}
-  - {id: 4, x: 17.125, y: 8.125, category: nlos1}
-  - {id: 5, x: 21.875, y: 19.125, category: nlos1}
-  - {id: 6, x: 20.125, y: 6.375, category: nlos1}
-  - {id: 7, x: 2.125, y: 11.875, category: nlos2}
-  - {id: 8, x: 23.625, y: 2.625, category: nlos2}
-  - {id: 9, x: 10.375, y: 0.625, category: nlos2}
-  - {id: 10, x: 18.375, y: 19.375, category: nlos2}
+  - {id: 1, x: 5.625, y: 10.625, category: los}
+  - {id: 2, x: 24.125, y: 10.625, category: los}
+  - {id: 3, x: 2.125, y: 10.375, category: los}
+  - {id: 4, x: 10.125, y: 15.125, category: nlos1}
+  - {id: 5, x: 17.875, y: 16.375, category: nlos1}
+  - {id: 6, x: 11.625, y: 5.625, category: nlos1}
+  - {id: 7, x: 13.375, y: 19.125, category: nlos2}
+  - {id: 8, x: 20.375, y: 2.875, category: nlos2}
+  - {id: 9, x: 13.125, y: 0.625, category: nlos2}
+  - {id: 10, x: 18.375, y: 19.875, category: nlos2}

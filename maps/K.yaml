@@ -11,23 +11,25 @@ materials:
   brick: brick
   ceiling_board: ceiling_board
   concrete: concrete
-  glass: glass
+  double_glazing: double_glazing
+  drywall_partition: drywall_partition
   metal: metal
-  plasterboard: plasterboard
-  wood: wood
+  single_glazing: single_glazing
+  wood_door: wood_door
+  wood_shell: wood_shell
 material_rules: {floor: concrete, ceiling: ceiling_board, wall: plasterboard}
 floor_z: 0.000
 grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0.050}
 radio: {tx_height: 1.500, rx_height: 1.000}
-start: {x: 7.125, y: 18.375, heading_deg: 0.000}
+start: {x: 2.125, y: 8.625, heading_deg: 0.000}
 targets:
-  - {id: 1, x: 17.125, y: 15.625, category: los}
-  - {id: 2, x: 21.375, y: 12.125, category: los}
-  - {id: 3, x: 12.625, y: 14.875, category: los}
-  - {id: 4, x: 9.625, y: 6.375, category: nlos1}
-  - {id: 5, x: 14.125, y: 8.375, category: nlos1}
-  - {id: 6, x: 5.125, y: 13.375, category: nlos1}
-  - {id: 7, x: 2.125, y: 7.625, category: nlos2}
-  - {id: 8, x: 3.125, y: 1.375, category: nlos2}
-  - {id: 9, x: 21.375, y: 1.625, category: nlos2}
-  - {id: 10, x: 12.875, y: 11.875, category: nlos2}
+  - {id: 1, x: 15.375, y: 10.125, category: los}
+  - {id: 2, x: 8.875, y: 5.875, category: los}
+  - {id: 3, x: 16.125, y: 6.125, category: los}
+  - {id: 4, x: 7.375, y: 16.125, category: nlos1}
+  - {id: 5, x: 20.125, y: 1.875, category: nlos1}
+  - {id: 6, x: 11.125, y: 10.875, category: nlos1}
+  - {id: 7, x: 15.125, y: 18.375, category: nlos2}
+  - {id: 8, x: 4.875, y: 3.125, category: nlos2}
+  - {id: 9, x: 12.625, y: 1.375, category: nlos2}
+  - {id: 10, x: 10.875, y: 18.625, category: nlos2}

@@ -8,26 +8,26 @@ mesh: T.obj
 units: m
 up_axis: z
 materials:
-  brick: brick
   ceiling_board: ceiling_board
   concrete: concrete
-  glass: glass
-  metal: metal
-  plasterboard: plasterboard
-  wood: wood
+  double_glazing: double_glazing
+  drywall_partition: drywall_partition
+  single_glazing: single_glazing
+  wood_door: wood_door
+  wood_shell: wood_shell
 material_rules: {floor: concrete, ceiling: ceiling_board, wall: plasterboard}
 floor_z: 0.000
 grid: {cell: 0.250, robot_radius: 0.150, robot_height: 1.200, floor_clearance: 0.050}
 radio: {tx_height: 1.500, rx_height: 1.000}
-start: {x: 6.875, y: 11.375, heading_deg: 90.000}
+start: {x: 17.125, y: 14.625, heading_deg: -90.000}
 targets:
-  - {id: 1, x: 1.875, y: 13.625, category: los}
-  - {id: 2, x: 6.875, y: 18.625, category: los}
-  - {id: 3, x: 7.625, y: 0.875, category: los}
-  - {id: 4, x: 7.875, y: 5.625, category: nlos1}
-  - {id: 5, x: 2.125, y: 6.625, category: nlos1}
-  - {id: 6, x: 11.125, y: 7.375, category: nlos1}
-  - {id: 7, x: 3.875, y: 3.125, category: nlos2}
-  - {id: 8, x: 11.875, y: 3.375, category: nlos2}
-  - {id: 9, x: 2.125, y: 0.625, category: nlos2}
-  - {id: 10, x: 15.125, y: 3.875, category: nlos2}
+  - {id: 1, x: 15.875, y: 7.125, category: los}
+  - {id: 2, x: 23.875, y: 13.625, category: los}
+  - {id: 3, x: 20.375, y: 12.875, category: los}
+  - {id: 4, x: 16.125, y: 2.875, category: nlos1}
+  - {id: 5, x: 20.625, y: 7.125, category: nlos1}
+  - {id: 6, x: 18.625, y: 18.875, category: nlos1}
+  - {id: 7, x: 6.375, y: 17.375, category: nlos2}
+  - {id: 8, x: 6.875, y: 8.375, category: nlos2}
+  - {id: 9, x: 22.375, y: 1.125, category: nlos2}
+  - {id: 10, x: 4.625, y: 12.375, category: nlos2}

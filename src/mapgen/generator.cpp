@@ -801,6 +801,53 @@ class Builder {
   }
 
   // ---- start and targets ------------------------------------------------------------------
+  /// Free cells 3 m or farther from cell (sx, sy) whose centre it sees: the segment between the
+  /// two centres crosses no box reaching above the radio heights (1 m; low furniture does not
+  /// block the line of sight).
+  std::size_t visible_cells(int sx, int sy) const {
+    constexpr int kRadioLow = 1000;  // mm, the lower of the Tx and Rx heights
+    const Raster& g = raster_;
+    std::vector<const MapBox*> tall;
+    for (const MapBox& b : out_.boxes)
+      if (b.kind != BoxKind::kFloor && b.kind != BoxKind::kCeiling && b.hi[2] > kRadioLow && b.lo[2] < kRadioLow)
+        tall.push_back(&b);
+    const double ax = g.cx(sx), ay = g.cy(sy);
+    const long long min_sq = static_cast<long long>(MapgenLimits::kTargetSpacing) * MapgenLimits::kTargetSpacing;
+    std::size_t n = 0;
+    for (int iy = 0; iy < g.h; ++iy) {
+      for (int ix = 0; ix < g.w; ++ix) {
+        if (!g.free(ix, iy)) continue;
+        const long long dx = g.cx(ix) - g.cx(sx), dy = g.cy(iy) - g.cy(sy);
+        if (dx * dx + dy * dy < min_sq) continue;
+        const double bx = g.cx(ix), by = g.cy(iy);
+        bool blocked = false;
+        for (const MapBox* b : tall) {
+          // Slab test of the segment a -> b against the box footprint.
+          double t0 = 0.0, t1 = 1.0;
+          const double o[2] = {ax, ay}, d[2] = {bx - ax, by - ay};
+          bool miss = false;
+          for (int k = 0; k < 2 && !miss; ++k) {
+            if (d[k] == 0.0) {
+              miss = o[k] < b->lo[k] || o[k] > b->hi[k];
+              continue;
+            }
+            double u0 = (b->lo[k] - o[k]) / d[k], u1 = (b->hi[k] - o[k]) / d[k];
+            if (u0 > u1) std::swap(u0, u1);
+            t0 = std::max(t0, u0);
+            t1 = std::min(t1, u1);
+            miss = t0 > t1;
+          }
+          if (!miss) {
+            blocked = true;
+            break;
+          }
+        }
+        n += blocked ? 0 : 1;
+      }
+    }
+    return n;
+  }
+
   bool start_and_targets() {
     const Raster& g = raster_;
     // Chebyshev distance (cells) of each free cell to the nearest blocked cell.
@@ -839,7 +886,21 @@ class Builder {
       }
     if (start_cells.empty()) start_cells = eligible;
     if (start_cells.empty()) return false;
-    const auto [sx, sy] = start_cells[rng_.below(start_cells.size())];
+    // The start should see a good part of the floor (the benchmark needs line-of-sight targets
+    // 3 m away): of a few seeded candidates take the first that sees enough, else the best.
+    constexpr int kStartTries = 12;
+    constexpr std::size_t kMinVisible = 300;  // free cells in line of sight, 3 m or farther
+    std::pair<int, int> start = start_cells[rng_.below(start_cells.size())];
+    std::size_t best_seen = visible_cells(start.first, start.second);
+    for (int k = 1; k < kStartTries && best_seen < kMinVisible; ++k) {
+      const auto cand = start_cells[rng_.below(start_cells.size())];
+      const std::size_t seen = visible_cells(cand.first, cand.second);
+      if (seen > best_seen) {
+        best_seen = seen;
+        start = cand;
+      }
+    }
+    const auto [sx, sy] = start;
     // Heading: the axis direction with the longest free run ahead (down the corridor).
     static constexpr int kDirs[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
     int best_dir = 0, best_run = -1;
