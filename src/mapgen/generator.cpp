@@ -564,8 +564,8 @@ class Builder {
       case PieceKind::kLintel: box_of(p, p.thickness, MapgenLimits::kDoorHeight, top, p.material, BoxKind::kLintel); break;
       case PieceKind::kWindow:
         box_of(p, p.thickness, 0, kSill, p.material, BoxKind::kWall);
-        box_of(p, MapgenLimits::kDoubleGlazingPane, kSill, MapgenLimits::kDoorHeight, Material::kDoubleGlazing,
-               BoxKind::kWindowGlass);
+        box_of(p, MapgenLimits::kDoubleGlazingPane, kSill, MapgenLimits::kDoorHeight,
+               Material::kDoubleGlazing, BoxKind::kWindowGlass);
         box_of(p, p.thickness, MapgenLimits::kDoorHeight, top, p.material, BoxKind::kWall);
         break;
     }
@@ -616,7 +616,8 @@ class Builder {
     const MapRect r = e.vline ? MapRect{a0, u0, a1, u1} : MapRect{u0, a0, u1, a1};
     for (std::size_t z = 0; z < door_zones_.size(); ++z)
       if (z != door && overlaps(grow(r, kClear), door_zones_[z])) return false;
-    MapBox b{{r.x0, r.y0, 0}, {r.x1, r.y1, MapgenLimits::kDoorLeafHeight}, Material::kWoodDoor, BoxKind::kDoor};
+    MapBox b{
+        {r.x0, r.y0, 0}, {r.x1, r.y1, MapgenLimits::kDoorLeafHeight}, Material::kWoodDoor, BoxKind::kDoor};
     raster_.mark(b, 1);
     if (!raster_.connected()) {
       raster_.mark(b, -1);
@@ -744,7 +745,8 @@ class Builder {
 
   void cabinet(const MapRect& r, double p_metal) {
     if (chance(rng_, p_metal)) wall_item(r, pick(rng_, 800, 1200), 500, 1200, Material::kMetal);
-    else wall_item(r, pick(rng_, 800, 1400), pick(rng_, 400, 500), pick(rng_, 900, 1000), Material::kWoodShell);
+    else
+      wall_item(r, pick(rng_, 800, 1400), pick(rng_, 400, 500), pick(rng_, 900, 1000), Material::kWoodShell);
   }
 
   void furniture() {
@@ -762,18 +764,22 @@ class Builder {
         case RoomUse::kOpenOffice: {
           const int n = std::max(1, clusters / 2 + static_cast<int>(area / 60));
           for (int i = 0; i < n && clusters > 0; ++i)
-            if (free_item(r, pick(rng_, 2400, 3200), pick(rng_, 1400, 1600), 750, Material::kWoodShell, false)) --clusters;
+            if (free_item(r, pick(rng_, 2400, 3200), pick(rng_, 1400, 1600), 750, Material::kWoodShell,
+                          false))
+              --clusters;
           if (chance(rng_, 0.5)) cabinet(r, 0.5);
           break;
         }
         case RoomUse::kOffice:
           wall_item(r, pick(rng_, 1200, 1600), pick(rng_, 600, 800), 750, Material::kWoodShell);
-          if (area > 20) wall_item(r, pick(rng_, 1200, 1600), pick(rng_, 600, 800), 750, Material::kWoodShell);
+          if (area > 20)
+            wall_item(r, pick(rng_, 1200, 1600), pick(rng_, 600, 800), 750, Material::kWoodShell);
           if (chance(rng_, 0.6)) cabinet(r, 0.25);
           break;
         case RoomUse::kMeeting: {
           const int along = std::max(r.width(), r.height()) - 2 * 1300;
-          free_item(r, std::clamp(along / 100 * 100, 1800, 3600), pick(rng_, 1000, 1200), 750, Material::kWoodShell, true);
+          free_item(r, std::clamp(along / 100 * 100, 1800, 3600), pick(rng_, 1000, 1200), 750,
+                    Material::kWoodShell, true);
           if (chance(rng_, 0.3)) cabinet(r, 0.3);
           break;
         }
@@ -790,7 +796,8 @@ class Builder {
           if (chance(rng_, 0.5)) cabinet(r, 0.1);
           break;
         case RoomUse::kBedroom:
-          if (!wall_item(r, 1600, 2000, 500, Material::kWoodShell)) wall_item(r, 2000, 1400, 500, Material::kWoodShell);
+          if (!wall_item(r, 1600, 2000, 500, Material::kWoodShell))
+            wall_item(r, 2000, 1400, 500, Material::kWoodShell);
           wall_item(r, pick(rng_, 1000, 1800), 600, 1000, Material::kWoodShell);  // wardrobe
           break;
         case RoomUse::kBath:
@@ -809,10 +816,12 @@ class Builder {
     const Raster& g = raster_;
     std::vector<const MapBox*> tall;
     for (const MapBox& b : out_.boxes)
-      if (b.kind != BoxKind::kFloor && b.kind != BoxKind::kCeiling && b.hi[2] > kRadioLow && b.lo[2] < kRadioLow)
+      if (b.kind != BoxKind::kFloor && b.kind != BoxKind::kCeiling && b.hi[2] > kRadioLow &&
+          b.lo[2] < kRadioLow)
         tall.push_back(&b);
     const double ax = g.cx(sx), ay = g.cy(sy);
-    const long long min_sq = static_cast<long long>(MapgenLimits::kTargetSpacing) * MapgenLimits::kTargetSpacing;
+    const long long min_sq =
+        static_cast<long long>(MapgenLimits::kTargetSpacing) * MapgenLimits::kTargetSpacing;
     std::size_t n = 0;
     for (int iy = 0; iy < g.h; ++iy) {
       for (int ix = 0; ix < g.w; ++ix) {
@@ -943,7 +952,7 @@ class Builder {
   Rng& rng_;
   GeneratedMap& out_;
   std::vector<Edge> edges_;
-  std::vector<MapRect> door_zones_;                 // parallel to out_.doors, then leaf zones
+  std::vector<MapRect> door_zones_;                      // parallel to out_.doors, then leaf zones
   std::vector<std::pair<std::size_t, int>> door_edges_;  // per door: its edge and its jamb d0
   std::vector<MapRect> placed_;
   Raster raster_;

@@ -1,11 +1,10 @@
 // Top-down picture of a generated map (OpenCV stays in this file).
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
@@ -30,9 +29,12 @@ cv::Scalar colour(Material m) {  // BGR
     case Material::kCeilingBoard: return {230, 230, 230};
     case Material::kMetal: return {90, 60, 40};
     case Material::kDrywallPartition: return {150, 175, 190};
-    case Material::kSingleGlazing: return {235, 190, 60};
-    case Material::kDoubleGlazing: return {200, 140, 40};
-    case Material::kWoodDoor: return {20, 50, 120};
+    case Material::kSingleGlazing:
+      return {235, 190, 60};
+    case Material::kDoubleGlazing:
+      return {200, 140, 40};
+    case Material::kWoodDoor:
+      return {20, 50, 120};
     case Material::kWoodShell: return {60, 115, 160};
   }
   return {0, 0, 0};
@@ -65,8 +67,14 @@ std::vector<std::uint8_t> map_to_png(const GeneratedMap& map,
   // At least 2 px wide, so a 10 mm pane or a 40 mm leaf stays visible.
   auto fill = [&](int x0, int y0, int x1, int y1, const cv::Scalar& c) {
     cv::Rect r(px(x0, y1), px(x1, y0));
-    if (r.width < 2) { r.x -= (2 - r.width) / 2; r.width = 2; }
-    if (r.height < 2) { r.y -= (2 - r.height) / 2; r.height = 2; }
+    if (r.width < 2) {
+      r.x -= (2 - r.width) / 2;
+      r.width = 2;
+    }
+    if (r.height < 2) {
+      r.y -= (2 - r.height) / 2;
+      r.height = 2;
+    }
     cv::rectangle(img, r, c, cv::FILLED);
   };
   for (const MapRect& b : map.footprint) fill(b.x0, b.y0, b.x1, b.y1, {215, 232, 240});
@@ -87,8 +95,8 @@ std::vector<std::uint8_t> map_to_png(const GeneratedMap& map,
     fill(b.lo[0], b.lo[1], b.hi[0], b.hi[1], colour(b.material));
     const int along = d.along_x ? 0 : 1, across = 1 - along;
     const int centre = d.along_x ? d.x : d.y, wall = d.along_x ? d.y : d.x;
-    const bool before = b.hi[along] <= centre;      // the leaf stands beside the opening's low jamb
-    const bool inside_hi = b.lo[across] > wall;     // the room lies on the +normal side
+    const bool before = b.hi[along] <= centre;   // the leaf stands beside the opening's low jamb
+    const bool inside_hi = b.lo[across] > wall;  // the room lies on the +normal side
     const int hinge_u = before ? b.hi[along] : b.lo[along];
     const int hinge_v = inside_hi ? b.lo[across] : b.hi[across];
     std::vector<cv::Point> arc;
@@ -142,8 +150,8 @@ std::vector<std::uint8_t> map_to_png(const GeneratedMap& map,
   lx = 0;
   ly += 22;
   if (categories.empty()) {
-    cv::putText(img, "arrow: start   discs: candidate targets   arcs: door swings   grid: 1 m", {lx + 10, ly + 12},
-                cv::FONT_HERSHEY_SIMPLEX, 0.42, {20, 20, 20}, 1, cv::LINE_AA);
+    cv::putText(img, "arrow: start   discs: candidate targets   arcs: door swings   grid: 1 m",
+                {lx + 10, ly + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.42, {20, 20, 20}, 1, cv::LINE_AA);
   } else {
     cv::putText(img, "arrow: start   targets:", {lx + 10, ly + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.42,
                 {20, 20, 20}, 1, cv::LINE_AA);

@@ -68,19 +68,27 @@ TEST(MapgenAssemblies, WallsArePartitionsMasonryOrGlazing) {
       if (b.kind != BoxKind::kWall && b.kind != BoxKind::kLintel) continue;
       ++count[b.material];
       switch (b.material) {
-        case Material::kConcrete: EXPECT_TRUE(has_thickness(b, L::kOuterWall)); break;
-        case Material::kDrywallPartition: EXPECT_TRUE(has_thickness(b, L::kPartition)); break;
-        case Material::kSingleGlazing: EXPECT_TRUE(has_thickness(b, L::kSingleGlazingPane)); break;
+        case Material::kConcrete:
+          EXPECT_TRUE(has_thickness(b, L::kOuterWall));
+          break;
+        case Material::kDrywallPartition:
+          EXPECT_TRUE(has_thickness(b, L::kPartition));
+          break;
+        case Material::kSingleGlazing:
+          EXPECT_TRUE(has_thickness(b, L::kSingleGlazingPane));
+          break;
         case Material::kBrick:
           EXPECT_TRUE(has_thickness(b, L::kMasonry));
           // Masonry only where the topology has it: party walls, an open plan's core.
           EXPECT_TRUE(m.topology == Topology::kApartment || m.topology == Topology::kOpenPlan);
           break;
-        default: ADD_FAILURE() << "wall of " << material_name(b.material);
+        default:
+          ADD_FAILURE() << "wall of " << material_name(b.material);
       }
       // Glass walls: meeting-room fronts run full height (wall) or over their doors (lintel);
       // free-standing open-plan screens are walls in open-plan maps.
-      if (b.material == Material::kSingleGlazing) ++(m.topology == Topology::kOpenPlan ? open_plan_glass : meeting_glass);
+      if (b.material == Material::kSingleGlazing)
+        ++(m.topology == Topology::kOpenPlan ? open_plan_glass : meeting_glass);
     }
     EXPECT_GT(count[Material::kDrywallPartition], 0);
     EXPECT_GT(count[Material::kConcrete], 0);
@@ -193,7 +201,8 @@ TEST(MapgenAssemblies, LeavesKeepEveryFloorConnectedAndEveryRoomReachable) {
     const FloorPlan& p = plans[i];
     SCOPED_TRACE("map " + m.name);
     const std::size_t free_cells = p.grid.free_count();
-    const auto reach = static_cast<std::size_t>(std::count(p.reachable.data().begin(), p.reachable.data().end(), 1));
+    const auto reach =
+        static_cast<std::size_t>(std::count(p.reachable.data().begin(), p.reachable.data().end(), 1));
     EXPECT_EQ(reach, free_cells) << "one connected free region";
     // The ray-cast grid and the generator's own raster agree cell for cell in number.
     EXPECT_EQ(free_cells, m.free_cells);

@@ -74,10 +74,12 @@ TEST(MapgenWriter, SpecAndFiles) {
   GeneratedMap two = one_box();
   two.boxes.push_back({{0, 0, 0}, {40, 900, 2000}, Material::kWoodDoor, BoxKind::kDoor});
   two.boxes.push_back({{500, 500, 0}, {900, 900, 750}, Material::kWoodShell, BoxKind::kFurniture});
-  EXPECT_EQ(materials_used(two), (std::vector<Material>{Material::kBrick, Material::kWoodDoor, Material::kWoodShell}));
+  EXPECT_EQ(materials_used(two),
+            (std::vector<Material>{Material::kBrick, Material::kWoodDoor, Material::kWoodShell}));
   const std::string mtl2 = map_mtl(two);
   std::size_t defs = 0;
-  for (std::size_t at = mtl2.find("newmtl "); at != std::string::npos; at = mtl2.find("newmtl ", at + 1)) ++defs;
+  for (std::size_t at = mtl2.find("newmtl "); at != std::string::npos; at = mtl2.find("newmtl ", at + 1))
+    ++defs;
   EXPECT_EQ(defs, 3u);
   EXPECT_NE(mtl2.find("newmtl wood_door\n"), std::string::npos);
   EXPECT_NE(mtl2.find("newmtl wood_shell\n"), std::string::npos);

@@ -88,10 +88,12 @@ TEST(FloorGrid, ThinBoxesBlockEveryCellWithinTheRadiusWhereverTheyLie) {
             const double d = rect_distance(c, lo, hi);
             if (d < o.robot_radius) {
               ++checked_near;
-              EXPECT_FALSE(grid.free(GridIndex{ix, iy})) << "t " << t << " box at " << lo.transpose() << ": cell "
-                                                         << c.transpose() << " at " << d << " m is free";
+              EXPECT_FALSE(grid.free(GridIndex{ix, iy}))
+                  << "t " << t << " box at " << lo.transpose() << ": cell " << c.transpose() << " at " << d
+                  << " m is free";
             } else if (d > rim + 1e-6) {
-              EXPECT_TRUE(grid.free(GridIndex{ix, iy})) << "t " << t << ": cell " << c.transpose() << " at " << d;
+              EXPECT_TRUE(grid.free(GridIndex{ix, iy}))
+                  << "t " << t << ": cell " << c.transpose() << " at " << d;
             }
           }
       }

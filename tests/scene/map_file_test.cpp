@@ -123,11 +123,12 @@ TEST(MapFile, UnreachableTargetIsRejected) {
 TEST(MapFile, UserMeshNamesMapToBuiltAssemblies) {
   // A user's own material names map onto the assemblies (docs/formats.md): the room's walls as
   // stud partitions, its pillar as a wood-shell cabinet, rules naming an assembly too.
-  const fs::path p = write_map("assemblies",
-                               "wdt_map: 1\nname: room\nmesh: room.obj\nmaterials: {floor_tile: concrete, "
-                               "ceiling_tile: ceiling_board, wall_paint: drywall_partition, pillar_wood: wood_shell}\n"
-                               "material_rules: {floor: concrete, ceiling: ceiling_board, wall: single_glazing}\n"
-                               "start: {x: 0.6, y: 0.6}\ntargets:\n  - {id: 1, x: 3.4, y: 2.4}\n");
+  const fs::path p =
+      write_map("assemblies",
+                "wdt_map: 1\nname: room\nmesh: room.obj\nmaterials: {floor_tile: concrete, "
+                "ceiling_tile: ceiling_board, wall_paint: drywall_partition, pillar_wood: wood_shell}\n"
+                "material_rules: {floor: concrete, ceiling: ceiling_board, wall: single_glazing}\n"
+                "start: {x: 0.6, y: 0.6}\ntargets:\n  - {id: 1, x: 3.4, y: 2.4}\n");
   const FloorPlan plan = load_floor_plan(p);
   EXPECT_EQ(plan.spec.import.material_map.at("wall_paint"), Material::kDrywallPartition);
   EXPECT_EQ(plan.spec.import.material_map.at("pillar_wood"), Material::kWoodShell);
@@ -138,11 +139,12 @@ TEST(MapFile, UserMeshNamesMapToBuiltAssemblies) {
     shell += m == Material::kWoodShell ? 1 : 0;
   }
   EXPECT_GT(partition, 0u);
-  EXPECT_EQ(shell, 12u);  // the pillar: one box
+  EXPECT_EQ(shell, 12u);                    // the pillar: one box
   EXPECT_EQ(plan.grid.free_count(), 128u);  // the geometry, not the material, makes the floor grid
   // The error for an unknown name lists the assemblies among the known names.
-  expect_error(write_map("bad_assembly", "wdt_map: 1\nname: r\nmesh: room.obj\nmaterials: {wall_paint: triple_glazing}\n"
-                                         "start: {x: 0.6, y: 0.6}\ntargets:\n  - {id: 1, x: 3.4, y: 2.4}\n"),
+  expect_error(write_map("bad_assembly",
+                         "wdt_map: 1\nname: r\nmesh: room.obj\nmaterials: {wall_paint: triple_glazing}\n"
+                         "start: {x: 0.6, y: 0.6}\ntargets:\n  - {id: 1, x: 3.4, y: 2.4}\n"),
                {"materials.wall_paint", "triple_glazing", "double_glazing", "wood_shell"});
 }
 

@@ -21,7 +21,8 @@ std::vector<Material> materials_used(const GeneratedMap& map);
 /// The MTL text: one `newmtl` per material the map uses, with a display colour.
 std::string map_mtl(const GeneratedMap& map);
 /// The map spec for a map written into out_dir as <name>.yaml / <name>.obj: identity material
-/// mapping of the materials it uses, start, targets (category "candidate"), seed and topology. Paths are absolute.
+/// mapping of the materials it uses, start, targets (category "candidate"), seed and topology. Paths are
+/// absolute.
 MapSpec map_to_spec(const GeneratedMap& map, const std::filesystem::path& out_dir);
 /// PNG bytes of a top-down picture: walls coloured by material, doorways as gaps with their open
 /// door leaves and swing arcs, furniture, a legend of the materials used,
