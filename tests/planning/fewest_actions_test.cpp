@@ -158,9 +158,9 @@ TEST(FewestActionsCache, ForgedRecordsAreRecomputed) {
   std::filesystem::remove_all(dir);
   {
     FewestActionsCache cache(dir);
-    ASSERT_EQ(count_of(cache.get(g, start, target)), 6);
+    ASSERT_EQ(count_of(cache.get(g, start, target, ActionSteps{})), 6);
   }
-  const auto key = fewest_actions_key(g, start, target, {});
+  const auto key = fewest_actions_key(g, start, target, ActionSteps{}, {});
   const std::filesystem::path file = dir / (hex64(key) + ".fewest");
   const std::string good = read_file(file);
   ASSERT_NE(good.find("count 6\nactions FFFFFF\n"), std::string::npos) << good;
@@ -175,10 +175,10 @@ TEST(FewestActionsCache, ForgedRecordsAreRecomputed) {
         a.insert(a.end(), 6, Action::kForward);
         return a;
       }(),
-      0.5));
+      ActionSteps{}, 0.5));
   {
     FewestActionsCache cache(dir);
-    EXPECT_EQ(count_of(cache.get(g, start, target)), 6);
+    EXPECT_EQ(count_of(cache.get(g, start, target, ActionSteps{})), 6);
     EXPECT_EQ(cache.computed(), 1u);
   }
   EXPECT_EQ(read_file(file), good);  // rewritten
@@ -187,7 +187,7 @@ TEST(FewestActionsCache, ForgedRecordsAreRecomputed) {
   write_file_atomic(file, body + "checksum " + hex64(hash64(body, 0x66657773u)) + "\n");
   {
     FewestActionsCache cache(dir);
-    EXPECT_EQ(count_of(cache.get(g, start, target)), 6);
+    EXPECT_EQ(count_of(cache.get(g, start, target, ActionSteps{})), 6);
     EXPECT_EQ(cache.computed(), 1u);
   }
 }
@@ -200,8 +200,8 @@ TEST(FewestActionsCache, UnwritableFolderStillAnswers) {
   std::filesystem::remove_all(file);
   write_file_atomic(file, "not a folder\n");
   FewestActionsCache cache(file);
-  EXPECT_EQ(count_of(cache.get(corridor(), Pose2{0.125, 0.125, 0.0}, Vec2(2.125, 0.125))), 6);
-  EXPECT_EQ(count_of(cache.get(corridor(), Pose2{0.125, 0.125, 0.0}, Vec2(2.125, 0.125))), 6);
+  EXPECT_EQ(count_of(cache.get(corridor(), Pose2{0.125, 0.125, 0.0}, Vec2(2.125, 0.125), ActionSteps{})), 6);
+  EXPECT_EQ(count_of(cache.get(corridor(), Pose2{0.125, 0.125, 0.0}, Vec2(2.125, 0.125), ActionSteps{})), 6);
   EXPECT_EQ(cache.computed(), 1u);
 }
 
