@@ -21,3 +21,15 @@ if(TARGET wdt_lcmtypes_jar)
             ${Java_JAVAC_EXECUTABLE} ${Java_JAVA_EXECUTABLE})
   set_tests_properties(telemetry_java_decode PROPERTIES LABELS integration TIMEOUT 120)
 endif()
+
+# tools/lcm-spy for real: its window on Xvfb, fed by a wdt_bench run over udpm in the test's own
+# network namespace; the screenshot is kept in build/<preset>/artifacts/lcm-spy.png. The script
+# skips (77) with the reason when Xvfb, java, ImageMagick or network namespaces are missing.
+if(TARGET wdt_lcmtypes_jar AND TARGET wdt_bench AND TARGET wdt_lcm_echo)
+  add_test(NAME telemetry_lcm_spy
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lcm_spy_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+            $<TARGET_FILE:wdt_bench> $<TARGET_FILE:wdt_lcm_echo> ${Java_JAVAC_EXECUTABLE} ${Java_JAR_EXECUTABLE}
+            ${PROJECT_BINARY_DIR}/artifacts/lcm-spy.png)
+  set_tests_properties(telemetry_lcm_spy PROPERTIES
+    LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 240 RUN_SERIAL TRUE)
+endif()
