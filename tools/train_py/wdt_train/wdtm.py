@@ -1,6 +1,6 @@
 """Exporter and reader of `.wdtm` weight files (docs/wdtm_format.md), the format the C++ runtime
-(include/wdt/nn/model.hpp) runs. Pure Python + numpy; torch is needed only to take weights from
-torch modules.
+(include/wdt/nn/model.hpp) runs. Needs numpy and xxhash; torch is needed only to take weights
+from torch modules.
 
 A network is described explicitly with a :class:`WdtmGraph`: each builder call records one op of
 the manifest and copies the weights of the given torch module. For the standard recurrent
@@ -11,8 +11,8 @@ actor-critic (observation groups -> concat -> MLP -> GRUCell -> actor and critic
     export(net, "models/pirl.wdtm", metadata={"config": cfg})
     f = read("models/pirl.wdtm")          # round trip: f.tensors, f.manifest, f.metadata
 
-Checksum: xxHash64 (seed 0) of every byte before the final 8, computed here in pure Python
-(:func:`xxh64`) and by wdt::hash64 in C++.
+Checksum: xxHash64 (seed 0) of every byte before the final 8, computed here with the xxhash
+package (:func:`xxh64`) and by wdt::hash64 (libxxhash) in C++.
 """
 from __future__ import annotations
 
@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
+import xxhash
 
 MAGIC = b"WDTM"
 VERSION = 1
@@ -34,73 +35,12 @@ DATA_ALIGN = 16
 OPS = ("Linear", "ReLU", "Tanh", "ELU", "Sigmoid", "Softmax", "Concat", "GRUCell", "Conv2d", "Flatten")
 
 # --------------------------------------------------------------------------------------------
-# xxHash64 (https://github.com/Cyan4973/xxHash/blob/dev/doc/xxhash_spec.md), pure Python.
-_P1 = 0x9E3779B185EBCA87
-_P2 = 0xC2B2AE3D27D4EB4F
-_P3 = 0x165667B19E3779F9
-_P4 = 0x85EBCA77C2B2AE63
-_P5 = 0x27D4EB2F165667C5
-_M64 = 0xFFFFFFFFFFFFFFFF
-
-
-def _rotl(x: int, r: int) -> int:
-    return ((x << r) | (x >> (64 - r))) & _M64
-
-
-def _round(acc: int, lane: int) -> int:
-    acc = (acc + lane * _P2) & _M64
-    return (_rotl(acc, 31) * _P1) & _M64
-
-
-def _merge(acc: int, v: int) -> int:
-    acc ^= _round(0, v)
-    return (acc * _P1 + _P4) & _M64
+# Checksum.
 
 
 def xxh64(data: bytes, seed: int = 0) -> int:
-    """xxHash64 of data, identical to XXH64() of libxxhash (and so to wdt::hash64)."""
-    mv = memoryview(data)
-    n = len(mv)
-    p = 0
-    if n >= 32:
-        v1 = (seed + _P1 + _P2) & _M64
-        v2 = (seed + _P2) & _M64
-        v3 = seed & _M64
-        v4 = (seed - _P1) & _M64
-        stripes = n // 32
-        lanes = struct.unpack_from("<%dQ" % (stripes * 4), mv, 0)
-        for i in range(0, stripes * 4, 4):
-            v1 = _round(v1, lanes[i])
-            v2 = _round(v2, lanes[i + 1])
-            v3 = _round(v3, lanes[i + 2])
-            v4 = _round(v4, lanes[i + 3])
-        p = stripes * 32
-        h = (_rotl(v1, 1) + _rotl(v2, 7) + _rotl(v3, 12) + _rotl(v4, 18)) & _M64
-        for v in (v1, v2, v3, v4):
-            h = _merge(h, v)
-    else:
-        h = (seed + _P5) & _M64
-    h = (h + n) & _M64
-    while p + 8 <= n:
-        (k,) = struct.unpack_from("<Q", mv, p)
-        h ^= _round(0, k)
-        h = (_rotl(h, 27) * _P1 + _P4) & _M64
-        p += 8
-    if p + 4 <= n:
-        (k,) = struct.unpack_from("<I", mv, p)
-        h ^= (k * _P1) & _M64
-        h = (_rotl(h, 23) * _P2 + _P3) & _M64
-        p += 4
-    while p < n:
-        h ^= (mv[p] * _P5) & _M64
-        h = (_rotl(h, 11) * _P1) & _M64
-        p += 1
-    h ^= h >> 33
-    h = (h * _P2) & _M64
-    h ^= h >> 29
-    h = (h * _P3) & _M64
-    h ^= h >> 32
-    return h
+    """xxHash64 of data: XXH64() of libxxhash, through the xxhash package, as wdt::hash64 in C++."""
+    return xxhash.xxh64_intdigest(data, seed)
 
 
 # --------------------------------------------------------------------------------------------
