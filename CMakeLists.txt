@@ -32,6 +32,7 @@ endif()
 
 add_subdirectory(lcmtypes)
 add_subdirectory(src)
+include(WdtPythonInstall)  # `pip install .` (pyproject.toml)
 if(WDT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -54,6 +54,9 @@ install_venv() {
 }
 
 build() {
+  # ccache keys without the build folder's path, so that tests/pip's `pip install .` (its own
+  # folder, same flags) reuses these objects.
+  export CCACHE_NOHASHDIR=1
   if [[ ! -f "$BUILD/build.ninja" ]]; then
     cmake --preset "$PRESET" -DPython3_EXECUTABLE="$VENV/bin/python" >/dev/null
   fi
