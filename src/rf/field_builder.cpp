@@ -200,6 +200,17 @@ std::uint64_t hash_double(std::uint64_t h, double v) {
 }
 }  // namespace
 
+std::uint64_t hash_assemblies(const std::vector<Assembly>& table, std::uint64_t seed) {
+  std::uint64_t h = hash64("assemblies", seed);
+  for (const Assembly& a : table) {
+    const std::int64_t head[2] = {static_cast<std::int64_t>(a.kind), static_cast<std::int64_t>(a.layers.size())};
+    h = hash64(head, sizeof head, h);
+    for (const Layer& l : a.layers)
+      for (const double v : {l.eta.real(), l.eta.imag(), l.thickness_m}) h = hash_double(h, v);
+  }
+  return h;
+}
+
 std::uint64_t field_cache_key(const Scene& scene, const FloorGrid& grid, const Vec3& tx,
                               double rx_z, const TracerConfig& c) {
   std::uint64_t h = hash64("wdt-field", kFieldCacheVersion);
@@ -216,6 +227,9 @@ std::uint64_t field_cache_key(const Scene& scene, const FloorGrid& grid, const V
                                std::int64_t{c.transmission ? 1 : 0},
                                std::int64_t{c.transmission ? c.max_transmissions : 0}})
     h = hash64(&v, sizeof v, h);
+  // The electromagnetic build of every material at this frequency: editing the P.2040 table or an
+  // assembly retires the cached fields without a version bump.
+  h = hash_assemblies(assembly_table(r.frequency_hz), h);
   const GridSpec& g = grid.spec();
   for (const double v : {g.origin.x(), g.origin.y(), g.cell}) h = hash_double(h, v);
   for (const std::int64_t v : {std::int64_t{g.width}, std::int64_t{g.height}}) h = hash64(&v, sizeof v, h);

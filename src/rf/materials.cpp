@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <utility>
 
 namespace wdt {
 
@@ -14,7 +15,8 @@ P2040Params p2040_params(Material m) {
     case Material::kGlass: return {6.31, 0.0, 0.0036, 1.3394};
     case Material::kCeilingBoard: return {1.48, 0.0, 0.0011, 1.075};
     case Material::kMetal: return {1.0, 0.0, 1e7, 0.0};
-    // Assemblies: the parameters of their main layer (the stack model is in material_assembly()).
+    // Assemblies are stacks of the solids above and air (material_assembly()); these are the
+    // parameters of their main layer, used by nothing in the tracer.
     case Material::kDrywallPartition: return p2040_params(Material::kPlasterboard);
     case Material::kSingleGlazing:
     case Material::kDoubleGlazing: return p2040_params(Material::kGlass);
@@ -75,46 +77,133 @@ Complex slab_transmission(Complex r, Complex eta, double theta, double thickness
 
 double magnitude_db(Complex c) { return 20.0 * std::log10(std::abs(c)); }
 
+namespace {
+/// Reflection and transmission of a stack for one polarisation, given each medium's transverse
+/// index w (w[0] and w[n+1] the air half-spaces) and each layer's phase thickness
+/// delta_i = k0 d_i sqrt(eta_i - sin^2 t) (delta[0] unused).
+std::pair<Complex, Complex> stack_one_polarisation(std::span<const Complex> w, std::span<const Complex> delta) {
+  const std::size_t n = w.size() - 2;  // layers
+  auto rho = [&](std::size_t i) { return (w[i - 1] - w[i]) / (w[i - 1] + w[i]); };
+  // Backward recursion of the reflection coefficient seen just before interface i.
+  Complex gamma = rho(n + 1);
+  Complex t = 1.0 + gamma;
+  for (std::size_t i = n; i >= 1; --i) {
+    const Complex r = rho(i);
+    const Complex gz = gamma * std::exp(Complex(0.0, -2.0) * delta[i]);
+    const Complex den = 1.0 + r * gz;
+    if (std::abs(den) < 1e-300) return {gamma, 0.0};  // lossless resonance at grazing incidence
+    // Forward amplitude into layer i over the one arriving at interface i, times the crossing.
+    t *= (1.0 + r) * std::exp(Complex(0.0, -1.0) * delta[i]) / den;
+    gamma = (r + gz) / den;
+  }
+  return {gamma, t};
+}
+}  // namespace
+
+StackCoefficients stack_coefficients(std::span<const Layer> layers, double theta, double frequency_hz) {
+  const double k0 = 2.0 * kPi * frequency_hz / 299792458.0;
+  const double cos_t = std::cos(theta);
+  const std::size_t n = layers.size();
+  // Media 0 .. n+1: air, the layers, air. Transverse indices: E_t continuity (TE) uses
+  // w = sqrt(eta - sin^2 t); H_t continuity (TM) uses w = sqrt(eta - sin^2 t) / eta, which makes
+  // the interface coefficient equal fresnel_tm's (the reflected TM basis s x k_reflected).
+  std::vector<Complex> w_te(n + 2, Complex(cos_t, 0.0)), w_tm(n + 2, Complex(cos_t, 0.0)), delta(n + 1);
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Complex xi = root_term(layers[i].eta, theta);
+    w_te[i + 1] = xi;
+    w_tm[i + 1] = xi / layers[i].eta;
+    delta[i + 1] = (k0 * layers[i].thickness_m) * xi;
+    total += layers[i].thickness_m;
+  }
+  const auto [r_te, t_te] = stack_one_polarisation(w_te, delta);
+  const auto [r_tm, t_tm] = stack_one_polarisation(w_tm, delta);
+  // Refer the phase to the straight free-space crossing of the stack, as slab_transmission().
+  const Complex free = std::exp(Complex(0.0, k0 * total * cos_t));
+  return StackCoefficients{TeTm{r_te, r_tm}, TeTm{t_te * free, t_tm * free}};
+}
+
+double Assembly::thickness_m() const {
+  if (kind == AssemblyKind::kSolid) return 0.0;
+  double d = 0.0;
+  for (const Layer& l : layers) d += l.thickness_m;
+  return d;
+}
+
+Assembly material_assembly(Material m, double frequency_hz) {
+  const auto layer = [&](Material solid, double mm) {
+    return Layer{relative_permittivity(solid, frequency_hz), mm * 1e-3};
+  };
+  const auto air = [](double mm) { return Layer{Complex(1.0, 0.0), mm * 1e-3}; };
+  switch (m) {
+    // Gypsum boards 12.5 mm on 75 mm studs: common drywall partition practice.
+    case Material::kDrywallPartition:
+      return {AssemblyKind::kPanel,
+              {layer(Material::kPlasterboard, 12.5), air(75.0), layer(Material::kPlasterboard, 12.5)}};
+    // Glazing: panes 4-12 mm, insulating-glass cavities 12-16 mm.
+    case Material::kSingleGlazing: return {AssemblyKind::kPanel, {layer(Material::kGlass, 10.0)}};
+    case Material::kDoubleGlazing:
+      return {AssemblyKind::kPanel, {layer(Material::kGlass, 6.0), air(12.0), layer(Material::kGlass, 6.0)}};
+    case Material::kWoodDoor: return {AssemblyKind::kPanel, {layer(Material::kWood, 40.0)}};
+    case Material::kWoodShell: return {AssemblyKind::kShell, {layer(Material::kWood, 18.0)}};
+    default: break;
+  }
+  assert(is_solid(m));
+  return {AssemblyKind::kSolid, {Layer{relative_permittivity(m, frequency_hz), 0.0}}};
+}
+
+std::vector<Assembly> assembly_table(double frequency_hz) {
+  std::vector<Assembly> out;
+  for (int m = 0; m < kMaterialCount; ++m) out.push_back(material_assembly(static_cast<Material>(m), frequency_hz));
+  return out;
+}
+
 Vec3 vertical_polarisation(const Vec3& k) {
   Vec3 e = Vec3::UnitZ() - k.z() * k;
   if (e.squaredNorm() < 1e-20) e = Vec3::UnitX() - k.x() * k;
   return e.normalized();
 }
 
-Vec3c reflect_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& n, Complex eta) {
-  const double cos_t = std::min(1.0, std::abs(k_in.dot(n)));
-  const double theta = std::acos(cos_t);
-  Vec3 s = k_in.cross(n);
-  if (s.squaredNorm() < 1e-24) {
-    // Normal incidence: any direction normal to k_in is "perpendicular".
-    s = k_in.unitOrthogonal();
-  } else {
-    s.normalize();
-  }
+double incidence_angle(const Vec3& k, const Vec3& n) { return std::acos(std::min(1.0, std::abs(k.dot(n)))); }
+
+namespace {
+/// TE basis vector s = (k x n) / |k x n|; at normal incidence any unit vector normal to k (both
+/// polarisations then see the same power).
+Vec3 te_direction(const Vec3& k, const Vec3& n) {
+  const Vec3 s = k.cross(n);
+  return s.squaredNorm() < 1e-24 ? k.unitOrthogonal() : Vec3(s.normalized());
+}
+/// Plain projection of a complex field on a real unit vector (Eigen's dot conjugates its first
+/// argument, so conj(dot) recovers it).
+Complex project(const Vec3c& e, const Vec3& v) { return std::conj(e.dot(v.cast<Complex>())); }
+}  // namespace
+
+Vec3c reflect_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& n, const TeTm& r) {
+  const Vec3 s = te_direction(k_in, n);
   const Vec3 k_out = k_in - 2.0 * k_in.dot(n) * n;
   const Vec3 p_in = s.cross(k_in);
   const Vec3 p_out = s.cross(k_out);
-  const Complex e_s = e_in.dot(s.cast<Complex>());  // Eigen's dot conjugates the first argument
-  const Complex e_p = e_in.dot(p_in.cast<Complex>());
-  // Real basis vectors, so conj(dot) recovers the plain projection.
-  const Complex a_s = std::conj(e_s) * fresnel_te(eta, theta);
-  const Complex a_p = std::conj(e_p) * fresnel_tm(eta, theta);
-  return a_s * s.cast<Complex>() + a_p * p_out.cast<Complex>();
+  return (project(e_in, s) * r.te) * s.cast<Complex>() + (project(e_in, p_in) * r.tm) * p_out.cast<Complex>();
+}
+
+Vec3c reflect_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& n, Complex eta) {
+  const double theta = incidence_angle(k_in, n);
+  return reflect_field(e_in, k_in, n, TeTm{fresnel_te(eta, theta), fresnel_tm(eta, theta)});
+}
+
+Vec3c transmit_field(const Vec3c& e_in, const Vec3& k, const Vec3& n, const TeTm& t) {
+  const Vec3 s = te_direction(k, n);
+  const Vec3 p = s.cross(k);  // the same on both sides: the direction is unchanged
+  return (project(e_in, s) * t.te) * s.cast<Complex>() + (project(e_in, p) * t.tm) * p.cast<Complex>();
 }
 
 Vec3c transmit_field(const Vec3c& e_in, const Vec3& k, const Vec3& n, Complex eta,
                      double thickness_m, double frequency_hz) {
-  const double cos_t = std::min(1.0, std::abs(k.dot(n)));
-  const double theta = std::acos(cos_t);
-  Vec3 s = k.cross(n);
-  if (s.squaredNorm() < 1e-24) s = k.unitOrthogonal();  // normal incidence: T_TE = T_TM
-  else s.normalize();
-  const Vec3 p = s.cross(k);
-  const Complex e_s = std::conj(e_in.dot(s.cast<Complex>()));
-  const Complex e_p = std::conj(e_in.dot(p.cast<Complex>()));
-  const Complex t_s = slab_transmission(fresnel_te(eta, theta), eta, theta, thickness_m, frequency_hz);
-  const Complex t_p = slab_transmission(fresnel_tm(eta, theta), eta, theta, thickness_m, frequency_hz);
-  return (e_s * t_s) * s.cast<Complex>() + (e_p * t_p) * p.cast<Complex>();
+  const double theta = incidence_angle(k, n);
+  return transmit_field(
+      e_in, k, n,
+      TeTm{slab_transmission(fresnel_te(eta, theta), eta, theta, thickness_m, frequency_hz),
+           slab_transmission(fresnel_tm(eta, theta), eta, theta, thickness_m, frequency_hz)});
 }
 
 double vertical_reflection_loss_db(const Vec3& k_in, const Vec3& n, Complex eta) {

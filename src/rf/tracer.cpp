@@ -98,7 +98,8 @@ struct SeqKey {
   }
 };
 
-/// One slab crossed by a straight leg: entry point, entry face, thickness along the normal.
+/// One transmission on a straight leg: the point where the ray meets the face, the face, and the
+/// thickness (solid: the box's along the normal; assembly: its stack's).
 struct SlabHit {
   Vec3 p{0, 0, 0};
   std::uint32_t face = 0;
@@ -120,7 +121,19 @@ struct Tracer::Impl {
   std::vector<std::uint32_t> tri_face;
   std::vector<WedgeEdge> edges;
   std::array<Complex, kMaterialCount> eta{};
+  std::array<Assembly, kMaterialCount> assembly;  // per material: solid, panel or shell and its stack
   std::vector<std::uint8_t> transmissible;  // per face: may be penetrated (not floor/ceiling)
+
+  const Assembly& assembly_of(std::uint32_t face) const {
+    return assembly[static_cast<std::size_t>(faces[face].material)];
+  }
+  /// Reflection coefficients of a face at incidence theta: half-space Fresnel for a solid (its
+  /// back side is another face), the stack's R for an assembly (internal bounces included).
+  TeTm reflection(std::uint32_t face, double theta) const;
+  /// Transmission coefficients of one crossing at incidence theta: the slab of the box's
+  /// thickness for a solid, the stack's T for an assembly.
+  TeTm transmission(std::uint32_t face, double theta, double thickness_m) const;
+  Vec3c path_field(const TracedPath& p) const;
 
   void build_faces();
   void build_edges();
@@ -301,15 +314,21 @@ Tracer::Tracer(const Scene& scene, const TracerConfig& config) : impl_(std::make
   impl_->scene = scene;
   impl_->rtc = detail::embree_scene(scene);
   impl_->config = config;
-  for (int m = 0; m < kMaterialCount; ++m)
-    impl_->eta[static_cast<std::size_t>(m)] =
-        relative_permittivity(static_cast<Material>(m), config.radio.frequency_hz);
+  for (int m = 0; m < kMaterialCount; ++m) {
+    const auto mat = static_cast<Material>(m);
+    impl_->eta[static_cast<std::size_t>(m)] = relative_permittivity(mat, config.radio.frequency_hz);
+    impl_->assembly[static_cast<std::size_t>(m)] = material_assembly(mat, config.radio.frequency_hz);
+  }
   impl_->build_faces();
   if (impl_->faces.size() >= kMaxFaces) throw Error("tracer: more than 2^20 planar faces");
-  // Floor and ceiling slabs are not penetrated: nothing is traced on their far side.
+  // Floor and ceiling slabs are not penetrated: nothing is traced on their far side. A shell's
+  // faces are thin skins of a hollow box (a cabinet's top included): all penetrable.
   impl_->transmissible.resize(impl_->faces.size());
   for (std::size_t f = 0; f < impl_->faces.size(); ++f)
-    impl_->transmissible[f] = std::abs(impl_->faces[f].normal.z()) < 0.5 ? 1 : 0;
+    impl_->transmissible[f] = std::abs(impl_->faces[f].normal.z()) < 0.5 ||
+                                      impl_->assembly_of(static_cast<std::uint32_t>(f)).kind == AssemblyKind::kShell
+                                  ? 1
+                                  : 0;
 }
 
 Tracer::~Tracer() = default;
@@ -370,15 +389,26 @@ void Tracer::Impl::deposit_segment(const Vec3& o, const Vec3& u, double len, dou
   }
 }
 
+TeTm Tracer::Impl::reflection(std::uint32_t face, double theta) const {
+  const Assembly& a = assembly_of(face);
+  if (a.kind != AssemblyKind::kSolid) return stack_coefficients(a.layers, theta, config.radio.frequency_hz).r;
+  const Complex e = eta[static_cast<std::size_t>(faces[face].material)];
+  return TeTm{fresnel_te(e, theta), fresnel_tm(e, theta)};
+}
+
+TeTm Tracer::Impl::transmission(std::uint32_t face, double theta, double thickness_m) const {
+  const Assembly& a = assembly_of(face);
+  const double f = config.radio.frequency_hz;
+  if (a.kind != AssemblyKind::kSolid) return stack_coefficients(a.layers, theta, f).t;
+  const Complex e = eta[static_cast<std::size_t>(faces[face].material)];
+  return TeTm{slab_transmission(fresnel_te(e, theta), e, theta, thickness_m, f),
+              slab_transmission(fresnel_tm(e, theta), e, theta, thickness_m, f)};
+}
+
 namespace {
-/// Power of the stronger polarisation after a reflection (an optimistic bound for pruning).
-double reflection_power_bound(Complex eta, double theta) {
-  return std::max(std::norm(fresnel_te(eta, theta)), std::norm(fresnel_tm(eta, theta)));
-}
-double transmission_power_bound(Complex eta, double theta, double d, double f) {
-  return std::max(std::norm(slab_transmission(fresnel_te(eta, theta), eta, theta, d, f)),
-                  std::norm(slab_transmission(fresnel_tm(eta, theta), eta, theta, d, f)));
-}
+/// Power of the stronger polarisation after an interaction with coefficients c: an optimistic
+/// bound for pruning, since any field is a power mix of the two.
+double power_bound(const TeTm& c) { return std::max(std::norm(c.te), std::norm(c.tm)); }
 double loss_of(double power) { return power > 1e-30 ? -10.0 * std::log10(power) : 1e30; }
 
 /// A ray of the SBR tree waiting to be traced.
@@ -400,7 +430,6 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
   const double far = 2.0 * (box.hi - box.lo).norm() + 1.0;
   const int max_t = config.transmission ? config.max_transmissions : 0;
   const double keep = config.radio.detection_snr_db - kPruneMarginDb;
-  const double freq = config.radio.frequency_hz;
   std::vector<RayNode> stack;
   stack.reserve(64);
   for (int i = ray_begin; i < ray_end; ++i) {
@@ -428,12 +457,26 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
       const double trav = nd.travelled + len;
       const double cos_i = std::min(1.0, std::abs(nd.d.dot(pf.normal)));
       const double theta = std::acos(cos_i);
-      const Complex e = eta[static_cast<std::size_t>(pf.material)];
-      if (nd.n_trans < max_t && transmissible[f] != 0 && nd.d.dot(pf.normal) < -1e-3) {
+      const bool shell = assembly_of(f).kind == AssemblyKind::kShell;
+      if (nd.n_trans < max_t && transmissible[f] != 0 && shell && cos_i > 1e-3) {
+        // A shell's skin, entered or left: one transmission, going on from the hit point.
+        const double loss = nd.loss_db + loss_of(power_bound(transmission(f, theta, 0.0)));
+        if (snr_bound(trav, loss) >= keep) {
+          RayNode c = nd;
+          c.o = p;
+          c.travelled = trav;
+          c.loss_db = loss;
+          c.key.set(nd.n, f, true);
+          ++c.n;
+          ++c.n_trans;
+          stack.push_back(c);
+        }
+      } else if (!shell && nd.n_trans < max_t && transmissible[f] != 0 && nd.d.dot(pf.normal) < -1e-3) {
+        // Solid or panel: enter here, leave through the parallel opposite face.
         const RawHit x = raw_intersect(rtc, p, nd.d, kSegEps, kMaxSlab / cos_i + kSegEps);
         ++rays;
         if (x.hit && faces[face_of(x.prim)].normal.dot(pf.normal) < -0.999) {
-          const double loss = nd.loss_db + loss_of(transmission_power_bound(e, theta, x.t * cos_i, freq));
+          const double loss = nd.loss_db + loss_of(power_bound(transmission(f, theta, x.t * cos_i)));
           if (snr_bound(trav + x.t, loss) >= keep) {
             RayNode c = nd;
             c.o = p + x.t * nd.d;
@@ -447,7 +490,7 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
         }
       }
       if (nd.n_refl < config.max_depth) {
-        const double loss = nd.loss_db + loss_of(reflection_power_bound(e, theta));
+        const double loss = nd.loss_db + loss_of(power_bound(reflection(f, theta)));
         if (snr_bound(trav, loss) >= keep) {
           RayNode c = nd;
           c.o = p;
@@ -506,39 +549,48 @@ bool Tracer::Impl::walk_leg(const Vec3& a, const Vec3& b, std::uint32_t end_face
     if (end_face != kNoFace && f == end_face && !more && h.t >= rem - kHitTol - 1e-5 * len) return true;
     if (discover ? n_out >= max_new : (!more || f != expected[n_out])) return false;
     const PlanarFace& pf = faces[f];
+    const Assembly& as = assembly_of(f);
     const double c = -u.dot(pf.normal);  // cosine of incidence; > 0 when entering from outside
-    if (transmissible[f] == 0 || c < 1e-3) return false;
     const Vec3 p = cur + h.t * u;
+    if (as.kind == AssemblyKind::kShell) {
+      // A skin of a hollow box, entered (c > 0) or left (c < 0): the leg goes on from p.
+      if (std::abs(c) < 1e-3) return false;
+      done += h.t;
+      out[n_out++] = SlabHit{p, f, as.thickness_m()};
+      cur = p;
+      tnear = kSegEps;
+      continue;
+    }
+    if (transmissible[f] == 0 || c < 1e-3) return false;
     ++checks;
     const RawHit x = raw_intersect(rtc, p, u, kSegEps, kMaxSlab / c + kSegEps);
     if (!x.hit || faces[face_of(x.prim)].normal.dot(pf.normal) > -0.999) return false;
     done += h.t + x.t;
     if (done >= len - kSegEps) return false;  // the end point would be inside the slab
-    out[n_out++] = SlabHit{p, f, x.t * c};
+    // A panel's crossing is its stack; the box's geometric thickness does not enter the physics.
+    out[n_out++] = SlabHit{p, f, as.kind == AssemblyKind::kPanel ? as.thickness_m() : x.t * c};
     cur = p + x.t * u;
     tnear = kSegEps;
   }
 }
 
-namespace {
 /// Field after the path's interactions, tracked from the Tx's vertical dipole (|E_in| = 1).
-Vec3c path_field(const TracedPath& p, const std::vector<PlanarFace>& faces,
-                 const std::array<Complex, kMaterialCount>& eta, double freq) {
+Vec3c Tracer::Impl::path_field(const TracedPath& p) const {
   Vec3 k = (p.points[1] - p.points[0]).normalized();
   Vec3c e = vertical_polarisation(k).cast<Complex>();
   for (int i = 0; i < p.n_interactions; ++i) {
     const auto ii = static_cast<std::size_t>(i);
-    const PlanarFace& pf = faces[p.ids[ii]];
-    const Complex m = eta[static_cast<std::size_t>(pf.material)];
+    const std::uint32_t f = p.ids[ii];
+    const Vec3& n = faces[f].normal;
+    const double theta = incidence_angle(k, n);
     if (p.kinds[ii] == Interaction::kTransmission)
-      e = transmit_field(e, k, pf.normal, m, p.thickness[ii], freq);
+      e = transmit_field(e, k, n, transmission(f, theta, p.thickness[ii]));
     else
-      e = reflect_field(e, k, pf.normal, m);
+      e = reflect_field(e, k, n, reflection(f, theta));
     k = (p.points[ii + 2] - p.points[ii + 1]).normalized();
   }
   return e;
 }
-}  // namespace
 
 bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path,
                           std::uint64_t& checks) const {
@@ -607,7 +659,7 @@ bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath
     }
   }
   // Polarisation-tracked interaction loss (vertical dipole at the Tx, docs/physics.md).
-  const double power = path_field(path, faces, eta, config.radio.frequency_hz).squaredNorm();
+  const double power = path_field(path).squaredNorm();
   if (!(power > 0.0)) return false;
   path.interaction_loss_db = -10.0 * std::log10(power);
   finish(path);
@@ -630,7 +682,7 @@ bool Tracer::Impl::direct_through(const Vec3& tx, const Vec3& rx, TracedPath& pa
     path.thickness[qq] = static_cast<float>(slabs[qq].thickness);
   }
   path.points[static_cast<std::size_t>(n + 1)] = rx;
-  const double power = path_field(path, faces, eta, config.radio.frequency_hz).squaredNorm();
+  const double power = path_field(path).squaredNorm();
   if (!(power > 0.0)) return false;
   path.interaction_loss_db = -10.0 * std::log10(power);
   finish(path);

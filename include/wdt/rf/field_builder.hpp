@@ -6,6 +6,7 @@
 #include <string>
 
 #include "wdt/rf/field.hpp"
+#include "wdt/rf/materials.hpp"
 #include "wdt/rf/tracer.hpp"
 #include "wdt/scene/floor_grid.hpp"
 #include "wdt/scene/map_file.hpp"
@@ -53,12 +54,16 @@ struct FieldStats {
 FieldStats field_stats(const WirelessField& field);
 
 /// Version of the cache file layout (bump on any change of layout or of tracer physics).
-inline constexpr std::uint32_t kFieldCacheVersion = 2;
+/// 3: layered materials (panel and shell assemblies traced with their stacks).
+inline constexpr std::uint32_t kFieldCacheVersion = 3;
 
 /// Cache key: scene content hash, Tx position, rx height, every tracer and radio setting, the
-/// grid spec and which cells are traced, and kFieldCacheVersion.
+/// material and assembly table at the radio frequency (material_assembly()), the grid spec and
+/// which cells are traced, and kFieldCacheVersion.
 std::uint64_t field_cache_key(const Scene& scene, const FloorGrid& grid, const Vec3& tx,
                               double rx_z, const TracerConfig& config);
+/// Hash of an assembly table (assembly_table()): every kind, layer permittivity and thickness.
+std::uint64_t hash_assemblies(const std::vector<Assembly>& table, std::uint64_t seed);
 
 /// Writes a field atomically in the versioned, checksummed binary format (docs/physics.md).
 void save_field(const std::filesystem::path& file, const WirelessField& field, std::uint64_t key);

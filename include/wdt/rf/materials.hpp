@@ -1,9 +1,12 @@
 #pragma once
 /// Electromagnetic material model (docs/physics.md): ITU-R P.2040-3 complex
-/// relative permittivity per Material, Fresnel reflection coefficients of a half-space and of a
-/// slab, and the power loss of one specular reflection for a given field polarisation.
+/// relative permittivity per Material, Fresnel reflection coefficients of a half-space, of a
+/// slab and of a stack of layers (the built assemblies: drywall partitions, glazing, doors,
+/// furniture shells), and the field after one reflection or transmission in the TE/TM basis.
 /// All angles in radians, frequencies in Hz, lengths in metres, losses in dB (positive = loss).
 #include <complex>
+#include <span>
+#include <vector>
 
 #include "wdt/geometry/types.hpp"
 #include "wdt/scene/material.hpp"
@@ -50,6 +53,64 @@ Complex slab_transmission(Complex r, Complex eta, double theta, double thickness
 /// |c|^2 in dB (20 log10 |c|); -inf for 0.
 double magnitude_db(Complex c);
 
+// ---- layer stacks ------------------------------------------------------------------------------
+
+/// One homogeneous layer of a stack: relative permittivity (1 for air) and thickness.
+struct Layer {
+  Complex eta{1.0, 0.0};
+  double thickness_m = 0.0;
+};
+
+/// A pair of coefficients, one per polarisation, in the TE/TM basis of reflect_field().
+struct TeTm {
+  Complex te{0.0, 0.0};
+  Complex tm{0.0, 0.0};
+};
+
+/// Reflection and transmission of a stack.
+struct StackCoefficients {
+  TeTm r;  ///< reflection, same sign convention as fresnel_te / fresnel_tm
+  TeTm t;  ///< transmission, phase referred to the free-space path across the stack
+};
+
+/// Exact plane-wave reflection and transmission of a stack of layers between two air
+/// half-spaces, hit at incidence angle theta (from the normal) on layers[0] (ITU-R P.2040-3
+/// section 2.2 multilayer; Orfanidis, "Electromagnetic Waves and Antennas", ch. 8). Recursive
+/// form over the interfaces i = 1..N+1 (medium 0 and N+1 air), with the tangential field that is
+/// continuous across them (E for TE, H for TM):
+///   w = sqrt(eta - sin^2 t) (TE), sqrt(eta - sin^2 t) / eta (TM);  rho_i = (w_{i-1} - w_i) / (w_{i-1} + w_i)
+///   z_i = exp(-j 2 k0 d_i w_i^TE),  Gamma_{N+1} = rho_{N+1},
+///   Gamma_i = (rho_i + Gamma_{i+1} z_i) / (1 + rho_i Gamma_{i+1} z_i),  R = Gamma_1,
+///   T = (1 + rho_{N+1}) prod_i (1 + rho_i) e^{-j k0 d_i w_i^TE} / (1 + rho_i Gamma_{i+1} z_i)
+///       * e^{+j k0 cos t sum d_i}.
+/// One layer gives slab_reflection / slab_transmission; an all-air stack R = 0, T = 1.
+StackCoefficients stack_coefficients(std::span<const Layer> layers, double theta, double frequency_hz);
+
+/// How a Material's boxes interact with a ray (include/wdt/scene/material.hpp):
+enum class AssemblyKind : std::uint8_t {
+  kSolid,  ///< homogeneous slab as thick as the box; half-space reflection at each face
+  kPanel,  ///< one crossing of the stack between a box's two parallel faces; stack R on either face
+  kShell,  ///< the stack on every face of a hollow box (each face crossed is one transmission)
+};
+
+/// The electromagnetic build of one Material at a frequency.
+struct Assembly {
+  AssemblyKind kind = AssemblyKind::kSolid;
+  /// Solids: one layer of the material with thickness 0 (the box gives the thickness).
+  /// Assemblies: the stack, listed from one face inwards; every stack is symmetric, so the side a
+  /// wave comes from does not matter.
+  std::vector<Layer> layers;
+  /// Total stack thickness (0 for solids).
+  double thickness_m() const;
+};
+
+/// The assembly table (docs/physics.md, "Layered materials"): drywall partition 12.5 mm
+/// plasterboard | 75 mm air | 12.5 mm plasterboard; single glazing 10 mm glass; double glazing
+/// 6 mm glass | 12 mm air | 6 mm glass; wood door 40 mm wood; wood shell 18 mm wood.
+Assembly material_assembly(Material m, double frequency_hz);
+/// material_assembly() of every Material, in enum order.
+std::vector<Assembly> assembly_table(double frequency_hz);
+
 /// Complex 3-vector: the transverse electric field of a ray (arbitrary overall scale).
 using Vec3c = Eigen::Matrix<Complex, 3, 1>;
 
@@ -66,6 +127,12 @@ Vec3 vertical_polarisation(const Vec3& k);
 /// At normal incidence (k_in x n = 0) s is any unit vector normal to k_in (both give the same
 /// power because r_TM = -r_TE there and p_out = -p_in). Returns the reflected field.
 Vec3c reflect_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& n, Complex eta);
+/// The same reflection with given coefficients r (e.g. a stack's R at incidence_angle(k_in, n)).
+Vec3c reflect_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& n, const TeTm& r);
+
+/// Incidence angle (from the normal, in [0, pi/2]) of unit direction k on a plane of unit normal
+/// n (either sign).
+double incidence_angle(const Vec3& k, const Vec3& n);
 
 /// Transmission of a ray's field through a slab (air on both sides) whose faces have unit normal
 /// n (either sign), incident unit direction k (unchanged on exit; the lateral shift inside the
@@ -73,6 +140,8 @@ Vec3c reflect_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& n, Complex 
 /// p = s x k on both sides: E_out = T_TE (E.s) s + T_TM (E.p) p.
 Vec3c transmit_field(const Vec3c& e_in, const Vec3& k, const Vec3& n, Complex eta,
                      double thickness_m, double frequency_hz);
+/// The same transmission with given coefficients t (e.g. a stack's T at incidence_angle(k, n)).
+Vec3c transmit_field(const Vec3c& e_in, const Vec3& k, const Vec3& n, const TeTm& t);
 
 /// Power loss (dB, >= 0) of one reflection of a vertically polarised ray leaving a z-dipole:
 /// -10 log10(|E_out|^2 / |E_in|^2) with E_in = vertical_polarisation(k_in). For a vertical wall
