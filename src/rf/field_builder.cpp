@@ -201,7 +201,7 @@ std::uint64_t hash_double(std::uint64_t h, double v) {
 }  // namespace
 
 std::uint64_t hash_assemblies(const std::vector<Assembly>& table, std::uint64_t seed) {
-  std::uint64_t h = hash64("assemblies", seed);
+  std::uint64_t h = hash64(std::string_view("assemblies"), seed);
   for (const Assembly& a : table) {
     const std::int64_t head[2] = {static_cast<std::int64_t>(a.kind), static_cast<std::int64_t>(a.layers.size())};
     h = hash64(head, sizeof head, h);
@@ -213,7 +213,8 @@ std::uint64_t hash_assemblies(const std::vector<Assembly>& table, std::uint64_t 
 
 std::uint64_t field_cache_key(const Scene& scene, const FloorGrid& grid, const Vec3& tx,
                               double rx_z, const TracerConfig& c) {
-  std::uint64_t h = hash64("wdt-field", kFieldCacheVersion);
+  // string_view: a bare literal would pick hash64(const void*, size) and hash 2 bytes of it.
+  std::uint64_t h = hash64(std::string_view("wdt-field"), kFieldCacheVersion);
   h = hash64(&kFieldCacheVersion, sizeof kFieldCacheVersion, h);
   const std::uint64_t sh = scene.content_hash();
   h = hash64(&sh, sizeof sh, h);

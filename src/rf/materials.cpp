@@ -1,5 +1,7 @@
 #include "wdt/rf/materials.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <utility>
@@ -107,7 +109,18 @@ StackCoefficients stack_coefficients(std::span<const Layer> layers, double theta
   // Media 0 .. n+1: air, the layers, air. Transverse indices: E_t continuity (TE) uses
   // w = sqrt(eta - sin^2 t); H_t continuity (TM) uses w = sqrt(eta - sin^2 t) / eta, which makes
   // the interface coefficient equal fresnel_tm's (the reflected TM basis s x k_reflected).
-  std::vector<Complex> w_te(n + 2, Complex(cos_t, 0.0)), w_tm(n + 2, Complex(cos_t, 0.0)), delta(n + 1);
+  // The tracer calls this per ray hit: no heap for the stacks it uses.
+  constexpr std::size_t kInline = 8;
+  std::array<Complex, 3 * (kInline + 2)> inline_buf;
+  std::vector<Complex> heap_buf;
+  Complex* buf = inline_buf.data();
+  if (n > kInline) {
+    heap_buf.resize(3 * (n + 2));
+    buf = heap_buf.data();
+  }
+  const std::span<Complex> w_te(buf, n + 2), w_tm(buf + n + 2, n + 2), delta(buf + 2 * (n + 2), n + 1);
+  std::fill(w_te.begin(), w_te.end(), Complex(cos_t, 0.0));
+  std::fill(w_tm.begin(), w_tm.end(), Complex(cos_t, 0.0));
   double total = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Complex xi = root_term(layers[i].eta, theta);

@@ -150,6 +150,8 @@ TEST(Stack, AgreesWithMeasuredPenetrationAt28GHz) {
   const Layer wall[] = {layer(Material::kConcrete, 0.2)};
   EXPECT_GT(loss_db(stack_coefficients(wall, 0.0, kF).t.te), 25.0);
   // The report of docs/physics.md's table.
+  std::printf("glass 6 mm pane    T %6.2f dB\nconcrete 0.2 m     T %6.2f dB\n", glass,
+              loss_db(stack_coefficients(wall, 0.0, kF).t.te));
   for (const Material m : {Material::kDrywallPartition, Material::kSingleGlazing, Material::kDoubleGlazing,
                            Material::kWoodDoor, Material::kWoodShell}) {
     const StackCoefficients c = stack_coefficients(material_assembly(m, kF).layers, 0.0, kF);

@@ -1,6 +1,7 @@
 #pragma once
 /// The ray tracer (docs/physics.md): LOS, specular reflections up to max_depth,
-/// transmission through wall slabs (up to max_transmissions per path) and first-order diffraction at vertical wedge edges (ITU-R P.526 knife-edge loss), on the
+/// transmission through solid slabs and layered assemblies (up to max_transmissions per path) and
+/// first-order diffraction at vertical wedge edges (ITU-R P.526 knife-edge loss), on the
 /// scene's triangles through Embree. Candidate interaction sequences come from shooting-and-
 /// bouncing rays (Fibonacci sphere) with reception spheres around each receiver; every candidate
 /// is refined by the image method into an exact path whose segments are all checked for
@@ -30,12 +31,14 @@ struct TracerConfig {
   RadioConfig radio;
   int max_depth = 3;              ///< maximum number of specular reflections per path (0..6)
   bool diffraction = true;        ///< first-order diffraction at vertical wedge edges
-  /// Transmission through slabs (wall boxes: enter one face, leave the parallel opposite face)
-  /// with the P.2040 slab coefficient; each penetration is one interaction. On by default (see
-  /// docs/physics.md).
+  /// Transmission through slabs (solid and panel boxes: enter one face, leave the parallel
+  /// opposite face; shell boxes: each face crossed) with the P.2040 slab or layer-stack
+  /// coefficient; each penetration is one interaction. On by default (see docs/physics.md).
   bool transmission = true;
-  /// Maximum penetrations per path (0..6; max_depth + max_transmissions <= 6 when on).
-  int max_transmissions = 2;
+  /// Maximum penetrations per path (0..6; max_depth + max_transmissions <= 6 when on). 3: with
+  /// layered walls (~5 dB a drywall partition) three crossings are often stronger than any
+  /// reflection, and a cabinet alone costs two (docs/physics.md, "Layered materials").
+  int max_transmissions = 3;
   /// SBR rays on the Fibonacci sphere around the Tx (50k: with transmission on, 25k..200k give
   /// the same link-state counts within 1 cell on map P; see docs/physics.md).
   int rays = 50000;
@@ -69,7 +72,8 @@ struct TracedPath {
   std::array<Interaction, kMaxTraceDepth> kinds{};     ///< kind of interaction i
   /// Face id (reflection; transmission: the entry face) or edge id (diffraction).
   std::array<std::uint32_t, kMaxTraceDepth> ids{};
-  /// Slab thickness along the face normal of each transmission, m (0 for other kinds).
+  /// Thickness of each transmission, m (0 for other kinds): a solid's box along the face normal,
+  /// an assembly's stack (material_assembly()).
   std::array<float, kMaxTraceDepth> thickness{};
   double length_m = 0.0;          ///< unfolded length
   double delay_s = 0.0;           ///< length / c
