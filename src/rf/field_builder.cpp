@@ -237,7 +237,8 @@ std::uint64_t hash_double(std::uint64_t h, double v) {
 std::uint64_t hash_assemblies(const std::vector<Assembly>& table, std::uint64_t seed) {
   std::uint64_t h = hash64(std::string_view("assemblies"), seed);
   for (const Assembly& a : table) {
-    const std::int64_t head[2] = {static_cast<std::int64_t>(a.kind), static_cast<std::int64_t>(a.layers.size())};
+    const std::int64_t head[2] = {static_cast<std::int64_t>(a.kind),
+                                  static_cast<std::int64_t>(a.layers.size())};
     h = hash64(head, sizeof head, h);
     for (const Layer& l : a.layers)
       for (const double v : {l.eta.real(), l.eta.imag(), l.thickness_m}) h = hash_double(h, v);

@@ -83,7 +83,8 @@ namespace {
 /// Reflection and transmission of a stack for one polarisation, given each medium's transverse
 /// index w (w[0] and w[n+1] the air half-spaces) and each layer's phase thickness
 /// delta_i = k0 d_i sqrt(eta_i - sin^2 t) (delta[0] unused).
-std::pair<Complex, Complex> stack_one_polarisation(std::span<const Complex> w, std::span<const Complex> delta) {
+std::pair<Complex, Complex> stack_one_polarisation(std::span<const Complex> w,
+                                                   std::span<const Complex> delta) {
   const std::size_t n = w.size() - 2;  // layers
   auto rho = [&](std::size_t i) { return (w[i - 1] - w[i]) / (w[i - 1] + w[i]); };
   // Backward recursion of the reflection coefficient seen just before interface i.
@@ -167,7 +168,8 @@ Assembly material_assembly(Material m, double frequency_hz) {
 
 std::vector<Assembly> assembly_table(double frequency_hz) {
   std::vector<Assembly> out;
-  for (int m = 0; m < kMaterialCount; ++m) out.push_back(material_assembly(static_cast<Material>(m), frequency_hz));
+  for (int m = 0; m < kMaterialCount; ++m)
+    out.push_back(material_assembly(static_cast<Material>(m), frequency_hz));
   return out;
 }
 

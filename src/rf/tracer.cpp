@@ -324,11 +324,10 @@ Tracer::Tracer(const Scene& scene, const TracerConfig& config) : impl_(std::make
   // Floor and ceiling slabs are not penetrated: nothing is traced on their far side. A shell's
   // faces are thin skins of a hollow box (a cabinet's top included): all penetrable.
   impl_->transmissible.resize(impl_->faces.size());
-  for (std::size_t f = 0; f < impl_->faces.size(); ++f)
-    impl_->transmissible[f] = std::abs(impl_->faces[f].normal.z()) < 0.5 ||
-                                      impl_->assembly_of(static_cast<std::uint32_t>(f)).kind == AssemblyKind::kShell
-                                  ? 1
-                                  : 0;
+  for (std::size_t f = 0; f < impl_->faces.size(); ++f) {
+    const bool shell = impl_->assembly_of(static_cast<std::uint32_t>(f)).kind == AssemblyKind::kShell;
+    impl_->transmissible[f] = shell || std::abs(impl_->faces[f].normal.z()) < 0.5 ? 1 : 0;
+  }
 }
 
 Tracer::~Tracer() = default;

@@ -44,7 +44,8 @@ std::vector<const TracedPath*> with_kinds(const std::vector<TracedPath>& paths,
 
 int transmissions(const TracedPath& p) {
   int n = 0;
-  for (int i = 0; i < p.n_interactions; ++i) n += p.kinds[static_cast<std::size_t>(i)] == Interaction::kTransmission;
+  for (int i = 0; i < p.n_interactions; ++i)
+    n += p.kinds[static_cast<std::size_t>(i)] == Interaction::kTransmission;
   return n;
 }
 
@@ -91,8 +92,8 @@ TEST(PanelAssembly, DrywallWallIsOneCrossingOfItsStack) {
   const auto normal = tracer.trace(tx, Vec3(6, 0, 1.5));
   EXPECT_GT(normal[0].interaction_loss_db, 3.0);
   EXPECT_LT(normal[0].interaction_loss_db, 8.0);
-  EXPECT_NEAR(normal[0].interaction_loss_db, -20.0 * std::log10(std::abs(stack_of(Material::kDrywallPartition, 0).t.te)),
-              1e-9);
+  EXPECT_NEAR(normal[0].interaction_loss_db,
+              -20.0 * std::log10(std::abs(stack_of(Material::kDrywallPartition, 0).t.te)), 1e-9);
 }
 
 TEST(PanelAssembly, BoxThicknessDoesNotEnterThePhysics) {
@@ -119,7 +120,8 @@ TEST(PanelAssembly, ReflectionOffEitherFaceUsesTheStack) {
     Vec3 tx, rx;
     double plane;
   };
-  for (const Case& c : {Case{Vec3(0, 0, 1.5), Vec3(1, 3, 1.5), 3.0}, Case{Vec3(6, 0, 1.5), Vec3(5, 3, 1.5), 3.15}}) {
+  for (const Case& c :
+       {Case{Vec3(0, 0, 1.5), Vec3(1, 3, 1.5), 3.0}, Case{Vec3(6, 0, 1.5), Vec3(5, 3, 1.5), 3.15}}) {
     const auto paths = tracer.trace(c.tx, c.rx);
     ASSERT_EQ(paths.size(), 2u);  // LOS and the reflection
     const auto refl = with_kinds(paths, {Interaction::kReflection});
@@ -132,8 +134,9 @@ TEST(PanelAssembly, ReflectionOffEitherFaceUsesTheStack) {
     const Complex r = stack_of(Material::kDrywallPartition, std::acos(std::abs(k.x()))).r.te;
     EXPECT_NEAR(refl[0]->interaction_loss_db, -20.0 * std::log10(std::abs(r)), 1e-6);
     // Not the half-space of plasterboard (the solid rule): the stack's internal bounces matter.
-    const double half_space = -20.0 * std::log10(std::abs(fresnel_te(
-                                          relative_permittivity(Material::kPlasterboard, kF), std::acos(std::abs(k.x())))));
+    const double half_space =
+        -20.0 * std::log10(std::abs(fresnel_te(relative_permittivity(Material::kPlasterboard, kF),
+                                               std::acos(std::abs(k.x())))));
     EXPECT_GT(std::abs(refl[0]->interaction_loss_db - half_space), 0.5);
   }
 }
@@ -195,9 +198,11 @@ TEST(ShellAssembly, CrossingTheBoxIsTwoSkins) {
     EXPECT_EQ(make_channel(paths, cfg.radio).link_state, LinkState::kNlos2);
   }
   // Normal incidence: the two skins cost exactly twice one skin.
-  const auto normal = with_kinds(tracer.trace(tx, Vec3(5, 0, 1.5)), {Interaction::kTransmission, Interaction::kTransmission});
+  const auto normal =
+      with_kinds(tracer.trace(tx, Vec3(5, 0, 1.5)), {Interaction::kTransmission, Interaction::kTransmission});
   ASSERT_EQ(normal.size(), 1u);
-  EXPECT_NEAR(normal[0]->interaction_loss_db, -40.0 * std::log10(std::abs(stack_of(Material::kWoodShell, 0).t.te)), 1e-9);
+  EXPECT_NEAR(normal[0]->interaction_loss_db,
+              -40.0 * std::log10(std::abs(stack_of(Material::kWoodShell, 0).t.te)), 1e-9);
   // A cabinet costs two penetrations: with one allowed, nothing gets through.
   cfg.max_transmissions = 1;
   EXPECT_TRUE(Tracer(scene, cfg).trace(tx, Vec3(5, 0, 1.5)).empty());
@@ -212,8 +217,8 @@ TEST(ShellAssembly, ReflectionInsideUsesTheStack) {
   const auto paths = tracer.trace(tx, rx);
   const std::uint32_t side = face_at(scene, tracer, Vec3(2.4, 0, 1.5), Vec3(0, 1, 0));
   const TracedPath* found = nullptr;
-  for (const TracedPath* p : with_kinds(paths, {Interaction::kTransmission, Interaction::kReflection,
-                                                Interaction::kTransmission}))
+  for (const TracedPath* p :
+       with_kinds(paths, {Interaction::kTransmission, Interaction::kReflection, Interaction::kTransmission}))
     if (p->ids[1] == side) found = p;
   ASSERT_NE(found, nullptr);
   EXPECT_NEAR((found->points[2] - Vec3(2.5, 1, 1.5)).norm(), 0.0, 1e-6);
@@ -221,7 +226,8 @@ TEST(ShellAssembly, ReflectionInsideUsesTheStack) {
   const Vec3 k1 = Vec3(2.5, 1, 0).normalized();  // towards the reflection point
   const double t_in = std::abs(stack_of(Material::kWoodShell, std::acos(k1.x())).t.te);
   const double r = std::abs(stack_of(Material::kWoodShell, std::acos(k1.y())).r.te);
-  const double t_out = std::abs(stack_of(Material::kWoodShell, std::acos(k1.x())).t.te);  // mirrored: same angle
+  const double t_out =
+      std::abs(stack_of(Material::kWoodShell, std::acos(k1.x())).t.te);  // mirrored: same angle
   EXPECT_NEAR(found->interaction_loss_db, -20.0 * std::log10(t_in * r * t_out), 1e-6);
   EXPECT_EQ(transmissions(*found), 2);
 }

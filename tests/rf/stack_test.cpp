@@ -100,15 +100,17 @@ TEST(Stack, QuarterWaveClosedForms) {
 TEST(Stack, LosslessMultilayerConservesPower) {
   // Lossless versions of the assemblies' materials, uneven thicknesses, every angle, both
   // polarisations: |R|^2 + |T|^2 = 1.
-  const Layer stack[] = {Layer{Complex(2.73, 0.0), 0.0125}, air(0.075), Layer{Complex(6.31, 0.0), 0.006},
-                         air(0.0121), Layer{Complex(1.99, 0.0), 0.018}, Layer{Complex(5.24, 0.0), 0.031}};
+  const Layer stack[] = {Layer{Complex(2.73, 0.0), 0.0125}, air(0.075),
+                         Layer{Complex(6.31, 0.0), 0.006},  air(0.0121),
+                         Layer{Complex(1.99, 0.0), 0.018},  Layer{Complex(5.24, 0.0), 0.031}};
   for (double t = 0.0; t < 1.56; t += 0.13) {
     const StackCoefficients c = stack_coefficients(stack, t, kF);
     EXPECT_NEAR(std::norm(c.r.te) + std::norm(c.t.te), 1.0, 1e-12) << t;
     EXPECT_NEAR(std::norm(c.r.tm) + std::norm(c.t.tm), 1.0, 1e-12) << t;
   }
   // Lossy layers absorb: strictly less than 1.
-  const Layer lossy[] = {layer(Material::kPlasterboard, 0.0125), air(0.075), layer(Material::kPlasterboard, 0.0125)};
+  const Layer lossy[] = {layer(Material::kPlasterboard, 0.0125), air(0.075),
+                         layer(Material::kPlasterboard, 0.0125)};
   const StackCoefficients c = stack_coefficients(lossy, 0.3, kF);
   EXPECT_LT(std::norm(c.r.te) + std::norm(c.t.te), 0.99);
 }
@@ -237,10 +239,10 @@ TEST(Stack, FieldHelpersApplyGivenCoefficients) {
   const double fs = std::pow(vertical_polarisation(k).dot(k.cross(n).normalized()), 2.0);
   EXPECT_GT(fs, 0.5);
   EXPECT_LT(fs, 0.999);
-  EXPECT_NEAR(transmit_field(e, k, n, s.t).squaredNorm(), fs * std::norm(s.t.te) + (1 - fs) * std::norm(s.t.tm),
-              1e-12);
-  EXPECT_NEAR(reflect_field(e, k, n, s.r).squaredNorm(), fs * std::norm(s.r.te) + (1 - fs) * std::norm(s.r.tm),
-              1e-12);
+  EXPECT_NEAR(transmit_field(e, k, n, s.t).squaredNorm(),
+              fs * std::norm(s.t.te) + (1 - fs) * std::norm(s.t.tm), 1e-12);
+  EXPECT_NEAR(reflect_field(e, k, n, s.r).squaredNorm(),
+              fs * std::norm(s.r.te) + (1 - fs) * std::norm(s.r.tm), 1e-12);
   // Both stay transverse: the transmitted field to k, the reflected one to the mirrored k.
   const Vec3 k_out = k - 2.0 * k.dot(n) * n;
   EXPECT_NEAR(std::abs(transmit_field(e, k, n, s.t).dot(k.cast<Complex>())), 0.0, 1e-12);
