@@ -24,10 +24,10 @@ targets:
   - {id: 1, x: 11.875, y: 4.875, category: los}
   - {id: 2, x: 10.625, y: 18.375, category: los}
   - {id: 3, x: 18.375, y: 12.875, category: los}
-  - {id: 4, x: 6.875, y: 6.625, category: nlos1}
-  - {id: 5, x: 15.875, y: 6.875, category: nlos1}
+  - {id: 4, x: 15.375, y: 7.375, category: nlos1}
+  - {id: 5, x: 7.375, y: 6.375, category: nlos1}
   - {id: 6, x: 18.125, y: 20.875, category: nlos1}
-  - {id: 7, x: 4.125, y: 13.625, category: nlos2}
-  - {id: 8, x: 6.625, y: 17.875, category: nlos2}
-  - {id: 9, x: 17.875, y: 16.625, category: nlos2}
-  - {id: 10, x: 14.875, y: 15.875, category: nlos2}
+  - {id: 7, x: 0.875, y: 12.375, category: nlos2}
+  - {id: 8, x: 2.125, y: 18.875, category: nlos2}
+  - {id: 9, x: 2.875, y: 7.125, category: nlos2}
+  - {id: 10, x: 0.875, y: 2.625, category: nlos2}

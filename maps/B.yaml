@@ -25,10 +25,10 @@ targets:
   - {id: 1, x: 14.375, y: 11.625, category: los}
   - {id: 2, x: 5.625, y: 18.375, category: los}
   - {id: 3, x: 5.625, y: 2.375, category: los}
-  - {id: 4, x: 8.375, y: 7.625, category: nlos1}
-  - {id: 5, x: 1.375, y: 0.625, category: nlos1}
-  - {id: 6, x: 10.125, y: 13.125, category: nlos1}
-  - {id: 7, x: 13.875, y: 7.875, category: nlos2}
-  - {id: 8, x: 17.375, y: 6.125, category: nlos2}
-  - {id: 9, x: 1.375, y: 17.375, category: nlos2}
-  - {id: 10, x: 9.375, y: 2.875, category: nlos2}
+  - {id: 4, x: 1.625, y: 1.875, category: nlos1}
+  - {id: 5, x: 18.375, y: 11.625, category: nlos1}
+  - {id: 6, x: 1.125, y: 7.125, category: nlos1}
+  - {id: 7, x: 11.125, y: 4.375, category: nlos2}
+  - {id: 8, x: 13.625, y: 18.875, category: nlos2}
+  - {id: 9, x: 18.125, y: 0.875, category: nlos2}
+  - {id: 10, x: 21.125, y: 18.125, category: nlos2}

@@ -25,10 +25,10 @@ targets:
   - {id: 1, x: 0.625, y: 2.375, category: los}
   - {id: 2, x: 12.625, y: 6.625, category: los}
   - {id: 3, x: 5.375, y: 22.125, category: los}
-  - {id: 4, x: 13.375, y: 14.875, category: nlos1}
-  - {id: 5, x: 7.375, y: 17.375, category: nlos1}
-  - {id: 6, x: 14.875, y: 1.875, category: nlos1}
-  - {id: 7, x: 18.375, y: 20.375, category: nlos2}
-  - {id: 8, x: 17.875, y: 5.125, category: nlos2}
-  - {id: 9, x: 13.375, y: 19.125, category: nlos2}
-  - {id: 10, x: 17.625, y: 14.625, category: nlos2}
+  - {id: 4, x: 15.875, y: 14.625, category: nlos1}
+  - {id: 5, x: 11.125, y: 18.125, category: nlos1}
+  - {id: 6, x: 11.125, y: 1.625, category: nlos1}
+  - {id: 7, x: 18.625, y: 20.375, category: nlos2}
+  - {id: 8, x: 18.875, y: 1.125, category: nlos2}
+  - {id: 9, x: 13.875, y: 19.875, category: nlos2}
+  - {id: 10, x: 19.875, y: 14.125, category: nlos2}

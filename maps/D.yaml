@@ -23,10 +23,10 @@ targets:
   - {id: 1, x: 10.125, y: 9.625, category: los}
   - {id: 2, x: 12.125, y: 3.375, category: los}
   - {id: 3, x: 11.875, y: 14.625, category: los}
-  - {id: 4, x: 18.375, y: 18.875, category: nlos1}
+  - {id: 4, x: 16.125, y: 18.625, category: nlos1}
   - {id: 5, x: 13.125, y: 9.375, category: nlos1}
-  - {id: 6, x: 9.125, y: 13.375, category: nlos1}
-  - {id: 7, x: 18.375, y: 12.125, category: nlos2}
-  - {id: 8, x: 4.875, y: 20.625, category: nlos2}
-  - {id: 9, x: 1.375, y: 22.625, category: nlos2}
-  - {id: 10, x: 8.375, y: 0.875, category: nlos2}
+  - {id: 6, x: 8.125, y: 17.875, category: nlos1}
+  - {id: 7, x: 3.625, y: 1.375, category: nlos2}
+  - {id: 8, x: 1.375, y: 18.375, category: nlos2}
+  - {id: 9, x: 2.625, y: 9.875, category: nlos2}
+  - {id: 10, x: 7.125, y: 22.625, category: nlos2}

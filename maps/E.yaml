@@ -24,10 +24,10 @@ targets:
   - {id: 1, x: 18.125, y: 9.625, category: los}
   - {id: 2, x: 7.375, y: 4.875, category: los}
   - {id: 3, x: 10.375, y: 9.125, category: los}
-  - {id: 4, x: 0.875, y: 5.125, category: nlos1}
-  - {id: 5, x: 6.125, y: 16.375, category: nlos1}
-  - {id: 6, x: 14.875, y: 6.625, category: nlos1}
-  - {id: 7, x: 0.625, y: 16.625, category: nlos2}
-  - {id: 8, x: 18.125, y: 18.125, category: nlos2}
-  - {id: 9, x: 11.375, y: 0.625, category: nlos2}
-  - {id: 10, x: 15.125, y: 15.375, category: nlos2}
+  - {id: 4, x: 6.625, y: 16.375, category: nlos1}
+  - {id: 5, x: 1.875, y: 4.875, category: nlos1}
+  - {id: 6, x: 13.375, y: 11.125, category: nlos1}
+  - {id: 7, x: 19.375, y: 18.875, category: nlos2}
+  - {id: 8, x: 10.625, y: 0.625, category: nlos2}
+  - {id: 9, x: 2.875, y: 16.875, category: nlos2}
+  - {id: 10, x: 15.375, y: 16.125, category: nlos2}

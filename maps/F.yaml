@@ -25,10 +25,10 @@ targets:
   - {id: 1, x: 1.125, y: 16.875, category: los}
   - {id: 2, x: 16.625, y: 1.125, category: los}
   - {id: 3, x: 11.125, y: 12.875, category: los}
-  - {id: 4, x: 12.625, y: 5.875, category: nlos1}
-  - {id: 5, x: 17.875, y: 10.875, category: nlos1}
-  - {id: 6, x: 19.375, y: 19.625, category: nlos1}
-  - {id: 7, x: 8.125, y: 9.375, category: nlos2}
-  - {id: 8, x: 5.625, y: 13.875, category: nlos2}
-  - {id: 9, x: 8.375, y: 19.125, category: nlos2}
-  - {id: 10, x: 13.625, y: 10.125, category: nlos2}
+  - {id: 4, x: 14.375, y: 6.125, category: nlos1}
+  - {id: 5, x: 19.375, y: 11.625, category: nlos1}
+  - {id: 6, x: 8.125, y: 20.125, category: nlos1}
+  - {id: 7, x: 6.875, y: 1.375, category: nlos2}
+  - {id: 8, x: 2.875, y: 5.625, category: nlos2}
+  - {id: 9, x: 4.375, y: 10.125, category: nlos2}
+  - {id: 10, x: 22.625, y: 8.125, category: nlos2}

@@ -26,10 +26,10 @@ targets:
   - {id: 1, x: 16.875, y: 11.125, category: los}
   - {id: 2, x: 12.625, y: 17.625, category: los}
   - {id: 3, x: 18.625, y: 5.875, category: los}
-  - {id: 4, x: 8.625, y: 11.625, category: nlos1}
-  - {id: 5, x: 18.875, y: 18.125, category: nlos1}
-  - {id: 6, x: 4.125, y: 19.375, category: nlos1}
-  - {id: 7, x: 1.625, y: 5.375, category: nlos2}
-  - {id: 8, x: 0.875, y: 17.375, category: nlos2}
-  - {id: 9, x: 7.625, y: 19.625, category: nlos2}
-  - {id: 10, x: 2.625, y: 1.625, category: nlos2}
+  - {id: 4, x: 5.375, y: 10.875, category: nlos1}
+  - {id: 5, x: 19.375, y: 17.875, category: nlos1}
+  - {id: 6, x: 0.875, y: 19.375, category: nlos1}
+  - {id: 7, x: 0.625, y: 4.375, category: nlos2}
+  - {id: 8, x: 7.375, y: 19.625, category: nlos2}
+  - {id: 9, x: 2.875, y: 12.625, category: nlos2}
+  - {id: 10, x: 3.125, y: 1.625, category: nlos2}

@@ -24,10 +24,10 @@ targets:
   - {id: 1, x: 22.875, y: 10.625, category: los}
   - {id: 2, x: 17.625, y: 13.625, category: los}
   - {id: 3, x: 12.875, y: 6.875, category: los}
-  - {id: 4, x: 8.625, y: 20.125, category: nlos1}
-  - {id: 5, x: 3.125, y: 14.375, category: nlos1}
-  - {id: 6, x: 1.875, y: 1.125, category: nlos1}
-  - {id: 7, x: 22.875, y: 5.875, category: nlos2}
-  - {id: 8, x: 13.875, y: 19.625, category: nlos2}
-  - {id: 9, x: 19.125, y: 1.125, category: nlos2}
-  - {id: 10, x: 6.125, y: 0.625, category: nlos2}
+  - {id: 4, x: 12.125, y: 20.125, category: nlos1}
+  - {id: 5, x: 0.625, y: 1.375, category: nlos1}
+  - {id: 6, x: 5.375, y: 7.625, category: nlos1}
+  - {id: 7, x: 1.125, y: 19.375, category: nlos2}
+  - {id: 8, x: 21.875, y: 0.625, category: nlos2}
+  - {id: 9, x: 5.875, y: 0.625, category: nlos2}
+  - {id: 10, x: 20.625, y: 21.375, category: nlos2}

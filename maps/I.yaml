@@ -24,10 +24,10 @@ targets:
   - {id: 1, x: 5.625, y: 10.625, category: los}
   - {id: 2, x: 24.125, y: 10.625, category: los}
   - {id: 3, x: 2.125, y: 10.375, category: los}
-  - {id: 4, x: 10.125, y: 15.125, category: nlos1}
-  - {id: 5, x: 17.875, y: 16.375, category: nlos1}
-  - {id: 6, x: 11.625, y: 5.625, category: nlos1}
-  - {id: 7, x: 13.375, y: 19.125, category: nlos2}
-  - {id: 8, x: 20.375, y: 2.875, category: nlos2}
-  - {id: 9, x: 13.125, y: 0.625, category: nlos2}
-  - {id: 10, x: 18.375, y: 19.875, category: nlos2}
+  - {id: 4, x: 10.875, y: 14.125, category: nlos1}
+  - {id: 5, x: 18.125, y: 16.625, category: nlos1}
+  - {id: 6, x: 19.625, y: 5.125, category: nlos1}
+  - {id: 7, x: 5.625, y: 0.625, category: nlos2}
+  - {id: 8, x: 23.625, y: 19.625, category: nlos2}
+  - {id: 9, x: 11.625, y: 19.875, category: nlos2}
+  - {id: 10, x: 14.625, y: 1.125, category: nlos2}

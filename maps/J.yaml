@@ -24,10 +24,10 @@ targets:
   - {id: 1, x: 5.875, y: 6.375, category: los}
   - {id: 2, x: 21.375, y: 10.125, category: los}
   - {id: 3, x: 15.875, y: 6.875, category: los}
-  - {id: 4, x: 16.375, y: 20.875, category: nlos1}
-  - {id: 5, x: 12.625, y: 10.125, category: nlos1}
-  - {id: 6, x: 9.625, y: 1.875, category: nlos1}
-  - {id: 7, x: 17.625, y: 17.375, category: nlos2}
-  - {id: 8, x: 21.625, y: 20.625, category: nlos2}
-  - {id: 9, x: 19.625, y: 14.625, category: nlos2}
-  - {id: 10, x: 13.875, y: 3.375, category: nlos2}
+  - {id: 4, x: 17.375, y: 17.125, category: nlos1}
+  - {id: 5, x: 12.125, y: 1.625, category: nlos1}
+  - {id: 6, x: 14.125, y: 11.625, category: nlos1}
+  - {id: 7, x: 21.625, y: 22.625, category: nlos2}
+  - {id: 8, x: 11.125, y: 17.625, category: nlos2}
+  - {id: 9, x: 9.375, y: 12.125, category: nlos2}
+  - {id: 10, x: 16.625, y: 21.625, category: nlos2}

@@ -26,10 +26,10 @@ targets:
   - {id: 1, x: 15.375, y: 10.125, category: los}
   - {id: 2, x: 8.875, y: 5.875, category: los}
   - {id: 3, x: 16.125, y: 6.125, category: los}
-  - {id: 4, x: 7.375, y: 16.125, category: nlos1}
-  - {id: 5, x: 20.125, y: 1.875, category: nlos1}
-  - {id: 6, x: 11.125, y: 10.875, category: nlos1}
-  - {id: 7, x: 15.125, y: 18.375, category: nlos2}
-  - {id: 8, x: 4.875, y: 3.125, category: nlos2}
-  - {id: 9, x: 12.625, y: 1.375, category: nlos2}
-  - {id: 10, x: 10.875, y: 18.625, category: nlos2}
+  - {id: 4, x: 6.375, y: 16.125, category: nlos1}
+  - {id: 5, x: 7.875, y: 1.625, category: nlos1}
+  - {id: 6, x: 21.875, y: 8.125, category: nlos1}
+  - {id: 7, x: 17.125, y: 18.375, category: nlos2}
+  - {id: 8, x: 20.375, y: 3.875, category: nlos2}
+  - {id: 9, x: 2.375, y: 1.875, category: nlos2}
+  - {id: 10, x: 11.125, y: 18.625, category: nlos2}

@@ -25,10 +25,10 @@ targets:
   - {id: 1, x: 17.125, y: 18.375, category: los}
   - {id: 2, x: 11.875, y: 8.625, category: los}
   - {id: 3, x: 21.625, y: 4.125, category: los}
-  - {id: 4, x: 0.625, y: 19.375, category: nlos1}
-  - {id: 5, x: 9.375, y: 16.125, category: nlos1}
-  - {id: 6, x: 3.625, y: 8.875, category: nlos1}
-  - {id: 7, x: 18.875, y: 8.125, category: nlos2}
-  - {id: 8, x: 4.875, y: 2.125, category: nlos2}
-  - {id: 9, x: 6.125, y: 15.375, category: nlos2}
-  - {id: 10, x: 2.125, y: 4.125, category: nlos2}
+  - {id: 4, x: 0.875, y: 19.375, category: nlos1}
+  - {id: 5, x: 7.375, y: 15.625, category: nlos1}
+  - {id: 6, x: 1.375, y: 8.875, category: nlos1}
+  - {id: 7, x: 7.625, y: 1.875, category: nlos2}
+  - {id: 8, x: 3.125, y: 13.625, category: nlos2}
+  - {id: 9, x: 12.625, y: 17.375, category: nlos2}
+  - {id: 10, x: 3.375, y: 1.625, category: nlos2}

@@ -24,10 +24,10 @@ targets:
   - {id: 1, x: 20.125, y: 1.625, category: los}
   - {id: 2, x: 15.375, y: 8.625, category: los}
   - {id: 3, x: 13.625, y: 15.375, category: los}
-  - {id: 4, x: 8.875, y: 17.375, category: nlos1}
-  - {id: 5, x: 11.625, y: 1.375, category: nlos1}
-  - {id: 6, x: 6.125, y: 8.625, category: nlos1}
-  - {id: 7, x: 2.375, y: 17.125, category: nlos2}
-  - {id: 8, x: 10.625, y: 6.625, category: nlos2}
-  - {id: 9, x: 4.625, y: 14.375, category: nlos2}
-  - {id: 10, x: 2.875, y: 8.875, category: nlos2}
+  - {id: 4, x: 7.625, y: 17.625, category: nlos1}
+  - {id: 5, x: 12.375, y: 1.625, category: nlos1}
+  - {id: 6, x: 6.625, y: 8.625, category: nlos1}
+  - {id: 7, x: 1.875, y: 15.625, category: nlos2}
+  - {id: 8, x: 0.875, y: 1.875, category: nlos2}
+  - {id: 9, x: 6.625, y: 4.125, category: nlos2}
+  - {id: 10, x: 9.875, y: 8.875, category: nlos2}

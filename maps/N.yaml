@@ -24,10 +24,10 @@ targets:
   - {id: 1, x: 15.625, y: 7.875, category: los}
   - {id: 2, x: 13.125, y: 22.125, category: los}
   - {id: 3, x: 15.375, y: 12.625, category: los}
-  - {id: 4, x: 7.375, y: 14.875, category: nlos1}
-  - {id: 5, x: 17.375, y: 2.375, category: nlos1}
-  - {id: 6, x: 14.125, y: 4.875, category: nlos1}
-  - {id: 7, x: 9.375, y: 18.875, category: nlos2}
-  - {id: 8, x: 9.875, y: 21.875, category: nlos2}
-  - {id: 9, x: 6.375, y: 18.125, category: nlos2}
-  - {id: 10, x: 19.375, y: 20.875, category: nlos2}
+  - {id: 4, x: 20.125, y: 15.375, category: nlos1}
+  - {id: 5, x: 19.125, y: 10.625, category: nlos1}
+  - {id: 6, x: 18.375, y: 0.625, category: nlos1}
+  - {id: 7, x: 1.875, y: 14.875, category: nlos2}
+  - {id: 8, x: 8.625, y: 21.125, category: nlos2}
+  - {id: 9, x: 8.625, y: 11.875, category: nlos2}
+  - {id: 10, x: 4.375, y: 18.875, category: nlos2}

@@ -26,10 +26,10 @@ targets:
   - {id: 1, x: 5.375, y: 12.375, category: los}
   - {id: 2, x: 3.875, y: 4.875, category: los}
   - {id: 3, x: 22.375, y: 10.625, category: los}
-  - {id: 4, x: 15.125, y: 19.625, category: nlos1}
-  - {id: 5, x: 19.625, y: 1.625, category: nlos1}
-  - {id: 6, x: 11.625, y: 7.625, category: nlos1}
-  - {id: 7, x: 6.125, y: 19.875, category: nlos2}
-  - {id: 8, x: 14.625, y: 0.875, category: nlos2}
-  - {id: 9, x: 2.125, y: 19.125, category: nlos2}
-  - {id: 10, x: 9.875, y: 0.625, category: nlos2}
+  - {id: 4, x: 15.375, y: 20.125, category: nlos1}
+  - {id: 5, x: 9.875, y: 1.125, category: nlos1}
+  - {id: 6, x: 12.375, y: 7.625, category: nlos1}
+  - {id: 7, x: 2.625, y: 19.625, category: nlos2}
+  - {id: 8, x: 17.625, y: 0.875, category: nlos2}
+  - {id: 9, x: 20.625, y: 20.125, category: nlos2}
+  - {id: 10, x: 13.875, y: 0.625, category: nlos2}

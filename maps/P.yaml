@@ -24,10 +24,10 @@ targets:
   - {id: 1, x: 14.625, y: 1.625, category: los}
   - {id: 2, x: 5.625, y: 8.125, category: los}
   - {id: 3, x: 8.875, y: 5.375, category: los}
-  - {id: 4, x: 16.125, y: 21.625, category: nlos1}
-  - {id: 5, x: 4.125, y: 3.125, category: nlos1}
-  - {id: 6, x: 21.125, y: 2.875, category: nlos1}
-  - {id: 7, x: 18.875, y: 15.625, category: nlos2}
-  - {id: 8, x: 21.375, y: 13.875, category: nlos2}
-  - {id: 9, x: 14.375, y: 15.875, category: nlos2}
-  - {id: 10, x: 2.875, y: 9.375, category: nlos2}
+  - {id: 4, x: 16.375, y: 21.625, category: nlos1}
+  - {id: 5, x: 20.125, y: 3.375, category: nlos1}
+  - {id: 6, x: 4.375, y: 3.625, category: nlos1}
+  - {id: 7, x: 19.875, y: 16.125, category: nlos2}
+  - {id: 8, x: 2.875, y: 9.875, category: nlos2}
+  - {id: 9, x: 17.375, y: 18.125, category: nlos2}
+  - {id: 10, x: 0.875, y: 1.625, category: nlos2}

@@ -24,10 +24,10 @@ targets:
   - {id: 1, x: 13.375, y: 21.625, category: los}
   - {id: 2, x: 20.375, y: 19.125, category: los}
   - {id: 3, x: 18.625, y: 14.875, category: los}
-  - {id: 4, x: 16.875, y: 7.625, category: nlos1}
-  - {id: 5, x: 2.375, y: 19.125, category: nlos1}
-  - {id: 6, x: 12.125, y: 5.875, category: nlos1}
-  - {id: 7, x: 5.625, y: 4.375, category: nlos2}
-  - {id: 8, x: 15.625, y: 10.875, category: nlos2}
-  - {id: 9, x: 11.125, y: 2.625, category: nlos2}
-  - {id: 10, x: 0.625, y: 7.625, category: nlos2}
+  - {id: 4, x: 14.875, y: 7.375, category: nlos1}
+  - {id: 5, x: 7.875, y: 19.125, category: nlos1}
+  - {id: 6, x: 11.375, y: 8.375, category: nlos1}
+  - {id: 7, x: 5.625, y: 2.375, category: nlos2}
+  - {id: 8, x: 2.375, y: 21.375, category: nlos2}
+  - {id: 9, x: 11.375, y: 2.375, category: nlos2}
+  - {id: 10, x: 16.625, y: 2.625, category: nlos2}

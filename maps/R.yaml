@@ -24,10 +24,10 @@ targets:
   - {id: 1, x: 5.375, y: 8.375, category: los}
   - {id: 2, x: 1.875, y: 20.875, category: los}
   - {id: 3, x: 0.875, y: 14.875, category: los}
-  - {id: 4, x: 7.375, y: 20.375, category: nlos1}
+  - {id: 4, x: 7.125, y: 19.625, category: nlos1}
   - {id: 5, x: 9.125, y: 4.125, category: nlos1}
-  - {id: 6, x: 1.125, y: 8.625, category: nlos1}
-  - {id: 7, x: 12.375, y: 18.375, category: nlos2}
-  - {id: 8, x: 4.125, y: 3.125, category: nlos2}
-  - {id: 9, x: 0.875, y: 5.125, category: nlos2}
-  - {id: 10, x: 9.625, y: 8.375, category: nlos2}
+  - {id: 6, x: 1.125, y: 8.875, category: nlos1}
+  - {id: 7, x: 16.625, y: 15.375, category: nlos2}
+  - {id: 8, x: 1.375, y: 2.375, category: nlos2}
+  - {id: 9, x: 18.875, y: 6.375, category: nlos2}
+  - {id: 10, x: 5.875, y: 2.875, category: nlos2}

@@ -25,9 +25,9 @@ targets:
   - {id: 2, x: 11.875, y: 18.625, category: los}
   - {id: 3, x: 11.875, y: 14.125, category: los}
   - {id: 4, x: 4.875, y: 1.125, category: nlos1}
-  - {id: 5, x: 2.375, y: 7.125, category: nlos1}
-  - {id: 6, x: 15.375, y: 22.375, category: nlos1}
-  - {id: 7, x: 17.375, y: 14.875, category: nlos2}
-  - {id: 8, x: 2.625, y: 13.625, category: nlos2}
-  - {id: 9, x: 9.625, y: 23.125, category: nlos2}
-  - {id: 10, x: 0.625, y: 20.375, category: nlos2}
+  - {id: 5, x: 7.375, y: 7.125, category: nlos1}
+  - {id: 6, x: 9.625, y: 22.625, category: nlos1}
+  - {id: 7, x: 19.125, y: 13.125, category: nlos2}
+  - {id: 8, x: 1.375, y: 6.875, category: nlos2}
+  - {id: 9, x: 15.125, y: 15.875, category: nlos2}
+  - {id: 10, x: 2.125, y: 13.625, category: nlos2}

@@ -24,10 +24,10 @@ targets:
   - {id: 1, x: 15.875, y: 7.125, category: los}
   - {id: 2, x: 23.875, y: 13.625, category: los}
   - {id: 3, x: 20.375, y: 12.875, category: los}
-  - {id: 4, x: 16.125, y: 2.875, category: nlos1}
-  - {id: 5, x: 20.625, y: 7.125, category: nlos1}
-  - {id: 6, x: 18.625, y: 18.875, category: nlos1}
-  - {id: 7, x: 6.375, y: 17.375, category: nlos2}
-  - {id: 8, x: 6.875, y: 8.375, category: nlos2}
-  - {id: 9, x: 22.375, y: 1.125, category: nlos2}
-  - {id: 10, x: 4.625, y: 12.375, category: nlos2}
+  - {id: 4, x: 13.375, y: 2.875, category: nlos1}
+  - {id: 5, x: 22.125, y: 6.375, category: nlos1}
+  - {id: 6, x: 21.125, y: 16.875, category: nlos1}
+  - {id: 7, x: 4.125, y: 18.125, category: nlos2}
+  - {id: 8, x: 6.625, y: 9.625, category: nlos2}
+  - {id: 9, x: 21.625, y: 0.625, category: nlos2}
+  - {id: 10, x: 3.625, y: 3.125, category: nlos2}

@@ -24,10 +24,10 @@ targets:
   - {id: 1, x: 7.625, y: 13.125, category: los}
   - {id: 2, x: 5.375, y: 9.625, category: los}
   - {id: 3, x: 3.875, y: 13.375, category: los}
-  - {id: 4, x: 13.125, y: 8.875, category: nlos1}
-  - {id: 5, x: 17.625, y: 10.125, category: nlos1}
-  - {id: 6, x: 1.125, y: 7.375, category: nlos1}
-  - {id: 7, x: 13.375, y: 3.875, category: nlos2}
-  - {id: 8, x: 18.375, y: 1.625, category: nlos2}
-  - {id: 9, x: 13.375, y: 15.875, category: nlos2}
-  - {id: 10, x: 2.375, y: 4.125, category: nlos2}
+  - {id: 4, x: 0.625, y: 8.375, category: nlos1}
+  - {id: 5, x: 15.875, y: 10.625, category: nlos1}
+  - {id: 6, x: 10.875, y: 8.875, category: nlos1}
+  - {id: 7, x: 16.625, y: 3.625, category: nlos2}
+  - {id: 8, x: 6.125, y: 2.125, category: nlos2}
+  - {id: 9, x: 11.875, y: 16.375, category: nlos2}
+  - {id: 10, x: 1.625, y: 4.125, category: nlos2}
