@@ -85,7 +85,7 @@ def test_one_scripted_step_reads_back_through_the_named_fields(room, tmp_path):
     paths = ch["paths"]
     n = len(paths)
     assert n >= 1
-    snr, aoa, aod = (np.array([p[i] for p in paths], np.float32) for i in (0, 1, 2))
+    snr, aoa, aod = (np.array([p[k] for p in paths], np.float32) for k in ("snr_db", "aoa", "aod"))
     rel = np.mod(aoa - phi + np.pi, 2 * np.pi) - np.pi
     np.testing.assert_allclose(contract.field(obs, "snr")[0, :n], snr, atol=1e-4)
     np.testing.assert_allclose(contract.field(obs, "aod")[0, :n], aod, atol=1e-5)

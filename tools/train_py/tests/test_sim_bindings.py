@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 wdt = pytest.importorskip("wdt")
-from wdt.env import WdtVecEnv, reward_column  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
 ROOM = ROOT / "tests" / "data" / "scene" / "room.yaml"
@@ -17,10 +16,8 @@ ROOM = ROOT / "tests" / "data" / "scene" / "room.yaml"
 @pytest.fixture(scope="module")
 def room(tmp_path_factory):
     plan = wdt.load_floor_plan(str(ROOM))
-    # An explicit cache folder: the binding's default cache_dir reaches Python as Path('.'), the
-    # current folder, and the traced field would be left in the work tree.
-    cache = tmp_path_factory.mktemp("fields")
-    field = wdt.load_or_trace_field(plan, 0, str(cache), rays=20000, max_depth=2, threads=1)
+    cache = str(tmp_path_factory.mktemp("fields"))  # the traced field goes here, not into the cwd
+    field = wdt.load_or_trace_field(plan, 0, cache, rays=20000, max_depth=2, threads=1)
     return plan, field
 
 
@@ -114,15 +111,19 @@ def test_wrapper_decision_steps_mapping_and_image(room, tmp_path):
     cfg = wdt.SimConfig()
     cfg.mapping = True
     cfg.map_size = 32
-    env = WdtVecEnv([wdt.Task(plan, field, 0)], 2, cfg, seed=5, decision=True)
-    obs, _ = env.reset()
+    from wdt.gym import WdtVectorEnv
+
+    env = WdtVectorEnv([wdt.Task(plan, field, 0)], 2, cfg, seed=5, action="heading")
+    obs, _ = env.reset(seed=5)
     assert obs["map"].shape == (2, 2, 32, 32)
     assert obs["map"][:, 1].sum() > 0  # the first scan explored cells
-    obs, rew, term, trunc, info = env.step(np.array([0.0, 1.0], dtype=np.float32))
-    assert rew.shape == (2, len(wdt.REWARD_COLUMNS))
-    assert np.all(rew[:, reward_column("primitives")] >= 1)
+    obs, rew, term, trunc, info = env.step(np.array([[0.0], [1.0]], dtype=np.float32))
+    ing = info["ingredients"]
+    assert ing.shape == (2, len(wdt.REWARD_COLUMNS)) and rew.shape == (2,)
+    assert np.all(ing[:, wdt.ING["primitives"]] >= 1)
     assert term.dtype == bool and trunc.shape == (2,)
-    assert env.action_space.contains(0.5) and not env.action_space.contains(4.0)
+    single = env.single_action_space
+    assert single.contains(np.array([0.5], np.float32)) and not single.contains(np.array([4.0], np.float32))
     rgb, det = env.env.camera(0)
     assert rgb.shape == (72, 96, 3) and rgb.dtype == np.uint8
     out = tmp_path / "episode.png"
