@@ -131,25 +131,127 @@ std::string table4_markdown(const ReportInput& in, const std::vector<MethodMetri
   return o.str();
 }
 
+std::string table5_markdown(const ReportInput& in, const std::vector<PairedDifference>& d) {
+  std::ostringstream o;
+  o << preamble(in, "Table V: paired differences (method - reference), mean [95 % interval]");
+  o << "Every method meets the same noise on one (map, target, seed), so episodes pair up; the interval\n"
+       "is the Student t-interval of the mean difference over the pairs (docs/metrics.md). Success and SPL:\n"
+       "positive is better for the method; NPL (all episodes, a failure counts its actions): negative is better.\n\n";
+  if (d.empty()) {
+    o << "No pair of methods to compare (needs pirl and wan, or the oracle and another method).\n";
+    return o.str();
+  }
+  o << "| Method | Reference | Category | Pairs | Success | NPL | SPL |\n|---|---|---|---:|---:|---:|---:|\n";
+  for (const PairedDifference& p : d) {
+    o << "| " << p.method << " | " << p.reference << " | " << (p.category < 0 ? "all" : category_label(p.category))
+      << " | " << p.pairs;
+    for (int k = 0; k < kPairedMetricCount; ++k) {
+      const auto ks = static_cast<std::size_t>(k);
+      o << " | " << f2(p.mean[ks]);
+      if (std::isfinite(p.lo[ks])) o << " [" << f2(p.lo[ks]) << ", " << f2(p.hi[ks]) << "]";
+    }
+    o << " |\n";
+  }
+  return o.str();
+}
+
+std::vector<std::string> anatomy_columns() {
+  std::vector<std::string> c = {"forwards", "turns", "blocked_forwards", "decisions", "commands", "replans",
+                                "mode_switches"};
+  for (const char* m : kNavModeNames) c.push_back(std::string("actions_") + m);
+  for (const char* l : {"share_los", "share_nlos1", "share_nlos2"}) c.emplace_back(l);
+  return c;
+}
+
+std::vector<double> anatomy_values(const EpisodeRecord& r) {
+  const EpisodeAnatomy& a = r.anatomy;
+  std::vector<double> v = {double(a.forwards), double(a.turns),    double(a.blocked_forwards), double(a.decisions),
+                           double(a.commands), double(a.replans), double(a.mode_switches)};
+  for (int n : a.mode_actions) v.push_back(n);
+  for (int n : a.link_actions) v.push_back(r.actions > 0 ? static_cast<double>(n) / r.actions : 0.0);
+  return v;
+}
+
 std::string episodes_csv(const std::vector<EpisodeRecord>& records) {
   std::ostringstream o;
-  o << "method,map,target,seed,category,success,actions,fewest_actions,npl,spl,collisions,final_distance_m\n";
+  o << "method,map,target,seed,category,success,actions,fewest_actions,npl,spl,collisions,final_distance_m";
+  for (const std::string& c : anatomy_columns()) o << "," << c;
+  o << "\n";
+  const std::size_t counts = anatomy_columns().size() - 3;  // the three shares come last
   for (const auto& r : records) {
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%s,%s,%d,%d,%d,%d,%d,%d,%.6f,%.6f,%d,%.4f\n", r.key.method.c_str(),
+    std::snprintf(buf, sizeof buf, "%s,%s,%d,%d,%d,%d,%d,%d,%.6f,%.6f,%d,%.4f", r.key.method.c_str(),
                   r.key.map.c_str(), r.key.target_id, r.key.seed, r.category, r.success ? 1 : 0, r.actions,
                   r.fewest_actions, episode_npl(r), episode_spl(r), r.collisions, r.final_distance);
     o << buf;
+    const std::vector<double> v = anatomy_values(r);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (i < counts) std::snprintf(buf, sizeof buf, ",%d", static_cast<int>(v[i]));
+      else std::snprintf(buf, sizeof buf, ",%.4f", v[i]);
+      o << buf;
+    }
+    o << "\n";
   }
   return o.str();
 }
 
 namespace {
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
 nlohmann::json group_json(const GroupMetrics& g) {
-  auto num = [](double v) -> nlohmann::json { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"episodes", g.episodes}, {"successes", g.successes}, {"success_rate", num(g.success_rate)},
           {"npl_mean", num(g.npl_mean)}, {"npl_std", num(g.npl_std)}, {"npl_success", num(g.npl_success)},
           {"spl", num(g.spl)}};
+}
+
+// Mean of every anatomy column over a method's episodes (per category and over all).
+nlohmann::json anatomy_means(const std::vector<EpisodeRecord>& records, const std::string& method, int category) {
+  const std::vector<std::string> cols = anatomy_columns();
+  std::vector<double> sum(cols.size(), 0.0);
+  int n = 0;
+  for (const EpisodeRecord& r : records) {
+    if (r.key.method != method || (category >= 0 && r.category != category)) continue;
+    const std::vector<double> v = anatomy_values(r);
+    for (std::size_t i = 0; i < v.size(); ++i) sum[i] += v[i];
+    ++n;
+  }
+  nlohmann::json j = {{"episodes", n}};
+  for (std::size_t i = 0; i < cols.size(); ++i) j[cols[i]] = n > 0 ? num(sum[i] / n) : nlohmann::json(nullptr);
+  return j;
+}
+
+nlohmann::json paired_json(const std::vector<PairedDifference>& d) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const PairedDifference& p : d) {
+    nlohmann::json j = {{"method", p.method}, {"reference", p.reference},
+                        {"category", p.category < 0 ? "all" : category_label(p.category)}, {"pairs", p.pairs}};
+    for (int k = 0; k < kPairedMetricCount; ++k) {
+      const auto ks = static_cast<std::size_t>(k);
+      j[kPairedMetricNames[ks]] = {{"mean", num(p.mean[ks])}, {"lo95", num(p.lo[ks])}, {"hi95", num(p.hi[ks])}};
+    }
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+// {"columns": [...], "rows": [[...], ...]}, one compact row per line (indenting every value of
+// thousands of rows would make the file several times larger).
+std::string episodes_json(const std::vector<EpisodeRecord>& records) {
+  nlohmann::json cols = {"method", "map", "target", "seed", "category", "success", "actions", "fewest_actions",
+                         "npl", "spl", "collisions", "final_distance_m"};
+  for (const std::string& c : anatomy_columns()) cols.push_back(c);
+  std::string out = "{\"columns\": " + cols.dump() + ", \"rows\": [";
+  for (std::size_t e = 0; e < records.size(); ++e) {
+    const EpisodeRecord& r = records[e];
+    nlohmann::json row = {r.key.method, r.key.map, r.key.target_id, r.key.seed, r.category, r.success ? 1 : 0,
+                          r.actions, r.fewest_actions, num(episode_npl(r)), num(episode_spl(r)), r.collisions,
+                          r.final_distance};
+    const std::vector<double> v = anatomy_values(r);
+    const std::size_t counts = v.size() - 3;
+    for (std::size_t i = 0; i < v.size(); ++i) row.push_back(i < counts ? nlohmann::json(static_cast<int>(v[i])) : num(v[i]));
+    out += (e ? ",\n    " : "\n    ") + row.dump();
+  }
+  return out + "]}";
 }
 }  // namespace
 
@@ -167,9 +269,14 @@ std::string results_json(const ReportInput& in, const std::vector<MethodMetrics>
     for (int c = 0; c < kCategoryCount; ++c) jm["by_category"][category_label(c)] = group_json(mm.by_category[static_cast<std::size_t>(c)]);
     for (const auto& [map, arr] : mm.by_map_category)
       for (int c = 0; c < kCategoryCount; ++c) jm["by_map"][map][category_label(c)] = group_json(arr[static_cast<std::size_t>(c)]);
+    jm["anatomy"]["all"] = anatomy_means(in.records, mm.method, -1);
+    for (int c = 0; c < kCategoryCount; ++c) jm["anatomy"][category_label(c)] = anatomy_means(in.records, mm.method, c);
     j["methods"][mm.method] = jm;
   }
-  return j.dump(2) + "\n";
+  j["paired_differences"] = paired_json(paired_differences(in.records, default_pairs(in.methods)));
+  std::string text = j.dump(2);  // ends with "\n}": continue the object
+  text.resize(text.size() - 2);
+  return text + ",\n  \"episodes\": " + episodes_json(in.records) + "\n}\n";
 }
 
 void write_fig5_png(const std::filesystem::path& file, const ReportInput& in, const std::vector<MethodMetrics>& m) {
@@ -239,6 +346,7 @@ std::vector<MethodMetrics> write_reports(const std::filesystem::path& dir, const
   write_file_atomic(dir / "table1.md", table1_markdown(in, m));
   write_file_atomic(dir / "table2.md", table2_markdown(in, m));
   write_file_atomic(dir / "table4.md", table4_markdown(in, m));
+  write_file_atomic(dir / "table5.md", table5_markdown(in, paired_differences(in.records, default_pairs(in.methods))));
   write_file_atomic(dir / "episodes.csv", episodes_csv(in.records));
   write_file_atomic(dir / "results.json", results_json(in, m));
   write_fig5_png(dir / "fig5.png", in, m);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <mutex>
 
 #include "wdt/core/error.hpp"
@@ -99,10 +100,19 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+std::uint64_t world_seed(const std::string& map, int target_id, int seed) {
+  return derive_seed({std::string_view(map), target_id, seed});
+}
+
+std::uint64_t navigator_seed(const std::string& method, const std::string& map, int target_id, int seed) {
+  return derive_seed({std::string_view(method), std::string_view(map), target_id, seed});
+}
+
 BenchResult run_benchmark(const BenchConfig& config) {
   config.sim.validate();
   config.tracer.validate();
   if (config.seeds < 1) throw Error("", "--seeds", "must be at least 1");
+  if (config.first_seed < 0) throw Error("", "seed", "must be at least 0");
   BenchResult result;
   const auto t0 = std::chrono::steady_clock::now();
   ThreadPool pool(config.threads);
@@ -212,27 +222,63 @@ BenchResult run_benchmark(const BenchConfig& config) {
     if (config.stop != nullptr && config.stop->load()) return;
     const MethodSpec& method = *runnable[e / per_method];
     const TaskData& t = tasks[(e % per_method) / static_cast<std::size_t>(config.seeds)];
-    const int seed = static_cast<int>(e % static_cast<std::size_t>(config.seeds));
+    const int seed = config.first_seed + static_cast<int>(e % static_cast<std::size_t>(config.seeds));
     const auto te = std::chrono::steady_clock::now();
     SimConfig sim = config.sim;
     sim.mapping = sim.mapping || method.needs_map;
     World world(sim);
     world.set_record_trajectory(config.record_paths);
-    Task task{t.info.plan, t.info.field, t.info.target_index, derive_seed({method.name, t.info.map, t.info.target_id, seed})};
+    // Paired noise: the world's streams do not depend on the method (see runner.hpp).
+    Task task{t.info.plan, t.info.field, t.info.target_index, world_seed(t.info.map, t.info.target_id, seed)};
     world.reset(task, t.geometry);
     std::unique_ptr<Navigator> nav = method.factory(GroundTruth(world, task, t.geometry, t.fewest_plan));
     RobotView view(world);
-    nav->reset(TaskContext{task.seed}, view);
+    nav->reset(TaskContext{navigator_seed(method.name, t.info.map, t.info.target_id, seed)}, view);
     EpisodeRecord& r = records[e];
     r.key = {method.name, t.info.map, t.info.target_id, seed};
     r.category = t.info.category;
     r.fewest_actions = t.info.fewest_actions;
+    // Anatomy: every primitive action is counted as the world applies it, under the mode of the
+    // command it belongs to (so decision steps count each of their primitives).
+    EpisodeAnatomy& anatomy = r.anatomy;
+    PrimitiveState prim;
+    prim.key = r.key;
+    world.set_primitive_observer([&](const World& w) {
+      const int action = w.last_action();
+      const int link = w.link_state();
+      anatomy.forwards += action == static_cast<int>(Action::kForward) ? 1 : 0;
+      anatomy.turns += action == static_cast<int>(Action::kForward) ? 0 : 1;
+      anatomy.blocked_forwards += w.collided() ? 1 : 0;
+      anatomy.mode_actions[static_cast<std::size_t>(prim.mode)] += 1;
+      anatomy.link_actions[static_cast<std::size_t>(link)] += 1;
+      if (!config.on_primitive) return;
+      prim.step = w.steps();
+      prim.action = action;
+      prim.true_pose = w.true_pose();
+      prim.estimated_pose = w.estimated_pose();
+      prim.link_state = link;
+      prim.collided = w.collided();
+      const WirelessObservation& obs = w.wireless();
+      const bool has_path = obs.mask[0] > 0;
+      prim.snr1_db = has_path ? obs.features[obs::kSnr] : std::numeric_limits<float>::quiet_NaN();
+      prim.aoa1_rad = has_path ? obs.features[obs::kAoa] : std::numeric_limits<float>::quiet_NaN();
+      prim.distance_to_target = (w.true_pose().position() - w.task().target().position).norm();
+      config.on_primitive(prim);
+    });
     StepState state;
     state.key = r.key;
+    int previous_mode = -1;
     while (!world.done()) {
       const NavCommand cmd = nav->act(view);
-      const StepResult s = cmd.kind == NavCommand::Kind::kPrimitive ? world.step(cmd.action) : world.step_heading(cmd.heading);
-      r.collisions += s.reward[kRewCollision] > 0 ? 1 : 0;
+      const int mode = std::clamp(static_cast<int>(nav->mode()), 0, kNavModeCount - 1);
+      anatomy.commands += 1;
+      anatomy.mode_switches += previous_mode >= 0 && mode != previous_mode ? 1 : 0;
+      previous_mode = mode;
+      prim.mode = mode;
+      prim.command = anatomy.commands;
+      prim.decision = cmd.kind == NavCommand::Kind::kHeading;
+      if (cmd.kind == NavCommand::Kind::kPrimitive) world.step(cmd.action);
+      else world.step_heading(cmd.heading);
       if (config.on_step) {
         state.step = world.steps();
         state.true_pose = world.true_pose();
@@ -260,6 +306,10 @@ BenchResult run_benchmark(const BenchConfig& config) {
         config.on_step(state);
       }
     }
+    world.set_primitive_observer(nullptr);  // it refers to this scope
+    anatomy.decisions = world.decisions();
+    anatomy.replans = nav->replans();
+    r.collisions = anatomy.blocked_forwards;
     r.success = world.success();
     r.actions = world.steps();
     r.final_distance = (world.true_pose().position() - task.target().position).norm();

@@ -21,7 +21,9 @@ std::vector<std::uint8_t> render_episode_image(const FloorGrid& grid, const Wire
                                                int* height) {
   const GridSpec& gs = grid.spec();
   const int s = std::max(1, options.pixels_per_cell);
-  const int legend_h = options.legend ? 16 * static_cast<int>(layers.size() + 1) + 4 : 0;
+  // Layers without a label (e.g. further pieces of one path) get no legend line.
+  const auto labelled = std::count_if(layers.begin(), layers.end(), [](const TrajectoryLayer& l) { return !l.label.empty(); });
+  const int legend_h = options.legend ? 16 * static_cast<int>(labelled + 1) + 4 : 0;
   const int w = gs.width * s, h = gs.height * s + legend_h;
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));  // channels R, G, B
   // Cells; row 0 of the image is the top (largest y): north up.
@@ -78,6 +80,7 @@ std::vector<std::uint8_t> render_episode_image(const FloorGrid& grid, const Wire
     cv::putText(img, "start (blue), target (magenta)", cv::Point(4, y), cv::FONT_HERSHEY_SIMPLEX, 0.4,
                 rgb(0, 0, 0), 1, cv::LINE_AA);
     for (const TrajectoryLayer& layer : layers) {
+      if (layer.label.empty()) continue;
       y += 16;
       const cv::Scalar c = rgb(layer.colour[0], layer.colour[1], layer.colour[2]);
       cv::line(img, cv::Point(4, y - 4), cv::Point(24, y - 4), c, 2);

@@ -50,7 +50,7 @@ void World::reset(const Task& task, std::shared_ptr<const TaskGeometry> geometry
   odo_rng_ = Rng(task_.stream_seed("odometry"));
   wireless_rng_ = Rng(task_.stream_seed("wireless"));
   true_pose_ = est_pose_ = task_.plan->spec.start;
-  steps_ = 0;
+  steps_ = decisions_ = 0;
   success_ = collided_ = false;
   last_action_ = -1;
   last_heading_ = 0.0;
@@ -194,6 +194,7 @@ StepResult World::primitive(Action action) {
     est_traj_.push_back(est_pose_);
   }
   if (map_) observe_map();
+  if (observer_) observer_(*this);
   StepResult r;
   r.success = success_;
   r.truncated = !success_ && steps_ >= config_.horizon;
@@ -217,6 +218,7 @@ StepResult World::step(Action action) {
 StepResult World::step_heading(double relative_heading) {
   require(!done(), "", "world.step_heading", "episode is over; call reset()");
   require(std::isfinite(relative_heading), "", "world.step_heading", "heading is not finite");
+  ++decisions_;
   const Snapshot b = snapshot(*this, *geometry_);
   const double omega = true_pose_.phi + relative_heading;
   const double a = est_pose_.phi + relative_heading;

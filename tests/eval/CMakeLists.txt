@@ -1,5 +1,7 @@
 wdt_add_test(eval_metrics_test SOURCES metrics_test.cpp DEPS wdt::eval LABEL unit)
 wdt_add_test(eval_map_list_test SOURCES map_list_test.cpp DEPS wdt::eval LABEL unit)
+wdt_add_test(eval_anatomy_test SOURCES anatomy_test.cpp DEPS wdt::eval LABEL unit)
+wdt_add_test(eval_paired_test SOURCES paired_test.cpp DEPS wdt::eval LABEL unit)
 wdt_add_test(eval_bench_regression_test SOURCES bench_regression_test.cpp DEPS wdt::eval LABEL regression)
 if(TARGET wdt_bench)
   add_test(NAME wdt_bench_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wdt_bench_cli_test.sh

@@ -24,6 +24,27 @@ struct EpisodeKey {
   bool operator==(const EpisodeKey&) const = default;
 };
 
+/// Navigator modes counted by the anatomy, in the order of NavMode (wdt/policy/navigator.hpp).
+inline constexpr int kNavModeCount = 7;
+/// Column names of the modes: "policy", "follow_aoa", "explore", "escape", "approach", "track",
+/// "look_around".
+inline constexpr std::array<const char*, kNavModeCount> kNavModeNames = {
+    "policy", "follow_aoa", "explore", "escape", "approach", "track", "look_around"};
+
+/// What an episode's actions were (docs/metrics.md, "Episode anatomy"). Every group adds up to
+/// the episode's actions: forwards + turns, the mode counts, and the link-state counts.
+struct EpisodeAnatomy {
+  int forwards = 0;           ///< forward actions, blocked ones included
+  int turns = 0;              ///< left and right turns
+  int blocked_forwards = 0;   ///< forwards that collided (the record's collisions)
+  int decisions = 0;          ///< decision steps (heading commands: subgoals walked by the world)
+  int commands = 0;           ///< commands the navigator returned (primitive or heading)
+  int replans = 0;            ///< the navigator's own count (Navigator::replans)
+  int mode_switches = 0;      ///< commands whose mode differs from the previous command's
+  std::array<int, kNavModeCount> mode_actions{};  ///< primitive actions spent in each NavMode
+  std::array<int, 3> link_actions{};  ///< primitive actions ending in true LOS / 1-NLOS / 2+-NLOS
+};
+
 /// Outcome of one episode.
 struct EpisodeRecord {
   EpisodeKey key;
@@ -31,9 +52,10 @@ struct EpisodeRecord {
   bool success = false;      ///< reached within 0.5 m before the horizon
   int actions = 0;           ///< primitive actions taken (F, L and R all count)
   int fewest_actions = 0;    ///< fewest primitive actions possible from the start (NPL denominator)
-  int collisions = 0;        ///< forward moves blocked
+  int collisions = 0;        ///< forward moves blocked (= anatomy.blocked_forwards)
   double final_distance = 0; ///< m, true pose to target at the end
   double wall_seconds = 0;   ///< time the episode took to simulate
+  EpisodeAnatomy anatomy;
   std::vector<Pose2> true_path;       ///< true poses, one per primitive action (+ start)
   std::vector<Pose2> estimated_path;  ///< odometry estimates, same length
 };
@@ -66,6 +88,23 @@ struct StepState {
   /// What each of the true channel's strongest paths at the true cell went through (the paths the
   /// observation's features are drawn from, in the same order).
   std::array<std::uint8_t, 5> reflections{}, transmissions{}, diffractions{};
+};
+
+/// One primitive action of an episode as the explain tool writes it (BenchConfig::on_primitive).
+struct PrimitiveState {
+  EpisodeKey key;
+  int step = 0;               ///< 1-based primitive action index
+  int command = 0;            ///< 1-based index of the navigator's command this action belongs to
+  int action = 0;             ///< 0 F, 1 L, 2 R
+  bool decision = false;      ///< part of a decision step (heading command)
+  int mode = 0;               ///< NavMode of the command
+  Pose2 true_pose, estimated_pose;  ///< after the action
+  int link_state = 2;         ///< true link state at the true pose after the action
+  bool collided = false;      ///< a blocked forward
+  /// Path 1 of the observation the robot last sensed (refreshed when a command ends): SNR in dB
+  /// and AoA relative to the robot's heading in rad; NaN when the observation has no path.
+  float snr1_db = 0.0f, aoa1_rad = 0.0f;
+  double distance_to_target = 0;  ///< m, true position to target
 };
 
 /// Progress of a whole run.

@@ -1,12 +1,14 @@
 #pragma once
 /// The benchmark's reports: the paper's Table I (success), Table II (NPL mean +- std), appendix
-/// Table IV (per map: NPL and SPL), results.json, episodes.csv and fig5.png.
+/// Table IV (per map: NPL and SPL), Table V (paired differences), results.json, episodes.csv and
+/// fig5.png.
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "wdt/eval/metrics.hpp"
+#include "wdt/eval/paired.hpp"
 #include "wdt/eval/records.hpp"
 
 namespace wdt {
@@ -25,14 +27,22 @@ struct ReportInput {
 std::string table1_markdown(const ReportInput& in, const std::vector<MethodMetrics>& m);
 std::string table2_markdown(const ReportInput& in, const std::vector<MethodMetrics>& m);
 std::string table4_markdown(const ReportInput& in, const std::vector<MethodMetrics>& m);
-/// One row per episode.
+/// Table V: mean paired differences (method - reference) of success, NPL and SPL with 95 %
+/// t-intervals, per category and over all.
+std::string table5_markdown(const ReportInput& in, const std::vector<PairedDifference>& d);
+/// The episode anatomy's columns (after the outcome columns of episodes.csv) and one episode's
+/// values in that order: counts, then the shares of actions in each true link state.
+std::vector<std::string> anatomy_columns();
+std::vector<double> anatomy_values(const EpisodeRecord& r);
+/// One row per episode: outcome, then the anatomy.
 std::string episodes_csv(const std::vector<EpisodeRecord>& records);
-/// Everything above as JSON.
+/// Everything above as JSON (metrics, anatomy means, paired differences, and every episode's row
+/// of episodes.csv as {"columns": [...], "rows": [[...], ...]}).
 std::string results_json(const ReportInput& in, const std::vector<MethodMetrics>& m);
 /// Bar charts of NPL (with std error bars) and SPL per category and method, as the paper's Fig. 5.
 void write_fig5_png(const std::filesystem::path& file, const ReportInput& in, const std::vector<MethodMetrics>& m);
 
-/// Writes table1.md, table2.md, table4.md, results.json, episodes.csv and fig5.png into dir, each
+/// Writes table1.md, table2.md, table4.md, table5.md, results.json, episodes.csv and fig5.png into dir, each
 /// atomically (temporary file + rename). Returns the metrics it computed.
 std::vector<MethodMetrics> write_reports(const std::filesystem::path& dir, const ReportInput& in);
 

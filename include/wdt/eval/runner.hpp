@@ -1,8 +1,10 @@
 #pragma once
 /// The benchmark runner: tasks x seeds x navigators on a thread pool (README.md). Fields are
 /// traced on first use and cached on disk; the fewest-actions denominators likewise. Results are
-/// identical for any thread count: every episode's randomness comes from
-/// derive_seed({method, map, target, seed}) and records are returned in a fixed order.
+/// identical for any thread count and records are returned in a fixed order. Paired noise: the
+/// world's actuation, odometry and sensor noise comes from derive_seed({map, target, seed}) alone,
+/// so every method meets the same draws on one (map, target, seed); a navigator's own random
+/// choices come from TaskContext::seed = derive_seed({method, map, target, seed}).
 #include <atomic>
 #include <filesystem>
 #include <functional>
@@ -53,6 +55,7 @@ struct BenchConfig {
   std::vector<std::string> maps;                    ///< names or .yaml paths
   std::vector<int> targets = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
   int seeds = 20;
+  int first_seed = 0;                               ///< seeds first_seed .. first_seed + seeds - 1
   std::vector<MethodSpec> methods;
   std::size_t threads = 0;                          ///< 0 = all cores
   SimConfig sim;
@@ -63,6 +66,8 @@ struct BenchConfig {
   /// after each episode, and about twice a second with the run's progress.
   std::function<void(const StepState&)> on_step;
   std::function<void(const EpisodeRecord&)> on_episode;
+  /// Called after every primitive action (inside decision steps too), e.g. by --explain.
+  std::function<void(const PrimitiveState&)> on_primitive;
   std::function<void(const RunProgress&)> on_progress;
   const std::atomic<bool>* stop = nullptr;          ///< set (e.g. by SIGINT) to stop after running episodes
 };
@@ -91,6 +96,12 @@ struct BenchResult {
 
 /// Loaded floor plans and fields, shared by every episode (immutable once built).
 struct BenchWorld;
+
+/// The seed of an episode's world (its noise streams): derive_seed({map, target, seed}), the same
+/// for every method.
+std::uint64_t world_seed(const std::string& map, int target_id, int seed);
+/// The seed a navigator gets in TaskContext: derive_seed({method, map, target, seed}).
+std::uint64_t navigator_seed(const std::string& method, const std::string& map, int target_id, int seed);
 
 /// Runs the benchmark. Throws Error for bad maps (one line naming the file); a missing method is
 /// reported in the result, not thrown.

@@ -4,6 +4,7 @@
 /// Frames: the true pose is in the world frame; the odometry frame is the world frame as the robot
 /// believes it (its estimate starts at the task's known start pose and then drifts).
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -81,6 +82,12 @@ class World {
   const std::vector<Pose2>& estimated_trajectory() const { return est_traj_; }
   /// Keep the trajectories (default off: the vector environment does not need them).
   void set_record_trajectory(bool on) { record_ = on; }
+  /// Decision steps (step_heading calls) this episode.
+  int decisions() const { return decisions_; }
+  /// Called after every primitive action, those inside a decision step included, with the world
+  /// in its new state (last_action(), collided(), true_pose(), link_state(); wireless() is only
+  /// refreshed when the step ends). For the runner's episode anatomy and the explain tool.
+  void set_primitive_observer(std::function<void(const World&)> observer) { observer_ = std::move(observer); }
 
   // --- map (mapping on) ---------------------------------------------------------------------
   /// The OctoMap map (null if mapping is off).
@@ -110,7 +117,7 @@ class World {
   std::shared_ptr<const TaskGeometry> geometry_;
   Rng act_rng_, odo_rng_, wireless_rng_;
   Pose2 true_pose_, est_pose_;
-  int steps_ = 0;
+  int steps_ = 0, decisions_ = 0;
   bool success_ = false, collided_ = false, record_ = false;
   int last_action_ = -1;
   double last_heading_ = 0.0;
@@ -121,6 +128,7 @@ class World {
   float* map_out_ = nullptr;
   DepthScan scan_;
   LocalPlanner planner_;
+  std::function<void(const World&)> observer_;
 };
 
 }  // namespace wdt
