@@ -1,8 +1,10 @@
 // wdt_bench: evaluates every navigator on the test maps and prints the paper's tables.
 //   wdt_bench --maps P..U --seeds 20
-// Writes table1.md, table2.md, table4.md, results.json, episodes.csv, fig5.png and one trajectory
+// Writes table1.md, table2.md, table4.md, table5.md, results.json, episodes.csv, fig5.png and one trajectory
 // picture per task into --out, replaced as one set. Ctrl-C or SIGTERM stops after the running
 // episodes and keeps what finished (exit 130 or 143).
+//   wdt_bench --explain wan:P:7:0 --out out/
+// runs that one episode and writes it step by step (explain.csv, explain.png) with its reports.
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -15,8 +17,10 @@
 
 #include "wdt/core/cli.hpp"
 #include "wdt/core/error.hpp"
+#include "wdt/core/file_io.hpp"
 #include "wdt/core/log.hpp"
 #include "wdt/core/output_dir.hpp"
+#include "wdt/eval/explain.hpp"
 #include "wdt/eval/map_list.hpp"
 #include "wdt/eval/metrics.hpp"
 #include "wdt/eval/report.hpp"
@@ -63,7 +67,7 @@ int main(int argc, char** argv) {
          act_head_deg = wdt::rad2deg(cfg.sim.actuation.heading);
   double snr_noise = cfg.sim.wireless.snr_db;
   bool no_noise = false, no_pictures = false, quiet = false;
-  std::string lcm_url;
+  std::string lcm_url, explain;
   bool no_lcm = false;
   int lcm_step_every = 10;
   wdt::BoundedOptions bounded;
@@ -90,6 +94,9 @@ int main(int argc, char** argv) {
   bounded.add(app, "--actuation-heading", act_head_deg, 0.0, 180.0, "actuation noise, heading std (deg)");
   bounded.add(app, "--wireless-snr-noise", snr_noise, 0.0, 100.0, "wireless SNR noise std (dB)");
   app.add_flag("--no-noise", no_noise, "all actuation, odometry and measurement noise off");
+  app.add_option("--explain", explain,
+                 "run one episode METHOD:MAP:TARGET:SEED (e.g. wan:P:7:0) and write it step by step to "
+                 "--out (explain.csv, explain.png)");
   app.add_flag("--no-pictures", no_pictures, "skip the per-task trajectory pictures");
   app.add_flag("--quiet", quiet, "no progress line");
   app.add_option("--lcm", lcm_url, "LCM URL for telemetry (default: $LCM_DEFAULT_URL or udpm://239.255.76.67:7667?ttl=0)");
@@ -114,6 +121,27 @@ int main(int argc, char** argv) {
       cfg.sim.actuation = {0, 0, 0};
       cfg.sim.odometry = {0, 0, 0};
       cfg.sim.wireless = {0, 0, 0};
+    }
+    if (app.count("--explain") > 0) {
+      if (app.count("--methods") > 0) throw wdt::Error("", "--explain", "names its own method; drop --methods");
+      const wdt::ExplainRequest request = wdt::parse_explain(explain);
+      wdt::StagedOutputDir out_dir(out, "results.json");
+      const wdt::ExplainResult e = wdt::explain_episode(cfg, request);
+      wdt::write_file_atomic(out_dir.staging() / "explain.csv", wdt::explain_csv(e));
+      wdt::write_explain_png(out_dir.staging() / "explain.png", e);
+      wdt::ReportInput in;
+      in.records = e.run.records;
+      in.methods = e.run.methods;
+      in.maps = e.run.maps;
+      in.seeds = 1;
+      in.command = "wdt_bench --explain " + explain;
+      wdt::write_reports(out_dir.staging(), in);
+      out_dir.commit();
+      const wdt::EpisodeRecord& r = e.record();
+      std::fprintf(stderr, "wdt_bench: %s %s target %d seed %d: %s after %d actions (fewest %d); %s/explain.csv\n",
+                   r.key.method.c_str(), r.key.map.c_str(), r.key.target_id, r.key.seed,
+                   r.success ? "success" : "failure", r.actions, r.fewest_actions, out.c_str());
+      return 0;
     }
     const bool named = app.count("--methods") > 0;
     if (named && split_csv(methods).empty()) throw wdt::Error("", "--methods", "no methods given");

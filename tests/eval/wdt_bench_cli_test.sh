@@ -20,6 +20,10 @@ expect_error "unknown map 'Z9'" --maps Z9
 expect_error "--seeds" --maps P --seeds 0
 expect_error "--targets" --maps P --targets 11
 expect_error "--horizon" --maps P --horizon 0
+expect_error "--explain: 'oracle:P:1' is not METHOD:MAP:TARGET:SEED" --explain oracle:P:1
+expect_error "--explain: seed 'x'" --explain oracle:P:1:x
+expect_error "--explain: names its own method" --explain oracle:P:1:0 --methods wan
+expect_error "unknown map 'Z9'" --explain oracle:Z9:1:0
 
 "$BENCH" --maps P --targets 1 --seeds 1 --methods oracle --out "$WORK/run" \
   --maps-dir "$SRC/maps" --models-dir "$SRC/models" --cache-dir "$WORK/cache" --no-lcm --quiet >"$WORK/run.txt" 2>&1
@@ -32,6 +36,16 @@ grep -q "Table I" "$WORK/run.txt" || { echo "FAIL: Table I not printed"; fail=1;
 grep -q "Table II" "$WORK/run.txt" || { echo "FAIL: Table II not printed"; fail=1; }
 [[ $(wc -l <"$WORK/run/episodes.csv") -eq 2 ]] || { echo "FAIL: episodes.csv rows"; fail=1; }
 ls "$WORK/run" | grep -q "\.tmp\." && { echo "FAIL: temporary files left"; fail=1; }
+# --explain: one episode step by step; its rows add up to the episode's actions in episodes.csv.
+"$BENCH" --explain oracle:P:1:3 --out "$WORK/explain" --maps-dir "$SRC/maps" --models-dir "$SRC/models" \
+  --cache-dir "$WORK/cache" --no-lcm --quiet >"$WORK/explain.txt" 2>&1 || { echo "FAIL: --explain run"; cat "$WORK/explain.txt"; fail=1; }
+for f in explain.csv explain.png episodes.csv table5.md results.json; do
+  [[ -s "$WORK/explain/$f" ]] || { echo "FAIL: --explain: $f not written"; fail=1; }
+done
+actions=$(awk -F, 'NR == 2 { print $7 }' "$WORK/explain/episodes.csv" 2>/dev/null)
+seed=$(awk -F, 'NR == 2 { print $4 }' "$WORK/explain/episodes.csv" 2>/dev/null)
+rows=$(($(wc -l <"$WORK/explain/explain.csv" 2>/dev/null || echo 1) - 1))
+[[ "$seed" == 3 && "$rows" -gt 0 && "$rows" == "$actions" ]] || { echo "FAIL: --explain: $rows rows, episode seed $seed with $actions actions"; fail=1; }
 # Telemetry of a real run, to a file:// log, decoded by wdt_lcm_echo: one WDT_EPISODE per episode.
 if [[ -n "$ECHO" ]]; then
   "$BENCH" --maps P --targets 1,4 --seeds 2 --methods oracle --out "$WORK/lcm" --maps-dir "$SRC/maps" \
