@@ -207,13 +207,26 @@ std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const P
 
 bool replay_reaches(const FloorGrid& grid, const Pose2& start, const Vec2& target,
                     const std::vector<Action>& actions, const ActionSteps& steps, double goal_radius) {
-  Pose2 p = start;
+  // The search's own arithmetic (heading index k, direction cos / sin of start.phi + k * turn,
+  // positions summed step by step): the replay of a search result is then bit-identical to the
+  // states it expanded. Accumulating wrapped angles instead (apply_action) differs in the last
+  // bits, and a segment_free sample that lands exactly on a cell edge can then flip, so a valid
+  // cached record would fail the check and be recomputed on every run.
+  const int headings = steps.heading_count();
+  int h = 0;
+  double x = start.x, y = start.y;
   for (Action a : actions) {
-    const Pose2 n = apply_action(p, a, steps);
-    if (a == Action::kForward && !grid.segment_free(p.position(), n.position())) return false;
-    p = n;
+    if (a == Action::kForward) {
+      const double phi = start.phi + h * steps.turn;
+      const double nx = x + steps.forward * std::cos(phi), ny = y + steps.forward * std::sin(phi);
+      if (!grid.segment_free(Vec2(x, y), Vec2(nx, ny))) return false;
+      x = nx;
+      y = ny;
+    } else {
+      h = (h + (a == Action::kLeft ? 1 : headings - 1)) % headings;
+    }
   }
-  return (p.position() - target).norm() <= goal_radius + 1e-9;
+  return std::hypot(x - target.x(), y - target.y()) <= goal_radius + 1e-9;
 }
 
 std::uint64_t fewest_actions_key(const FloorGrid& grid, const Pose2& start, const Vec2& target,
