@@ -102,8 +102,9 @@ grep -q "^oracle,Q_copy,1,0," "$WORK/spaces/episodes.csv" 2>/dev/null || bad "ma
 ls -a "$WORK" | grep -q "\.set\.staging\|\.set\.old" && bad "staging or old folder left behind"
 
 # 7 + 8. SIGTERM stops like Ctrl-C (exit 143, tables of what finished, marked), and a second run
+# (100000 oracle episodes: several seconds even at 10000 episodes/s)
 # on the folder in use is refused.
-"$BENCH" "${COMMON[@]}" --quiet --maps P --targets 1 --seeds 5000 --methods oracle --no-pictures \
+"$BENCH" "${COMMON[@]}" --quiet --maps P --targets 1 --seeds 100000 --methods oracle --no-pictures \
   --out "$WORK/term" >/dev/null 2>"$WORK/term.err" &
 pid=$!
 for _ in $(seq 50); do [[ -e "$WORK/.term.lock" ]] && break; sleep 0.1; done
@@ -115,7 +116,7 @@ rc=$?
 [[ $rc -eq 143 ]] || { bad "SIGTERM exit $rc, want 143"; cat "$WORK/term.err"; }
 grep -q "Interrupted" "$WORK/term/table1.md" 2>/dev/null || bad "SIGTERM left no marked table1.md"
 rows=$(($(wc -l <"$WORK/term/episodes.csv" 2>/dev/null || echo 1) - 1))
-[[ $rows -ge 1 && $rows -lt 5000 ]] || bad "SIGTERM kept $rows episodes, want the finished ones (1..4999)"
+[[ $rows -ge 1 && $rows -lt 100000 ]] || bad "SIGTERM kept $rows episodes, want the finished ones (1..99999)"
 # The lock is released on exit: the folder can be used again.
 "$BENCH" "${COMMON[@]}" --quiet "${TINY[@]}" --out "$WORK/term" >/dev/null 2>&1 || bad "lock not released after exit"
 
