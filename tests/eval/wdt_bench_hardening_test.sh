@@ -102,8 +102,7 @@ grep -q "^oracle,Q_copy,1,0," "$WORK/spaces/episodes.csv" 2>/dev/null || bad "ma
 ls -a "$WORK" | grep -q "\.set\.staging\|\.set\.old" && bad "staging or old folder left behind"
 
 # 7 + 8. SIGTERM stops like Ctrl-C (exit 143, tables of what finished, marked), and a second run
-# (100000 oracle episodes: several seconds even at 10000 episodes/s)
-# on the folder in use is refused.
+# on the folder in use is refused (100000 oracle episodes: several seconds even at 10000 per second).
 "$BENCH" "${COMMON[@]}" --quiet --maps P --targets 1 --seeds 100000 --methods oracle --no-pictures \
   --out "$WORK/term" >/dev/null 2>"$WORK/term.err" &
 pid=$!
