@@ -34,7 +34,8 @@ ExplainRequest parse_explain(const std::string& text) {
       used = 0;
     }
     if (s.empty() || used != s.size() || v < lo)
-      throw Error("", "--explain", std::string(what) + " '" + s + "' is not an integer >= " + std::to_string(lo));
+      throw Error("", "--explain",
+                  std::string(what) + " '" + s + "' is not an integer >= " + std::to_string(lo));
     return v;
   };
   r.target_id = to_int(parts[1], "target", 1);
@@ -76,9 +77,9 @@ std::string explain_csv(const ExplainResult& e) {
   for (const PrimitiveState& s : e.steps) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "%d,%d,%d,%s,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%d,", s.step, s.command,
-                  s.decision ? 1 : 0, kActions[std::clamp(s.action, 0, 2)], nav_mode_name(s.mode), s.true_pose.x,
-                  s.true_pose.y, s.true_pose.phi, s.estimated_pose.x, s.estimated_pose.y, s.estimated_pose.phi,
-                  s.link_state, s.collided ? 1 : 0);
+                  s.decision ? 1 : 0, kActions[std::clamp(s.action, 0, 2)], nav_mode_name(s.mode),
+                  s.true_pose.x, s.true_pose.y, s.true_pose.phi, s.estimated_pose.x, s.estimated_pose.y,
+                  s.estimated_pose.phi, s.link_state, s.collided ? 1 : 0);
     o << buf << opt(s.snr1_db) << "," << opt(s.aoa1_rad) << ",";
     std::snprintf(buf, sizeof buf, "%.4f\n", s.distance_to_target);
     o << buf;
@@ -89,7 +90,8 @@ std::string explain_csv(const ExplainResult& e) {
 void write_explain_png(const std::filesystem::path& file, const ExplainResult& e) {
   // One colour per mode (R, G, B); a layer per run of equal mode, labelled once per mode.
   static const std::array<std::uint8_t, 3> kModeColours[kNavModeCount] = {
-      {31, 119, 180}, {44, 160, 44}, {255, 127, 14}, {214, 39, 40}, {148, 103, 189}, {140, 86, 75}, {227, 119, 194}};
+      {31, 119, 180},  {44, 160, 44}, {255, 127, 14}, {214, 39, 40},
+      {148, 103, 189}, {140, 86, 75}, {227, 119, 194}};
   const TaskInfo& task = e.run.tasks.front();
   const FloorPlan& plan = *task.plan;
   std::vector<TrajectoryLayer> layers;
@@ -100,7 +102,8 @@ void write_explain_png(const std::filesystem::path& file, const ExplainResult& e
     if (layers.empty() || i == 0 || e.steps[i - 1].mode != e.steps[i].mode) {
       TrajectoryLayer layer;
       layer.colour = kModeColours[mode];
-      if (!labelled[static_cast<std::size_t>(mode)]) layer.label = std::string("mode: ") + nav_mode_name(mode);
+      if (!labelled[static_cast<std::size_t>(mode)])
+        layer.label = std::string("mode: ") + nav_mode_name(mode);
       labelled[static_cast<std::size_t>(mode)] = true;
       layer.poses.push_back(previous);  // joins the previous run
       layers.push_back(std::move(layer));

@@ -40,8 +40,8 @@ double beta_continued_fraction(double a, double b, double x) {
 double regularized_incomplete_beta(double a, double b, double x) {
   if (x <= 0.0) return 0.0;
   if (x >= 1.0) return 1.0;
-  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) +
-                                b * std::log1p(-x));
+  const double front =
+      std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x));
   if (x < (a + 1.0) / (a + b + 2.0)) return front * beta_continued_fraction(a, b, x) / a;
   return 1.0 - front * beta_continued_fraction(b, a, 1.0 - x) / b;
 }
@@ -68,7 +68,9 @@ double student_t_quantile(double p, int df) {
 }
 
 std::vector<std::pair<std::string, std::string>> default_pairs(const std::vector<std::string>& methods) {
-  const auto has = [&](const std::string& m) { return std::find(methods.begin(), methods.end(), m) != methods.end(); };
+  const auto has = [&](const std::string& m) {
+    return std::find(methods.begin(), methods.end(), m) != methods.end();
+  };
   std::vector<std::pair<std::string, std::string>> out;
   if (has("pirl") && has("wan")) out.emplace_back("pirl", "wan");
   if (has("oracle"))
@@ -77,11 +79,13 @@ std::vector<std::pair<std::string, std::string>> default_pairs(const std::vector
   return out;
 }
 
-std::vector<PairedDifference> paired_differences(const std::vector<EpisodeRecord>& records,
-                                                 const std::vector<std::pair<std::string, std::string>>& pairs) {
+std::vector<PairedDifference> paired_differences(
+    const std::vector<EpisodeRecord>& records,
+    const std::vector<std::pair<std::string, std::string>>& pairs) {
   using Task = std::tuple<std::string, int, int>;  // map, target, seed
   std::map<std::string, std::map<Task, const EpisodeRecord*>> by_method;
-  for (const EpisodeRecord& r : records) by_method[r.key.method][{r.key.map, r.key.target_id, r.key.seed}] = &r;
+  for (const EpisodeRecord& r : records)
+    by_method[r.key.method][{r.key.map, r.key.target_id, r.key.seed}] = &r;
   std::vector<PairedDifference> out;
   for (const auto& [method, reference] : pairs) {
     // Differences per category (index 0..2) and over all (index 3), in (map, target, seed) order.
@@ -96,7 +100,9 @@ std::vector<PairedDifference> paired_differences(const std::vector<EpisodeRecord
                                                           episode_npl(*a) - episode_npl(b),
                                                           episode_spl(*a) - episode_spl(b)};
         for (const int g : {std::clamp(a->category, 0, 2), 3})
-          for (int k = 0; k < kPairedMetricCount; ++k) diffs[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)].push_back(d[static_cast<std::size_t>(k)]);
+          for (int k = 0; k < kPairedMetricCount; ++k)
+            diffs[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)].push_back(
+                d[static_cast<std::size_t>(k)]);
       }
     }
     for (int g = 0; g < 4; ++g) {
@@ -123,7 +129,8 @@ std::vector<PairedDifference> paired_differences(const std::vector<EpisodeRecord
         }
         double ss = 0.0;
         for (double x : v) ss += (x - mean) * (x - mean);
-        const double half = student_t_quantile(0.975, static_cast<int>(v.size()) - 1) * std::sqrt(ss / (n - 1.0) / n);
+        const double half =
+            student_t_quantile(0.975, static_cast<int>(v.size()) - 1) * std::sqrt(ss / (n - 1.0) / n);
         p.lo[ks] = mean - half;
         p.hi[ks] = mean + half;
       }

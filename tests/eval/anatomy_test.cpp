@@ -84,9 +84,12 @@ TEST(Anatomy, ColumnsAddUpToTheActionsOfEveryEpisode) {
   BenchConfig c = room_config();
   // Primitives in three modes, decision steps (several primitives each, some blocked against the
   // room's walls), then the horizon; plus the oracle.
-  std::vector<ScriptStep> script = {{F, NavMode::kPolicy},          {F, NavMode::kPolicy},
-                                    {L, NavMode::kExplore},         {NavCommand::toward(0.0), NavMode::kFollowAoa},
-                                    {NavCommand::toward(1.2), NavMode::kFollowAoa}, {R, NavMode::kEscape},
+  std::vector<ScriptStep> script = {{F, NavMode::kPolicy},
+                                    {F, NavMode::kPolicy},
+                                    {L, NavMode::kExplore},
+                                    {NavCommand::toward(0.0), NavMode::kFollowAoa},
+                                    {NavCommand::toward(1.2), NavMode::kFollowAoa},
+                                    {R, NavMode::kEscape},
                                     {NavCommand::toward(-2.0), NavMode::kApproach}};
   for (int i = 0; i < 12; ++i) script.push_back({F, NavMode::kTrack});  // into a wall: blocked forwards
   c.methods = {scripted("script", script, 5), resolve_method("oracle", c.models_dir)};
@@ -112,7 +115,8 @@ TEST(Anatomy, ColumnsAddUpToTheActionsOfEveryEpisode) {
   EXPECT_EQ(a.decisions, 3);
   EXPECT_EQ(a.replans, 5);
   // The script, then one left turn per look-around command until the horizon.
-  EXPECT_EQ(a.commands, static_cast<int>(script.size()) + a.mode_actions[static_cast<std::size_t>(NavMode::kLookAround)]);
+  EXPECT_EQ(a.commands,
+            static_cast<int>(script.size()) + a.mode_actions[static_cast<std::size_t>(NavMode::kLookAround)]);
   // One action per primitive command; the decision steps' primitives count under their modes.
   EXPECT_EQ(a.mode_actions[static_cast<std::size_t>(NavMode::kPolicy)], 2);
   EXPECT_EQ(a.mode_actions[static_cast<std::size_t>(NavMode::kExplore)], 1);
@@ -125,8 +129,9 @@ TEST(Anatomy, ColumnsAddUpToTheActionsOfEveryEpisode) {
   EXPECT_GT(a.blocked_forwards, 0) << "twelve forwards from the room's far side must hit a wall";
   // episodes.csv carries the anatomy after the outcome columns, one value per column.
   const std::string csv = episodes_csv(r.records);
-  EXPECT_NE(csv.find(",forwards,turns,blocked_forwards,decisions,commands,replans,mode_switches,actions_policy,"),
-            std::string::npos);
+  EXPECT_NE(
+      csv.find(",forwards,turns,blocked_forwards,decisions,commands,replans,mode_switches,actions_policy,"),
+      std::string::npos);
   std::istringstream lines(csv);
   std::string header, row;
   std::getline(lines, header);
@@ -172,7 +177,8 @@ TEST(PairedNoise, TwoMethodsMeetTheSameNoiseUntilTheirActionsDiffer) {
     const auto& sb = steps["b" + std::to_string(seed)];
     ASSERT_GE(sa.size(), 6u);
     ASSERT_GE(sb.size(), 6u);
-    for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(sa[k].wireless, sb[k].wireless) << "seed " << seed << " step " << k;
+    for (std::size_t k = 0; k < 6; ++k)
+      EXPECT_EQ(sa[k].wireless, sb[k].wireless) << "seed " << seed << " step " << k;
   }
   // Different seeds do give different noise (the comparison above is not vacuous).
   EXPECT_NE(r.records[0].true_path[1].x, r.records[1].true_path[1].x);

@@ -1,16 +1,18 @@
 // Paired differences on a hand-computed set of records, and the t quantile against tables.
+#include "wdt/eval/paired.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "wdt/core/error.hpp"
-#include "wdt/eval/paired.hpp"
 #include "wdt/eval/report.hpp"
 
 namespace wdt {
 namespace {
 
-EpisodeRecord ep(const std::string& method, int target, int seed, int cat, bool success, int actions, int fewest) {
+EpisodeRecord ep(const std::string& method, int target, int seed, int cat, bool success, int actions,
+                 int fewest) {
   EpisodeRecord r;
   r.key = {method, "P", target, seed};
   r.category = cat;
@@ -50,8 +52,8 @@ TEST(PairedDifferences, DefaultPairs) {
 //                   seed 1: a only (not paired)
 TEST(PairedDifferences, ByHand) {
   const std::vector<EpisodeRecord> records = {
-      ep("a", 1, 0, 0, true, 12, 10),  ep("a", 1, 1, 0, true, 10, 10),  ep("a", 1, 2, 0, false, 50, 10),
-      ep("a", 4, 0, 1, true, 50, 40),  ep("a", 4, 1, 1, true, 40, 40),  ep("b", 1, 0, 0, true, 10, 10),
+      ep("a", 1, 0, 0, true, 12, 10),   ep("a", 1, 1, 0, true, 10, 10), ep("a", 1, 2, 0, false, 50, 10),
+      ep("a", 4, 0, 1, true, 50, 40),   ep("a", 4, 1, 1, true, 40, 40), ep("b", 1, 0, 0, true, 10, 10),
       ep("b", 1, 1, 0, false, 100, 10), ep("b", 1, 2, 0, true, 20, 10), ep("b", 4, 0, 1, false, 200, 40)};
   const auto d = paired_differences(records, {{"a", "b"}});
   ASSERT_EQ(d.size(), 4u);  // LOS, 1-NLOS, 2+-NLOS, all
@@ -99,8 +101,9 @@ TEST(PairedDifferences, ByHand) {
 }
 
 TEST(PairedDifferences, Table5ShowsEveryCategoryWithItsInterval) {
-  const std::vector<EpisodeRecord> records = {ep("pirl", 1, 0, 0, true, 12, 10), ep("pirl", 1, 1, 0, true, 10, 10),
-                                              ep("wan", 1, 0, 0, true, 10, 10), ep("wan", 1, 1, 0, false, 100, 10)};
+  const std::vector<EpisodeRecord> records = {
+      ep("pirl", 1, 0, 0, true, 12, 10), ep("pirl", 1, 1, 0, true, 10, 10), ep("wan", 1, 0, 0, true, 10, 10),
+      ep("wan", 1, 1, 0, false, 100, 10)};
   ReportInput in;
   in.records = records;
   in.methods = {"wan", "pirl"};

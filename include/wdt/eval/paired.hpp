@@ -35,7 +35,7 @@ std::vector<std::pair<std::string, std::string>> default_pairs(const std::vector
 
 /// Per pair, one difference per category (LOS, 1-NLOS, 2+-NLOS) and one over all (category -1),
 /// pairing records by (map, target, seed). A pair with no common episode gives pairs = 0 and NaNs.
-std::vector<PairedDifference> paired_differences(const std::vector<EpisodeRecord>& records,
-                                                 const std::vector<std::pair<std::string, std::string>>& pairs);
+std::vector<PairedDifference> paired_differences(
+    const std::vector<EpisodeRecord>& records, const std::vector<std::pair<std::string, std::string>>& pairs);
 
 }  // namespace wdt
