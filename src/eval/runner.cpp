@@ -77,6 +77,7 @@ MethodSpec resolve_method(const std::string& name_or_path, const std::filesystem
     auto policy = std::make_shared<const LearnedPolicy>(load_learned_policy(file));
     const std::string name = m.name;
     m.factory = [name, policy](const GroundTruth&) { return std::make_unique<LearnedNavigator>(name, *policy); };
+    m.needs_map = LearnedNavigator::kNeedsMap;
   } catch (const Error& e) {
     return unavailable(m, e);
   }
@@ -215,7 +216,8 @@ BenchResult run_benchmark(const BenchConfig& config) {
     const int seed = static_cast<int>(e % static_cast<std::size_t>(config.seeds));
     const auto te = std::chrono::steady_clock::now();
     SimConfig sim = config.sim;
-    sim.mapping = sim.mapping || method.needs_map;
+    // The map is built for the navigators that plan on it (kNeedsMap); the others skip its cost.
+    sim.mapping = method.needs_map;
     World world(sim);
     world.set_record_trajectory(config.record_paths);
     Task task{t.info.plan, t.info.field, t.info.target_index, derive_seed({method.name, t.info.map, t.info.target_id, seed})};

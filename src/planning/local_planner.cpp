@@ -169,14 +169,17 @@ bool LocalPlanner::line_free(const MapView& map, const Vec2& a, const Vec2& b, G
   return true;
 }
 
+void LocalPlanner::bind(const MapView& map) {
+  if (map.spec == spec_) return;
+  spec_ = map.spec;
+  overlay_.assign(spec_.size(), 0);
+  inflate_offsets_ = detail::inflation_offsets(options_.inflation_radius, spec_.cell);
+  g_.clear();
+}
+
 PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map, const Vec2& subgoal_in,
                                           const ActionSteps& steps) {
-  if (!(map.spec == spec_)) {
-    spec_ = map.spec;
-    overlay_.assign(spec_.size(), 0);
-    inflate_offsets_ = detail::inflation_offsets(options_.inflation_radius, spec_.cell);
-    g_.clear();
-  }
+  bind(map);
   if (!have_subgoal_ || (subgoal_in - last_subgoal_).norm() > options_.goal_tolerance) {
     collisions_ = 0;  // a new subgoal gets a fresh collision budget
     have_subgoal_ = true;

@@ -27,7 +27,7 @@ int link_at(const WirelessField& field, GridIndex g) {
 }
 }  // namespace
 
-World::World(const SimConfig& config) : config_(config) {
+World::World(const SimConfig& config) : config_(config), executor_(config) {
   config_.validate();
   if (config_.mapping) {
     map_ = std::make_unique<OccupancyMap>(config_.map);
@@ -54,7 +54,7 @@ void World::reset(const Task& task, std::shared_ptr<const TaskGeometry> geometry
   success_ = collided_ = false;
   last_action_ = -1;
   last_heading_ = 0.0;
-  planner_.reset();
+  executor_.reset();
   true_traj_.clear();
   est_traj_.clear();
   if (record_) {
@@ -219,46 +219,21 @@ StepResult World::step_heading(double relative_heading) {
   require(std::isfinite(relative_heading), "", "world.step_heading", "heading is not finite");
   const Snapshot b = snapshot(*this, *geometry_);
   const double omega = true_pose_.phi + relative_heading;
-  const double a = est_pose_.phi + relative_heading;
-  const Vec2 goal = est_pose_.position() + config_.subgoal_distance * Vec2(std::cos(a), std::sin(a));
-  int k = 0;
-  bool any_collision = false;
-  StepResult r;
-  if (map_) {
-    // On the robot's own map: the shared local planner (its collision overlay lives per episode).
-    const MapView view = MapView::from_buffer(map_->spec(), map_out_);
-    while (k < config_.decision_max_primitives && !done()) {
-      const PlannerDecision dec = planner_.next_action(est_pose_, view, goal, config_.steps);
-      if (dec.status != PlannerStatus::kAct) break;  // reached or blocked
-      r = primitive(dec.action);
-      ++k;
-      if (collided_) {
-        any_collision = true;
-        planner_.report_collision(est_pose_);
-      }
-    }
-  }
-  // Mapping off, or the planner found nothing to do at once (e.g. a subgoal outside the map): the
-  // straight-line walk, so that every decision step takes at least one primitive and the horizon
-  // always ends an episode.
-  while ((!map_ || k == 0) && k < config_.decision_max_primitives && !done()) {
-    const Vec2 d = goal - est_pose_.position();
-    if (d.norm() <= 0.5 * config_.steps.forward) break;  // reached
-    const double diff = angle_diff(azimuth(d), est_pose_.phi);
-    Action act = Action::kForward;
-    if (std::abs(diff) > 0.5 * config_.steps.turn) act = diff > 0 ? Action::kLeft : Action::kRight;
-    r = primitive(act);
-    ++k;
-    if (collided_) {
-      any_collision = true;
-      break;  // blocked
-    }
-  }
+  const DecisionExecutor::PrimitiveFn run = [this](Action action) {
+    primitive(action);
+    return PrimitiveFeedback{est_pose_, collided_, done()};
+  };
+  std::optional<MapView> view;
+  if (map_) view = MapView::from_buffer(map_->spec(), map_out_);
+  const DecisionOutcome out = executor_.execute(est_pose_, view ? &*view : nullptr, relative_heading, run);
   last_heading_ = relative_heading;
   sense();
+  StepResult r;
   r.success = success_;
   r.truncated = !success_ && steps_ >= config_.horizon;
-  r.reward = ingredients(*this, *geometry_, b, omega, k, any_collision);
+  r.blocked = out.blocked;
+  r.reward = ingredients(*this, *geometry_, b, omega, out.primitives, out.collided);
+  r.reward[kRewBlocked] = out.blocked ? 1.0f : 0.0f;
   return r;
 }
 

@@ -113,6 +113,40 @@ TEST(Learned, ConstantPolicyPicksItsBinAndResetsState) {
   EXPECT_EQ(in.prev[0], -1.0f);
 }
 
+// The learned navigator's headings go through the world's decision executor on the robot's map
+// (the runner turns mapping on for it): the fixture policy always heads 90 deg left, into the
+// room's walls, yet once they are on the map no decision step drives into one. Without a map
+// the same policy walks the straight line into them.
+TEST(Learned, HeadingsIntoMappedWallsNeverCollide) {
+  const MethodSpec spec = resolve_method("const_heading", kPolicyData);
+  ASSERT_TRUE(spec.factory);
+  EXPECT_TRUE(spec.needs_map);
+  const auto collisions = [&](bool mapping, int* blocked) {
+    SimConfig cfg = noise_free();
+    cfg.mapping = mapping;
+    World world(cfg);
+    const Task task{room().plan, room().fields[0], 0, 1};
+    auto geometry = make_task_geometry(*task.plan, 0);
+    world.reset(task, geometry);
+    const std::unique_ptr<Navigator> nav = spec.factory(GroundTruth(world, task, geometry));
+    RobotView view(world);
+    nav->reset(TaskContext{task.seed}, view);
+    int n = 0;
+    for (int k = 0; k < 60 && !world.done(); ++k) {
+      const NavCommand c = nav->act(view);
+      EXPECT_EQ(c.kind, NavCommand::Kind::kHeading);
+      const StepResult r = world.step_heading(c.heading);
+      n += r.reward[kRewCollision] > 0.0f ? 1 : 0;
+      *blocked += r.blocked ? 1 : 0;
+    }
+    return n;
+  };
+  int blocked_mapped = 0, blocked_blind = 0;
+  EXPECT_EQ(collisions(true, &blocked_mapped), 0);
+  EXPECT_GE(collisions(false, &blocked_blind), 1);
+  EXPECT_EQ(blocked_blind, 0);  // no map, nothing is known to be in the way
+}
+
 // The truth reaches the oracle alone, by type: the robot's view hands out no world, and only the
 // oracle is built from a GroundTruth.
 template <typename V>

@@ -283,7 +283,9 @@ TEST(WorldEpisode, SuccessAndHorizon) {
 TEST(WorldDecision, WalksAlongTheHeadingToTheSubgoal) {
   auto plan = test::open_plan(80, 80, Pose2{10.125, 10.125, 0.0}, Vec2(1.0, 1.0));
   auto field = test::make_field(*plan, [](const Vec2& q) { return test::los_channel(q, Vec2(1.0, 1.0)); });
-  World w(test::noiseless());
+  SimConfig cfg = test::noiseless();
+  cfg.mapping = false;  // the straight walk (with a map: tests/sim/decision_executor_test.cpp)
+  World w(cfg);
   w.reset(test::make_task(plan, field));
   // 90 deg left: 9 turns, then 4 forwards reach the subgoal 1 m north.
   StepResult r = w.step_heading(kPi / 2);

@@ -58,6 +58,16 @@ class LocalPlanner {
   /// next_action() call; ignored before the first.
   void report_collision(const Pose2& pose);
 
+  /// Binds the planner to the map's geometry (a new spec clears the collision overlay);
+  /// next_action() does it too. Call before the cell tests below.
+  void bind(const MapView& map);
+  /// The cell is an obstacle for the planner: explored with obstacle probability above
+  /// obstacle_threshold, or in the collision overlay. c must lie on the bound map.
+  bool obstacle_cell(const MapView& map, GridIndex c) const { return hard_obstacle(map, c.ix, c.iy); }
+  /// The cell is not traversable for the planner: an obstacle cell within inflation_radius (the
+  /// cell itself included), or unexplored while unknown_traversable is off. c on the bound map.
+  bool blocked_cell(const MapView& map, GridIndex c) const { return blocked(map, c.ix, c.iy); }
+
   /// Cells of the last A* path, start first (a reused path keeps its original start).
   const std::vector<GridIndex>& path() const { return path_; }
   /// A* searches run since construction (for profiling and tests).

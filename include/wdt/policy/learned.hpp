@@ -48,6 +48,8 @@ LearnedPolicy load_learned_policy(const std::filesystem::path& file);
 
 class LearnedNavigator final : public Navigator {
  public:
+  /// Its headings are decision steps: the world's DecisionExecutor plans them on the robot's map.
+  static constexpr bool kNeedsMap = true;
   LearnedNavigator(std::string name, LearnedPolicy policy);
   const std::string& name() const override { return name_; }
   void reset(const TaskContext& context, RobotView& view) override;

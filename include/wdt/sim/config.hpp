@@ -52,7 +52,9 @@ struct SimConfig {
   WirelessNoise wireless;
   DepthConfig depth;
   CameraConfig camera;
-  bool mapping = false;            ///< build the OctoMap map from the depth fan every step
+  /// Build the OctoMap map from the depth fan every step. On by default (training and benchmark
+  /// alike): the decision step plans on it and never drives into what it holds as occupied.
+  bool mapping = true;
   OccupancyMapOptions map;         ///< map options (M, d, voxel size)
   double success_radius = 0.5;     ///< m, true position to target
   int horizon = 1000;              ///< primitive actions per episode

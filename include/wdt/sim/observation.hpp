@@ -98,6 +98,8 @@ enum RewardColumn : int {
   kRewCollision,        ///< 1 if any forward move of the step was blocked
   kRewPrimitives,       ///< primitive actions taken in the step (1, or 0..k for a decision)
   kRewLinkState,        ///< l_{t+1}
+  kRewBlocked,          ///< 1 if a decision step's heading was blocked on the robot's map (only the
+                        ///< minimal action, one turn toward it, ran; wdt/sim/decision_executor.hpp)
   kRewardColumns
 };
 

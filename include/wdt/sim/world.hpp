@@ -12,8 +12,8 @@
 #include "wdt/mapping/depth_scan.hpp"
 #include "wdt/mapping/occupancy_map.hpp"
 #include "wdt/planning/actions.hpp"
-#include "wdt/planning/local_planner.hpp"
 #include "wdt/sim/config.hpp"
+#include "wdt/sim/decision_executor.hpp"
 #include "wdt/sim/observation.hpp"
 #include "wdt/sim/sensors.hpp"
 #include "wdt/sim/task.hpp"
@@ -32,6 +32,7 @@ struct StepResult {
   RewardIngredients reward{};
   bool success = false;     ///< terminated: within success_radius
   bool truncated = false;   ///< horizon reached without success
+  bool blocked = false;     ///< decision step: the heading was blocked on the robot's map (kRewBlocked)
   bool done() const { return success || truncated; }
 };
 
@@ -48,14 +49,16 @@ class World {
   /// One primitive action with actuation noise, collision, odometry, mapping (if on), success and
   /// horizon checks; the wireless observation is refreshed. Asserts !done().
   StepResult step(Action action);
-  /// Decision step: a heading relative to the robot's estimated heading (rad, CCW positive). A
-  /// subgoal subgoal_distance ahead along it (odometry frame) is walked to until reached, blocked,
-  /// success, horizon or decision_max_primitives. Mapping on: the shared LocalPlanner (A* on the
-  /// robot's own map; a collision is reported to it and the walk goes on until it says blocked).
-  /// Mapping off: straight line (turn toward the subgoal while the heading error exceeds
-  /// steps.turn/2, else forward; reached within steps.forward/2; the first collision ends it).
-  /// The straight line also runs when the planner takes no action at all (reached or blocked at
-  /// once), so a decision step always takes >= 1 primitive action.
+  /// Decision step: a heading relative to the robot's estimated heading (rad, CCW positive),
+  /// executed by the DecisionExecutor (wdt/sim/decision_executor.hpp; the vector environment and
+  /// the benchmark's navigators share it). Mapping on: the subgoal subgoal_distance along the
+  /// heading is shortened to the farthest point whose straight line is free on the robot's own map
+  /// and walked by the A* local planner (a collision with what the map did not hold yet is reported
+  /// to it); a heading with under one forward step of free line is blocked (StepResult::blocked)
+  /// and answered by one turn toward it, never walked into. Mapping off: straight line (turn
+  /// toward the subgoal while the heading error exceeds steps.turn/2, else forward; reached within
+  /// steps.forward/2; the first collision ends it). Either way >= 1 primitive action, at most
+  /// decision_max_primitives, and success or the horizon end it.
   StepResult step_heading(double relative_heading);
 
   // --- state ---------------------------------------------------------------------------------
@@ -120,7 +123,7 @@ class World {
   std::vector<float> own_map_;
   float* map_out_ = nullptr;
   DepthScan scan_;
-  LocalPlanner planner_;
+  DecisionExecutor executor_;
 };
 
 }  // namespace wdt

@@ -1,0 +1,81 @@
+#pragma once
+/// The decision step's execution layer (docs/simulator.md "Decision step"): a heading relative to
+/// the robot's estimated heading becomes a subgoal on the robot's own map and is walked to by
+/// primitive actions. World::step_heading runs it, so the vector environment (training) and every
+/// navigator that issues headings (the benchmark's learned ones) execute decisions with one code.
+///
+/// With a map, the layer never drives into what the map holds as occupied: the subgoal is moved
+/// back along the heading to the farthest point whose straight line from the robot crosses only
+/// cells free for the local planner, and a heading with less than one forward step of free line is
+/// reported as blocked and answered by the minimal action (one turn toward the heading). Without a
+/// map (mapping off) the walk is the plain straight line that stops at the first collision.
+#include <functional>
+
+#include "wdt/planning/local_planner.hpp"
+#include "wdt/sim/config.hpp"
+
+namespace wdt {
+
+/// Where a heading leads on the robot's map (odometry frame).
+struct SubgoalChoice {
+  Vec2 subgoal{0.0, 0.0};   ///< along the heading, `distance` from the estimated position
+  double distance = 0.0;    ///< m, <= SimConfig::subgoal_distance
+  bool shortened = false;   ///< an occupied cell on the line moved the subgoal closer
+  bool blocked = false;     ///< less than steps.forward of free line along the heading
+};
+
+/// What the robot reports after one primitive action.
+struct PrimitiveFeedback {
+  Pose2 estimate;           ///< its pose estimate after the action, odometry frame
+  bool collided = false;    ///< the forward was blocked (bumper)
+  bool done = false;        ///< the episode ended (success or horizon)
+};
+
+/// What one decision step did.
+struct DecisionOutcome {
+  int primitives = 0;       ///< primitive actions taken (>= 1)
+  bool collided = false;    ///< any forward of the step was blocked
+  bool blocked = false;     ///< the heading was blocked on the map: only the minimal action ran
+  SubgoalChoice choice;     ///< the subgoal walked to (mapping off: the unshortened one)
+};
+
+/// One per robot (holds the local planner and its per-episode collision overlay); not thread-safe.
+class DecisionExecutor {
+ public:
+  /// Primitive action runner: applies the action to the robot and reports back.
+  using PrimitiveFn = std::function<PrimitiveFeedback(Action)>;
+
+  /// Uses config.steps, subgoal_distance and decision_max_primitives.
+  explicit DecisionExecutor(const SimConfig& config, const LocalPlannerOptions& planner = {});
+  /// New episode: forgets the planner's collision overlay.
+  void reset();
+
+  /// The subgoal of a heading relative to estimate.phi on the map: the farthest point (at most
+  /// subgoal_distance) along it whose straight line from the robot stays on cells free for the
+  /// planner. The robot's own cell and the inflated cells around it are crossed (it may stand in
+  /// an obstacle's inflation after a bump) until the line first reaches a free cell; an obstacle
+  /// cell, an inflated cell after that, or the map's edge ends the line.
+  SubgoalChoice choose_subgoal(const Pose2& estimate, const MapView& map, double relative_heading);
+
+  /// One decision step from `estimate`. map: the robot's map, updated in place by `primitive`
+  /// (null: mapping off). With a map: the planner's A* walk to choose_subgoal's subgoal, then,
+  /// if it took no action, a straight walk that refuses any forward whose segment crosses an
+  /// obstacle cell, then, if still nothing ran (blocked), one turn toward the heading (left for 0
+  /// and pi). Stops at reached, success/horizon (feedback.done) or decision_max_primitives.
+  DecisionOutcome execute(const Pose2& estimate, const MapView* map, double relative_heading,
+                          const PrimitiveFn& primitive);
+
+  const LocalPlanner& planner() const { return planner_; }
+
+ private:
+  void walk_straight(Pose2 estimate, const MapView* map, DecisionOutcome& out, const PrimitiveFn& primitive,
+                     bool& done) const;
+  bool forward_free(const Pose2& estimate, const MapView& map) const;
+
+  ActionSteps steps_;
+  double subgoal_distance_;
+  int max_primitives_;
+  LocalPlanner planner_;
+};
+
+}  // namespace wdt

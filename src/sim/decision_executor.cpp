@@ -1,0 +1,123 @@
+#include "wdt/sim/decision_executor.hpp"
+
+#include <cmath>
+
+namespace wdt {
+
+DecisionExecutor::DecisionExecutor(const SimConfig& config, const LocalPlannerOptions& planner)
+    : steps_(config.steps),
+      subgoal_distance_(config.subgoal_distance),
+      max_primitives_(config.decision_max_primitives),
+      planner_(planner) {}
+
+void DecisionExecutor::reset() { planner_.reset(); }
+
+SubgoalChoice DecisionExecutor::choose_subgoal(const Pose2& estimate, const MapView& map, double relative_heading) {
+  planner_.bind(map);
+  const GridSpec& spec = map.spec;
+  const Vec2 pos = estimate.position();
+  const double a = estimate.phi + relative_heading;
+  const Vec2 dir(std::cos(a), std::sin(a));
+  const GridIndex own = spec.cell_of(pos);
+  // Samples a quarter cell apart, so the line cannot hop over a cell.
+  const double step = 0.25 * spec.cell;
+  const int n = std::max(1, static_cast<int>(std::ceil(subgoal_distance_ / step)));
+  double free = 0.0;
+  bool left_start_zone = false;
+  for (int i = 1; i <= n; ++i) {
+    const double t = std::min(subgoal_distance_, i * step);
+    const GridIndex c = spec.cell_of(Vec2(pos + t * dir));
+    if (!spec.contains(c)) break;
+    if (c != own && planner_.obstacle_cell(map, c)) break;
+    if (planner_.blocked_cell(map, c)) {
+      if (left_start_zone) break;
+      continue;  // still in the inflation the robot stands in: crossing it is leaving it
+    }
+    left_start_zone = true;
+    free = t;
+  }
+  SubgoalChoice out;
+  out.blocked = free < steps_.forward - 1e-9;
+  out.distance = out.blocked ? 0.0 : free;
+  out.shortened = out.distance < subgoal_distance_ - 1e-9;
+  out.subgoal = pos + out.distance * dir;
+  return out;
+}
+
+bool DecisionExecutor::forward_free(const Pose2& estimate, const MapView& map) const {
+  const GridSpec& spec = map.spec;
+  const Vec2 pos = estimate.position();
+  const Vec2 dir(std::cos(estimate.phi), std::sin(estimate.phi));
+  const GridIndex own = spec.cell_of(pos);
+  const double step = 0.25 * spec.cell;
+  const int n = std::max(1, static_cast<int>(std::ceil(steps_.forward / step)));
+  for (int i = 1; i <= n; ++i) {
+    const GridIndex c = spec.cell_of(Vec2(pos + std::min(steps_.forward, i * step) * dir));
+    if (c != own && spec.contains(c) && planner_.obstacle_cell(map, c)) return false;
+  }
+  return true;
+}
+
+void DecisionExecutor::walk_straight(Pose2 estimate, const MapView* map, DecisionOutcome& out,
+                                     const PrimitiveFn& primitive, bool& done) const {
+  const Vec2 goal = out.choice.subgoal;
+  while (out.primitives < max_primitives_ && !done) {
+    const Vec2 d = goal - estimate.position();
+    if (d.norm() <= 0.5 * steps_.forward) break;  // reached
+    const double diff = angle_diff(azimuth(d), estimate.phi);
+    Action act = Action::kForward;
+    if (std::abs(diff) > 0.5 * steps_.turn) act = diff > 0 ? Action::kLeft : Action::kRight;
+    if (act == Action::kForward && map != nullptr && !forward_free(estimate, *map)) break;  // known obstacle
+    const PrimitiveFeedback fb = primitive(act);
+    ++out.primitives;
+    estimate = fb.estimate;
+    done = fb.done;
+    if (fb.collided) {
+      out.collided = true;
+      break;  // blocked
+    }
+  }
+}
+
+DecisionOutcome DecisionExecutor::execute(const Pose2& estimate, const MapView* map, double relative_heading,
+                                          const PrimitiveFn& primitive) {
+  DecisionOutcome out;
+  bool done = false;
+  if (map == nullptr) {
+    const double a = estimate.phi + relative_heading;
+    out.choice.distance = subgoal_distance_;
+    out.choice.subgoal = estimate.position() + subgoal_distance_ * Vec2(std::cos(a), std::sin(a));
+    walk_straight(estimate, nullptr, out, primitive, done);
+  } else {
+    out.choice = choose_subgoal(estimate, *map, relative_heading);
+    if (!out.choice.blocked) {
+      Pose2 est = estimate;
+      while (out.primitives < max_primitives_ && !done) {
+        const PlannerDecision dec = planner_.next_action(est, *map, out.choice.subgoal, steps_);
+        if (dec.status != PlannerStatus::kAct) break;  // reached or blocked
+        const PrimitiveFeedback fb = primitive(dec.action);
+        ++out.primitives;
+        est = fb.estimate;
+        done = fb.done;
+        if (fb.collided) {
+          out.collided = true;
+          planner_.report_collision(est);  // an obstacle the map did not hold yet
+        }
+      }
+      // No A* path from where the robot stands (e.g. inside an obstacle's inflation): the line
+      // choose_subgoal checked, walked straight, never stepping onto an obstacle cell.
+      if (out.primitives == 0) walk_straight(est, map, out, primitive, done);
+    }
+  }
+  if (out.primitives == 0 && !done) {
+    // Blocked at once: the minimal action, one turn toward the heading, so that every decision
+    // step takes a primitive (the horizon ends every episode) and the robot's view changes.
+    out.blocked = true;
+    const Action turn = relative_heading >= 0.0 ? Action::kLeft : Action::kRight;
+    primitive(turn);
+    out.primitives = 1;
+  }
+  return out;
+}
+
+}  // namespace wdt

@@ -1,0 +1,203 @@
+// The decision step's execution layer (wdt/sim/decision_executor.hpp): subgoals shortened before
+// what the robot's map holds as occupied, blocked headings answered by one turn, and no collision
+// with a mapped wall through the decision step, in World and VecEnv alike (the learned navigator's
+// path is in tests/policy/navigator_test.cpp).
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "sim/sim_test_util.hpp"
+#include "wdt/sim/decision_executor.hpp"
+#include "wdt/sim/vec_env.hpp"
+#include "wdt/sim/world.hpp"
+
+namespace wdt {
+namespace {
+
+/// A hand-made 20 x 20 map of 0.25 m cells from the origin, all explored and free except the
+/// wall column ix = 10 (x in [2.5, 2.75)), obstacle probability 1.
+struct WallMap {
+  GridSpec spec;
+  std::vector<float> data;
+  WallMap() {
+    spec.cell = 0.25;
+    spec.width = spec.height = 20;
+    data.assign(2 * spec.size(), 0.0f);
+    for (std::size_t i = 0; i < spec.size(); ++i) data[spec.size() + i] = 1.0f;  // explored
+    for (int iy = 0; iy < spec.height; ++iy) data[static_cast<std::size_t>(iy * spec.width + 10)] = 1.0f;
+  }
+  MapView view() const { return MapView::from_buffer(spec, data.data()); }
+};
+
+SimConfig long_subgoals() {
+  SimConfig c = test::noiseless();
+  c.subgoal_distance = 2.0;
+  return c;
+}
+
+TEST(DecisionExecutor, SubgoalBeyondAWallStopsAtTheLastFreeCellBeforeIt) {
+  const WallMap m;
+  DecisionExecutor ex(long_subgoals());
+  // From cell 4 (x = 1.125) heading east, 2 m would end at x = 3.125, past the wall. Column 9 is
+  // the wall's inflation (robot radius 0.15 m > half a cell), so the last free cell is column 8,
+  // and the subgoal is the last line sample (a quarter cell apart) inside it.
+  const Pose2 pose{1.125, 2.625, 0.0};
+  const SubgoalChoice east = ex.choose_subgoal(pose, m.view(), 0.0);
+  EXPECT_FALSE(east.blocked);
+  EXPECT_TRUE(east.shortened);
+  EXPECT_EQ(m.spec.cell_of(east.subgoal).ix, 8);
+  EXPECT_NEAR(east.distance, 2.25 - 1.125 - 0.0625, 1e-9);
+  EXPECT_NEAR(east.subgoal.y(), pose.y, 1e-12);
+  // Northward nothing is in the way: the full subgoal distance.
+  const SubgoalChoice north = ex.choose_subgoal(pose, m.view(), kPi / 2);
+  EXPECT_FALSE(north.blocked);
+  EXPECT_FALSE(north.shortened);
+  EXPECT_NEAR(north.distance, 2.0, 1e-12);
+  EXPECT_NEAR(north.subgoal.y(), 2.625 + 2.0, 1e-9);
+  // Westward the map ends 1.125 m away (x = 0): the line stops at its edge.
+  const SubgoalChoice west = ex.choose_subgoal(pose, m.view(), kPi);
+  EXPECT_TRUE(west.shortened);
+  EXPECT_NEAR(west.distance, 1.125, 1e-9);
+}
+
+TEST(DecisionExecutor, HeadingIntoAnAdjacentWallIsBlockedButLeavingItIsNot) {
+  const WallMap m;
+  DecisionExecutor ex(long_subgoals());
+  // Cell 8 faces the inflated column 9: under one forward step (0.25 m) of free line.
+  const SubgoalChoice into = ex.choose_subgoal(Pose2{2.125, 2.625, 0.0}, m.view(), 0.0);
+  EXPECT_TRUE(into.blocked);
+  EXPECT_EQ(into.distance, 0.0);
+  // Standing in the inflation (cell 9) and turning away: crossing the inflation is allowed.
+  const SubgoalChoice away = ex.choose_subgoal(Pose2{2.375, 2.625, 0.0}, m.view(), kPi);
+  EXPECT_FALSE(away.blocked);
+  EXPECT_NEAR(away.distance, 2.0, 1e-12);
+  EXPECT_EQ(m.spec.cell_of(away.subgoal).ix, 1);
+  // Standing in the inflation and facing the wall itself: blocked.
+  EXPECT_TRUE(ex.choose_subgoal(Pose2{2.375, 2.625, 0.0}, m.view(), 0.0).blocked);
+  // A heading at +-45 deg into the wall is shortened as well (the line meets column 9 sooner).
+  const SubgoalChoice diag = ex.choose_subgoal(Pose2{1.125, 2.625, 0.0}, m.view(), kPi / 4);
+  EXPECT_TRUE(diag.shortened);
+  EXPECT_LT(m.spec.cell_of(diag.subgoal).ix, 9);
+}
+
+TEST(DecisionExecutor, ABlockedHeadingTakesOneTurnTowardItAndNoForwardStep) {
+  const WallMap m;
+  DecisionExecutor ex(long_subgoals());
+  std::vector<Action> taken;
+  Pose2 est{2.125, 2.625, 0.0};
+  const auto run = [&](Action a) {
+    taken.push_back(a);
+    if (a == Action::kLeft) est.phi += deg2rad(10.0);
+    if (a == Action::kRight) est.phi -= deg2rad(10.0);
+    return PrimitiveFeedback{est, false, false};
+  };
+  const MapView v = m.view();
+  DecisionOutcome out = ex.execute(est, &v, 0.0, run);
+  EXPECT_TRUE(out.blocked);
+  EXPECT_EQ(out.primitives, 1);
+  ASSERT_EQ(taken.size(), 1u);
+  EXPECT_EQ(taken[0], Action::kLeft);  // heading 0: the documented left turn
+  taken.clear();
+  out = ex.execute(est, &v, -0.05, run);  // still into the wall, a little to the right
+  EXPECT_TRUE(out.blocked);
+  ASSERT_EQ(taken.size(), 1u);
+  EXPECT_EQ(taken[0], Action::kRight);
+}
+
+// ---- World and VecEnv on the box room (real mesh, depth fan, OctoMap) --------------------------
+
+std::shared_ptr<const FloorPlan> box_room() {
+  static const std::shared_ptr<const FloorPlan> plan = test::box_room_plan();
+  return plan;
+}
+
+Task box_task() {
+  auto plan = box_room();
+  const Vec2 tx = plan->spec.targets[0].position;
+  auto field = test::make_field(*plan, [&](const Vec2& p) { return test::los_channel(p, tx); });
+  return test::make_task(plan, field, 0);
+}
+
+/// Decision steps straight ahead (heading 0) from the start, which faces the north wall 2.47 m
+/// away; returns the collisions and how many steps were reported blocked.
+struct Straight {
+  int collisions = 0, blocked = 0;
+  double final_y = 0.0;
+};
+Straight drive_north(SimConfig cfg, int decisions) {
+  World w(cfg);
+  w.reset(box_task());
+  Straight s;
+  for (int k = 0; k < decisions && !w.done(); ++k) {
+    const StepResult r = w.step_heading(0.0);
+    s.collisions += r.reward[kRewCollision] > 0.0f ? 1 : 0;
+    s.blocked += r.blocked ? 1 : 0;
+    EXPECT_EQ(r.reward[kRewBlocked], r.blocked ? 1.0f : 0.0f);
+  }
+  s.final_y = w.true_pose().y;
+  return s;
+}
+
+TEST(WorldDecision, HeadingStraightIntoAMappedWallNeverCollides) {
+  SimConfig cfg = test::noiseless();
+  ASSERT_TRUE(SimConfig{}.mapping);  // the default
+  const Straight mapped = drive_north(cfg, 12);
+  EXPECT_EQ(mapped.collisions, 0);
+  EXPECT_GE(mapped.blocked, 1);          // it ends up facing the wall, refusing to go on
+  EXPECT_GT(mapped.final_y, 2.0);        // yet it drove up to it (the wall's inner face: 3.07)
+  EXPECT_LT(mapped.final_y, 3.07 - 0.15);
+  // The same steps without a map walk the straight line into the wall.
+  cfg.mapping = false;
+  const Straight blind = drive_north(cfg, 12);
+  EXPECT_GE(blind.collisions, 1);
+  EXPECT_EQ(blind.blocked, 0);
+}
+
+TEST(WorldDecision, FacingAnAdjacentWallIsBlockedAndOnlyTurns) {
+  World w(test::noiseless());
+  w.reset(box_task());
+  // The start faces north with the west wall 0.53 m to its left; nine left turns face it (and
+  // the depth fan maps it).
+  for (int i = 0; i < 9; ++i) w.step(Action::kLeft);
+  const Pose2 before = w.true_pose();
+  const StepResult r = w.step_heading(0.0);
+  EXPECT_TRUE(r.blocked);
+  EXPECT_EQ(r.reward[kRewBlocked], 1.0f);
+  EXPECT_EQ(r.reward[kRewPrimitives], 1.0f);
+  EXPECT_EQ(r.reward[kRewCollision], 0.0f);
+  EXPECT_EQ(w.last_action(), static_cast<int>(Action::kLeft));
+  EXPECT_NEAR(w.true_pose().x, before.x, 1e-12);  // no forward step
+  EXPECT_NEAR(w.true_pose().y, before.y, 1e-12);
+  // Turning away from it is not blocked.
+  EXPECT_FALSE(w.step_heading(kPi).blocked);
+}
+
+TEST(VecEnvDecision, HeadingsIntoWallsNeverCollideOnceMapped) {
+  SimConfig cfg;  // the default: mapping on, noise on
+  ASSERT_TRUE(cfg.mapping);
+  const int n = 4;
+  VecEnv env({box_task()}, n, cfg, 5, 2);
+  std::vector<float> ahead(n, 0.0f);
+  int collisions = 0, blocked = 0;
+  for (int k = 0; k < 15; ++k) {
+    env.step_heading(ahead.data());
+    for (int i = 0; i < n; ++i) {
+      collisions += env.reward()[i * kRewardColumns + kRewCollision] > 0.0f ? 1 : 0;
+      blocked += env.reward()[i * kRewardColumns + kRewBlocked] > 0.0f ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(collisions, 0);
+  EXPECT_GE(blocked, n);  // every env reaches the north wall and is refused at least once
+  // Mapping off: the straight walk collides.
+  cfg.mapping = false;
+  VecEnv blind({box_task()}, n, cfg, 5, 2);
+  int blind_collisions = 0;
+  for (int k = 0; k < 15; ++k) {
+    blind.step_heading(ahead.data());
+    for (int i = 0; i < n; ++i) blind_collisions += blind.reward()[i * kRewardColumns + kRewCollision] > 0.0f ? 1 : 0;
+  }
+  EXPECT_GE(blind_collisions, n);
+}
+
+}  // namespace
+}  // namespace wdt
