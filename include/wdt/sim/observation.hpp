@@ -106,6 +106,7 @@ enum RewardColumn : int {
 /// Column names (wdt.REWARD_COLUMNS, wdt.ING), in RewardColumn order.
 inline constexpr std::array<std::string_view, kRewardColumns> kRewardColumnNames{
     "dist_euclid", "dist_geodesic", "link_increase", "aoa_error", "aoa_mask", "ascent_error",
-    "ascent_mask", "success",       "collision",     "primitives", "link_state"};
+    "ascent_mask", "success",       "collision",     "primitives", "link_state",
+    "blocked"};
 
 }  // namespace wdt

@@ -51,7 +51,7 @@ def test_make_by_map_name_and_bad_names(tmp_path):
     env = gymnasium.make("wdt/Nav-v0", map="room", target=2, maps_dir=str(ROOM.parent), field_cache=str(tmp_path),
                          **CHEAP)
     obs, _ = env.reset(seed=0)
-    assert set(obs) == set(wdt.OBS_GROUPS)
+    assert set(obs) == set(wdt.OBS_GROUPS) | {"map"}  # mapping is on by default (docs/simulator.md)
     with pytest.raises(FileNotFoundError, match="nowhere.yaml"):
         gymnasium.make("wdt/Nav-v0", map="nowhere", maps_dir=str(maps), field_cache=str(tmp_path))
     with pytest.raises(ValueError, match="no target with id 9"):

@@ -11,11 +11,11 @@ from wdt_train import rewards as R
 
 
 def _row(dist_geo=0.0, link_inc=0.0, aoa_err=0.0, aoa_mask=0.0, asc_err=0.0, asc_mask=0.0, success=0.0, prims=1.0,
-         link=0.0, dist_euc=0.0, coll=0.0):
+         link=0.0, dist_euc=0.0, coll=0.0, blocked=0.0):
     r = np.zeros(R.REWARD_COLUMNS, np.float32)
     values = {"dist_euclid": dist_euc, "dist_geodesic": dist_geo, "link_increase": link_inc, "aoa_error": aoa_err,
               "aoa_mask": aoa_mask, "ascent_error": asc_err, "ascent_mask": asc_mask, "success": success,
-              "collision": coll, "primitives": prims, "link_state": link}
+              "collision": coll, "primitives": prims, "link_state": link, "blocked": blocked}
     assert set(values) == set(R.ING)  # every column of the C++ contract, by name
     for name, v in values.items():
         r[R.ING[name]] = v
