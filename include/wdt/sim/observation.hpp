@@ -98,12 +98,15 @@ enum RewardColumn : int {
   kRewCollision,        ///< 1 if any forward move of the step was blocked
   kRewPrimitives,       ///< primitive actions taken in the step (1, or 0..k for a decision)
   kRewLinkState,        ///< l_{t+1}
+  kRewBlocked,          ///< 1 if a decision step's heading was blocked on the robot's map (only the
+                        ///< minimal action, one turn toward it, ran; wdt/sim/decision_executor.hpp)
   kRewardColumns
 };
 
 /// Column names (wdt.REWARD_COLUMNS, wdt.ING), in RewardColumn order.
 inline constexpr std::array<std::string_view, kRewardColumns> kRewardColumnNames{
     "dist_euclid", "dist_geodesic", "link_increase", "aoa_error", "aoa_mask", "ascent_error",
-    "ascent_mask", "success",       "collision",     "primitives", "link_state"};
+    "ascent_mask", "success",       "collision",     "primitives", "link_state",
+    "blocked"};
 
 }  // namespace wdt
