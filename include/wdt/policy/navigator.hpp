@@ -78,8 +78,12 @@ struct NavCommand {
   static NavCommand toward(double relative_heading) { return {Kind::kHeading, Action::kForward, relative_heading}; }
 };
 
+/// What a navigator is doing with the command it returned last (episode anatomy, the explain tool).
+enum class NavMode : std::uint8_t { kPolicy = 0, kFollowAoa, kExplore, kEscape, kApproach, kTrack, kLookAround };
+
 /// What every navigator may know at an episode's start: the episode's seed (for its own random
-/// choices). Nothing of the true state.
+/// choices), derived from (method, map, target, seed): a stream of its own, apart from the world's
+/// noise, which depends on (map, target, seed) only. Nothing of the true state.
 struct TaskContext {
   std::uint64_t seed = 0;
 };
@@ -95,6 +99,10 @@ class Navigator {
   virtual void reset(const TaskContext& context, RobotView& view) = 0;
   /// Next command. Called until the episode ends.
   virtual NavCommand act(RobotView& view) = 0;
+  /// The mode of the command last returned by act() (a navigator without modes: kPolicy).
+  virtual NavMode mode() const { return NavMode::kPolicy; }
+  /// Times this episode the navigator threw its plan away and planned anew (0 if it never plans).
+  virtual int replans() const { return 0; }
 };
 
 }  // namespace wdt

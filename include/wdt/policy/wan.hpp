@@ -4,7 +4,9 @@
 /// strongest path's AoA; in predicted 2+-NLOS (or outage) frontier exploration; a loop escape after a
 /// map cell has been visited 15 times.
 #include <map>
+#include <set>
 #include <memory>
+#include <span>
 
 #include "wdt/nn/model.hpp"
 #include "wdt/policy/explorer.hpp"
@@ -31,6 +33,7 @@ struct WanOptions {
   int loop_visits = 15;            ///< visits of one cell that trigger the escape ([5])
   int escape_steps = 20;           ///< primitive actions of exploration after an escape
   int switch_after = 3;            ///< consecutive contrary predictions that switch follow / explore
+  double clearance = 0.15;         ///< m, free space the map must show beside the next forward move
 };
 
 class WanNavigator final : public Navigator {
@@ -40,10 +43,18 @@ class WanNavigator final : public Navigator {
   static constexpr bool kNeedsMap = true;  ///< the world builds the OctoMap map every step
   void reset(const TaskContext& context, RobotView& view) override;
   NavCommand act(RobotView& view) override;
+  NavMode mode() const override { return mode_; }
   /// Predicted link state of an observation (0, 1, 2); outage reads 2.
   int classify(const WirelessObservation& w);
+  /// The classifier's logits of the last classify() call (LOS, 1-NLOS, 2+-NLOS).
+  std::span<const float> last_logits() const;
 
  private:
+  NavCommand act_impl(RobotView& view);
+  /// One primitive toward the AoA (turn, forward, or a planner detour), nullopt when blocked.
+  std::optional<Action> follow_aoa(RobotView& view);
+  /// One primitive toward a 0.6 m subgoal along the AoA ([5]), nullopt when blocked.
+  std::optional<Action> follow_subgoals(RobotView& view);
   std::string name_ = "wan";
   std::shared_ptr<const LinkStateClassifier> classifier_;
   WanOptions options_;
@@ -51,15 +62,19 @@ class WanNavigator final : public Navigator {
   ModelState state_;
   std::vector<std::vector<float>> outputs_;
   std::vector<float*> output_ptrs_;
-  GoalWalker aoa_walker_;
+  GoalWalker aoa_walker_;       ///< LOS: detours round what blocks the AoA (snapped subgoals)
+  GoalWalker subgoal_walker_;   ///< 1-NLOS: subgoals along the AoA
   FrontierExplorer explorer_;
-  std::map<std::pair<int, int>, int> visits_;  ///< entries per 0.25 m cell (odometry frame)
+  std::map<std::pair<int, int>, int> visits_;
+  std::set<std::pair<int, int>> bumped_cells_;  ///< map cells a straight LOS walk bumped into  ///< entries per 0.25 m cell (odometry frame)
   std::pair<int, int> last_cell_{0, 0};
   bool have_cell_ = false;
   int escape_left_ = 0;
+  int last_turn_ = 0;       ///< +1 left, -1 right, 0: the last follow action was no turn
   bool following_ = false;  ///< AoA following (predicted LOS / 1-NLOS) vs exploration
   bool have_mode_ = false;
   int streak_ = 0;          ///< consecutive predictions contrary to the current mode
+  NavMode mode_ = NavMode::kExplore;
 };
 
 }  // namespace wdt

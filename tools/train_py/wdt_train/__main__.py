@@ -66,9 +66,18 @@ def main(argv=None) -> int:
     k.add_argument("--train-maps", default="A..O")
     k.add_argument("--test-maps", default="P..U")
     k.add_argument("--out", default="models/link_state.wdtm")
-    k.add_argument("--samples-per-task", type=int, default=2000)
-    k.add_argument("--epochs", type=int, default=60)
-    k.add_argument("--layers", type=int, nargs="*", default=[32, 16])
+    k.add_argument("--samples-per-task", type=int, default=4000,
+                   help="observations per task (16 walks of samples/16 primitive actions)")
+    k.add_argument("--epochs", type=int, default=30)
+    k.add_argument("--model", choices=("gru", "mlp"), default="gru",
+                   help="gru: the history since the episode started (default); mlp: the last observation only")
+    k.add_argument("--layers", type=int, nargs="*", default=[32], help="Linear-ReLU widths before the GRU / head")
+    k.add_argument("--hidden", type=int, default=32, help="GRU state size")
+    k.add_argument("--lr", type=float, default=3e-3)
+    k.add_argument("--batch", type=int, default=256, help="walks per update")
+    k.add_argument("--chunk", type=int, default=32, help="steps per truncated back-propagation")
+    k.add_argument("--compare", nargs="*", default=[],
+                   help=".wdtm classifiers to score on the same test walks (e.g. the previous model)")
     _common(k)
 
     i = sub.add_parser("interpret", help="Fig. 6: moving-direction histograms and input gradients at LOS / 1-NLOS / 2+-NLOS cells")

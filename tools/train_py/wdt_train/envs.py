@@ -109,3 +109,9 @@ class TaskEnv:
         return (np.array(e.reward, np.float32, copy=True),
                 np.array(e.done, bool, copy=True),
                 np.array(e.episode_success, bool, copy=True))
+
+    def step_primitive(self, actions: np.ndarray):
+        """One primitive action per env (0 F, 1 L, 2 R); returns copies of (reward ingredients, done)."""
+        e = self.env
+        e.step(np.ascontiguousarray(actions, np.int32))
+        return np.array(e.reward, np.float32, copy=True), np.array(e.done, bool, copy=True)
