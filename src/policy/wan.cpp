@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "wdt/core/error.hpp"
 #include "wdt/policy/learned.hpp"
@@ -25,11 +23,6 @@ LinkStateClassifier load_link_state_classifier(const std::filesystem::path& file
 }
 
 namespace {
-WanOptions debug_opts(WanOptions o) {
-  if (const char* e = std::getenv("WDT_WAN_SUB")) o.subgoal_distance = std::atof(e);
-  if (const char* e = std::getenv("WDT_WAN_MAXSTEPS")) o.max_steps_per_subgoal = std::atoi(e);
-  return o;
-}
 // 1-NLOS subgoals along the AoA are not snapped aside: the AoA then points at a wall (a reflection)
 // and one exploration step serves better than a detour to a nearby free cell.
 LocalPlannerOptions subgoal_planner_options() {
@@ -57,7 +50,7 @@ bool segment_free(const MapView& map, const Vec2& from, double heading, double d
 }
 
 WanNavigator::WanNavigator(std::shared_ptr<const LinkStateClassifier> classifier, WanOptions options)
-    : classifier_(std::move(classifier)), options_(debug_opts(options)), evaluator_(classifier_->model, 1),
+    : classifier_(std::move(classifier)), options_(options), evaluator_(classifier_->model, 1),
       state_(*classifier_->model, 1), subgoal_walker_(subgoal_planner_options()) {
   for (const NnOutput& o : classifier_->model->outputs()) outputs_.emplace_back(static_cast<std::size_t>(o.size));
   for (auto& o : outputs_) output_ptrs_.push_back(o.data());
@@ -87,6 +80,7 @@ void WanNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
   bumped_cells_.clear();
   escape_left_ = 0;
   last_turn_ = 0;
+  los_streak_ = 0;
   following_ = false;
   have_mode_ = false;
   streak_ = 0;
@@ -147,19 +141,14 @@ std::optional<Action> WanNavigator::follow_aoa(RobotView& view) {
     return Action::kForward;
   // Blocked straight ahead (a collision, or the map): the local planner finds the way round to a
   // point along the bearing (snapped to a free cell near it).
+  // Blocked straight ahead (a collision, the map, or a cell bumped into before): the local planner
+  // finds the way round to a point along the bearing (snapped to a free cell near it).
   aoa_walker_.set_goal(p.position() + options_.subgoal_distance * Vec2(std::cos(bearing), std::sin(bearing)));
   if (auto a = aoa_walker_.next(view)) return a;
   return std::nullopt;
 }
 
 NavCommand WanNavigator::act(RobotView& view) {
-  NavCommand c = act_impl(view);
-  static const bool trace = std::getenv("WDT_WAN_TRACE") != nullptr;
-  if (trace) std::fprintf(stderr, "WANT %d %d %d\n", static_cast<int>(mode_), static_cast<int>(c.action), view.steps());
-  return c;
-}
-
-NavCommand WanNavigator::act_impl(RobotView& view) {
   const Pose2& p = view.estimated_pose();
   const WirelessObservation& w = view.wireless();
   const int link_state = classify(w);  // every step, escape included: the classifier's history
@@ -198,7 +187,9 @@ NavCommand WanNavigator::act_impl(RobotView& view) {
     // Predicted LOS: the AoA is the target's direction, walked straight (turns, then forward moves)
     // with a planner detour where something blocks it. Predicted 1-NLOS: the strongest path arrives
     // off a reflector, so subgoals along it, re-aimed at each one, turn the robot round the corner.
-    if (auto a = link_state == 0 ? follow_aoa(view) : follow_subgoals(view)) {
+    los_streak_ = link_state == 0 ? los_streak_ + 1 : 0;
+    const bool straight = options_.straight_los && los_streak_ >= options_.straight_after;
+    if (auto a = straight ? follow_aoa(view) : follow_subgoals(view)) {
       mode_ = NavMode::kFollowAoa;
       return NavCommand::primitive(*a);
     }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 
 #include "wdt/core/error.hpp"
@@ -229,6 +230,103 @@ TEST(Wan, ExploresWhenItBelievesNlos2) {
   const auto w = run(make, WanNavigator::kNeedsMap, 0, cfg);
   EXPECT_GT(w->steps(), 0);
   EXPECT_THROW(load_link_state_classifier(kPolicyData / "const_heading.wdtm"), Error);
+}
+
+/// Runs one WAN episode on the room and returns the mode of every command (and the world).
+std::pair<std::unique_ptr<World>, std::vector<NavMode>> run_wan(const char* classifier_file, WanOptions options,
+                                                                 int target_index, SimConfig cfg) {
+  auto c = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(kPolicyData / classifier_file));
+  std::vector<NavMode> modes;
+  WanNavigator* wan = nullptr;
+  const auto make = [&](const GroundTruth&) {
+    auto n = std::make_unique<WanNavigator>(c, options);
+    wan = n.get();
+    return n;
+  };
+  cfg.mapping = true;
+  auto world = std::make_unique<World>(cfg);
+  const Task task{room().plan, room().fields[static_cast<std::size_t>(target_index)], target_index, 1};
+  world->reset(task);
+  const std::unique_ptr<Navigator> nav = make(GroundTruth(*world, task));
+  RobotView view(*world);
+  nav->reset(TaskContext{task.seed}, view);
+  while (!world->done()) {
+    world->step(nav->act(view).action);
+    modes.push_back(wan->mode());
+  }
+  return {std::move(world), modes};
+}
+
+TEST(Wan, WalksTheAoaStraightInLosWithCloseToTheFewestActions) {
+  WanOptions straight;
+  straight.straight_los = true;
+  straight.straight_after = 1;
+  const auto [w, modes] = run_wan("always_los.wdtm", straight, 0, noise_free());
+  ASSERT_TRUE(w->success());
+  // Every command followed the AoA: the straight walk never needed an exploration step here.
+  for (NavMode m : modes) EXPECT_EQ(m, NavMode::kFollowAoa);
+  const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start,
+                                     room().plan->spec.targets[0].position, SimConfig{}.steps);
+  EXPECT_LE(w->steps(), 2 * fewest->count);
+  // [5]'s 0.6 m subgoals take at least as many actions as the straight walk.
+  const auto [w5, modes5] = run_wan("always_los.wdtm", WanOptions{}, 0, noise_free());
+  EXPECT_TRUE(w5->success());
+  EXPECT_GE(w5->steps(), w->steps());
+}
+
+TEST(Wan, ModesSayExplorationInNlos2AndEscapeAfterALoop) {
+  SimConfig cfg = noise_free();
+  cfg.horizon = 200;
+  const auto [w, modes] = run_wan("always_nlos2.wdtm", WanOptions{}, 0, cfg);
+  ASSERT_FALSE(modes.empty());
+  EXPECT_EQ(std::count(modes.begin(), modes.end(), NavMode::kFollowAoa), 0);
+  EXPECT_GT(std::count(modes.begin(), modes.end(), NavMode::kExplore), 0);
+  // Loop escape: a cell entered more than loop_visits times starts escape_steps of exploration.
+  // With loop_visits 0 the start cell's first entry already counts as a loop: the episode opens
+  // with escape_steps of escape, then WAN's own modes.
+  WanOptions loopy;
+  loopy.loop_visits = 0;
+  loopy.escape_steps = 5;
+  const auto [w2, modes2] = run_wan("always_nlos2.wdtm", loopy, 0, cfg);
+  ASSERT_GT(modes2.size(), 6u);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(modes2[i], NavMode::kEscape) << i;
+  EXPECT_NE(modes2[5], NavMode::kEscape);
+  EXPECT_EQ(std::count(modes.begin(), modes.end(), NavMode::kEscape), 0) << "15 entries of a cell: no loop here";
+}
+
+// A recurrent classifier (models/link_state_gru.wdtm) gets the observation groups as the
+// vector environment writes them, and its state runs over the episode: the logits after each step
+// equal the model's evaluated on VecEnv's rows of the same episode, with one state carried along.
+TEST(Wan, ClassifierInputsAndStateEqualTheVectorEnvironments) {
+  const fs::path model_file = fs::path(WDT_SOURCE_DIR) / "models" / "link_state_gru.wdtm";
+  auto c = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(model_file));
+  ASSERT_FALSE(c->model->states().empty()) << "expected a recurrent classifier";
+  const std::uint64_t seed = 11;
+  const Task task{room().plan, room().fields[0], 0, derive_seed({seed, 0, std::int64_t{0}, "episode"})};
+  VecEnv env({task}, 1, SimConfig{}, seed);
+  World world{SimConfig{}};
+  world.reset(task);
+  WanNavigator wan(c);
+  Evaluator eval(c->model, 1);
+  ModelState state(*c->model, 1);
+  std::vector<std::vector<float>> outs;
+  std::vector<float*> out_ptrs;
+  for (const NnOutput& o : c->model->outputs()) outs.emplace_back(static_cast<std::size_t>(o.size));
+  for (auto& o : outs) out_ptrs.push_back(o.data());
+  const std::int32_t actions[] = {0, 0, 1, 1, 0, 2, 0, 0};
+  for (std::size_t t = 0; t <= std::size(actions); ++t) {
+    wan.classify(world.wireless());
+    std::array<const float*, kClassifierGroups> in{};
+    for (std::size_t g = 0; g < kClassifierGroups; ++g)
+      in[static_cast<std::size_t>(c->input_slot[g])] = env.observation(static_cast<ObsGroup>(g));
+    eval.step(in, state, out_ptrs);
+    const auto& ref = outs[static_cast<std::size_t>(c->logits_output)];
+    const std::span<const float> got = wan.last_logits();
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(got[k], ref[k], 1e-5) << "step " << t << " class " << k;
+    if (t == std::size(actions)) break;
+    env.step(&actions[t]);
+    world.step(static_cast<Action>(actions[t]));
+  }
 }
 
 TEST(Vslam, SeesTheTargetAndGoesThere) {

@@ -1,11 +1,13 @@
 #pragma once
 /// WAN, the wireless-assisted navigation baseline of the paper's reference [5]: a learned link-state
-/// classifier on the 15 wireless features; in predicted LOS / 1-NLOS a subgoal 0.6 m along the
-/// strongest path's AoA; in predicted 2+-NLOS (or outage) frontier exploration; a loop escape after a
-/// map cell has been visited 15 times.
+/// classifier on the 15 wireless features (an MLP, or a GRU whose state carries the history of the
+/// episode's observations); in predicted LOS / 1-NLOS a subgoal 0.6 m along the strongest path's AoA
+/// (optionally a straight AoA walk in LOS, WanOptions::straight_los); in predicted 2+-NLOS (or
+/// outage) frontier exploration; a loop escape after a map cell has been entered 15 times.
+/// mode() tells which of these produced the last command (kFollowAoa, kExplore, kEscape).
 #include <map>
-#include <set>
 #include <memory>
+#include <set>
 #include <span>
 
 #include "wdt/nn/model.hpp"
@@ -19,7 +21,8 @@ inline constexpr std::size_t kClassifierGroups = 3;
 static_assert(kObsGroups[0].name == "wireless" && kObsGroups[1].name == "mask" && kObsGroups[2].name == "total_snr");
 
 /// The link-state classifier (models/link_state.wdtm): the kClassifierGroups input groups; output
-/// "logits" (3: LOS, 1-NLOS, 2+-NLOS).
+/// "logits" (3: LOS, 1-NLOS, 2+-NLOS); recurrent state allowed (reset with the episode, stepped on
+/// every observation, outage included, as wdt_train/classifier.py trains it).
 struct LinkStateClassifier {
   std::shared_ptr<const Model> model;
   std::array<int, kClassifierGroups> input_slot{};
@@ -33,7 +36,12 @@ struct WanOptions {
   int loop_visits = 15;            ///< visits of one cell that trigger the escape ([5])
   int escape_steps = 20;           ///< primitive actions of exploration after an escape
   int switch_after = 3;            ///< consecutive contrary predictions that switch follow / explore
-  double clearance = 0.15;         ///< m, free space the map must show beside the next forward move
+  /// Predicted LOS: walk the AoA straight (turn, then forward while the map shows the way free) instead
+  /// of [5]'s 0.6 m subgoals. Off by default: on P..U x 3 it cut the LOS NPL of successes from 3.1 to
+  /// 1.8 but lost 1-NLOS / 2+-NLOS successes (0.69 -> 0.54, 0.29 -> 0.13) to misclassified LOS.
+  bool straight_los = false;
+  int straight_after = 4;          ///< consecutive LOS predictions before the straight walk
+  double clearance = 0.15;         ///< m beyond the next forward move that the map must show free
 };
 
 class WanNavigator final : public Navigator {
@@ -50,7 +58,6 @@ class WanNavigator final : public Navigator {
   std::span<const float> last_logits() const;
 
  private:
-  NavCommand act_impl(RobotView& view);
   /// One primitive toward the AoA (turn, forward, or a planner detour), nullopt when blocked.
   std::optional<Action> follow_aoa(RobotView& view);
   /// One primitive toward a 0.6 m subgoal along the AoA ([5]), nullopt when blocked.
@@ -70,6 +77,7 @@ class WanNavigator final : public Navigator {
   std::pair<int, int> last_cell_{0, 0};
   bool have_cell_ = false;
   int escape_left_ = 0;
+  int los_streak_ = 0;      ///< consecutive LOS predictions
   int last_turn_ = 0;       ///< +1 left, -1 right, 0: the last follow action was no turn
   bool following_ = false;  ///< AoA following (predicted LOS / 1-NLOS) vs exploration
   bool have_mode_ = false;

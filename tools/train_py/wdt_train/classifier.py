@@ -1,18 +1,19 @@
-"""`python -m wdt_train classifier`: the WAN baseline's link-state classifier (docs/results.md).
+"""`python -m wdt_train classifier`: the WAN baseline's link-state classifier (tools/train_py/README.md).
 
-Dataset: for every task (map, target) of the training maps (default A..O) N envs walk with
-headings drawn uniformly from the 24 bins (decision steps through VecEnv, so the observations
-carry the simulator's own measurement noise: 1 dB on SNR, 2/4 deg on LOS/NLOS angles, AoA
-relative to the robot's heading). Each step after which the episode goes on gives one sample: the
-observation (wireless 15, mask 5, total SNR) and the true link state of the cell it was taken at
-(reward column "link_state", l_{t+1}, outage read as 2). Steps that ended an episode are skipped:
-auto-reset has already replaced their observation with the next episode's first.
+Dataset: for every task (map, target) of the training maps (default A..O) 16 envs walk with
+primitive actions shaped like WAN's (WalkBehaviour: runs of forward moves and of turns) through
+VecEnv, so the observations carry the simulator's own measurement noise (1 dB on SNR, 2/4 deg on
+LOS/NLOS angles, AoA relative to the robot's heading). Every observation is kept in its walk's
+stream, in order (collect()): the model sees the history WAN sees, one observation per act().
+Its label is the true link state of the cell it was taken at (the reward column "link_state" of
+the step that led there, outage read as 2); an episode's first observation has none and is fed
+but not scored.
 
-Model: (x - offset) * scale -> MLP (default 32-16, ReLU) -> "logits" [3] (0 LOS, 1 1-NLOS,
-2 2+-NLOS). The normalisation lives in the .wdtm file: angles / pi (the predecessor's / 180 deg),
-SNR and total SNR / 50 dB. The predecessor's "SNR / strongest SNR" is not a per-feature affine
-map, which is all the format's normalisation expresses; the network gets the total SNR and the
-mask instead and can form the ratios itself.
+Model: (x - offset) * scale -> Linear-ReLU (default 32) -> GRU cell (state "h", 32) -> "logits" [3]
+(0 LOS, 1 1-NLOS, 2 2+-NLOS); `--model mlp` drops the GRU (the last observation only). The
+normalisation lives in the .wdtm file: angles / pi, SNR and total SNR / 50 dB. The predecessor's
+"SNR / strongest SNR" is not a per-feature affine map, which is all the format's normalisation
+expresses; the network gets the total SNR and the mask instead and can form the ratios itself.
 
 Evaluation: maps P..U (unseen), accuracy, balanced accuracy, the confusion matrix (rows true,
 columns predicted) and per-map accuracy, written with the config to models/link_state.json.
