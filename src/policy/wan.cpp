@@ -50,8 +50,11 @@ bool segment_free(const MapView& map, const Vec2& from, double heading, double d
 }
 
 WanNavigator::WanNavigator(std::shared_ptr<const LinkStateClassifier> classifier, WanOptions options)
-    : classifier_(std::move(classifier)), options_(options), evaluator_(classifier_->model, 1),
-      state_(*classifier_->model, 1), subgoal_walker_(subgoal_planner_options()) {
+    : classifier_(std::move(classifier)),
+      options_(options),
+      evaluator_(classifier_->model, 1),
+      state_(*classifier_->model, 1),
+      subgoal_walker_(subgoal_planner_options()) {
   for (const NnOutput& o : classifier_->model->outputs()) outputs_.emplace_back(static_cast<std::size_t>(o.size));
   for (auto& o : outputs_) output_ptrs_.push_back(o.data());
 }
@@ -99,8 +102,8 @@ std::optional<Action> WanNavigator::follow_subgoals(RobotView& view) {
       // Within one turn step of straight ahead, keep the heading.
       const double aoa = static_cast<double>(w.features[obs::kAoa]);  // the strongest path's
       const double h = p.phi + (std::abs(aoa) <= view.config().steps.turn ? 0.0 : aoa);
-      subgoal_walker_.set_goal(Vec2(p.x + options_.subgoal_distance * std::cos(h),
-                                    p.y + options_.subgoal_distance * std::sin(h)));
+      subgoal_walker_.set_goal(
+          Vec2(p.x + options_.subgoal_distance * std::cos(h), p.y + options_.subgoal_distance * std::sin(h)));
     }
     if (auto a = subgoal_walker_.next(view)) return a;
   }

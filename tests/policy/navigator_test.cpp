@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 
 #include "wdt/core/error.hpp"
@@ -233,9 +233,11 @@ TEST(Wan, ExploresWhenItBelievesNlos2) {
 }
 
 /// Runs one WAN episode on the room and returns the mode of every command (and the world).
-std::pair<std::unique_ptr<World>, std::vector<NavMode>> run_wan(const char* classifier_file, WanOptions options,
-                                                                 int target_index, SimConfig cfg) {
-  auto c = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(kPolicyData / classifier_file));
+std::pair<std::unique_ptr<World>, std::vector<NavMode>> run_wan(const char* classifier_file,
+                                                                WanOptions options, int target_index,
+                                                                SimConfig cfg) {
+  auto c =
+      std::make_shared<const LinkStateClassifier>(load_link_state_classifier(kPolicyData / classifier_file));
   std::vector<NavMode> modes;
   WanNavigator* wan = nullptr;
   const auto make = [&](const GroundTruth&) {
@@ -291,7 +293,8 @@ TEST(Wan, ModesSayExplorationInNlos2AndEscapeAfterALoop) {
   ASSERT_GT(modes2.size(), 6u);
   for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(modes2[i], NavMode::kEscape) << i;
   EXPECT_NE(modes2[5], NavMode::kEscape);
-  EXPECT_EQ(std::count(modes.begin(), modes.end(), NavMode::kEscape), 0) << "15 entries of a cell: no loop here";
+  EXPECT_EQ(std::count(modes.begin(), modes.end(), NavMode::kEscape), 0)
+      << "15 entries of a cell: no loop here";
 }
 
 // A recurrent classifier (models/link_state_gru.wdtm) gets the observation groups as the

@@ -40,8 +40,8 @@ struct WanOptions {
   /// of [5]'s 0.6 m subgoals. Off by default: on P..U x 3 it cut the LOS NPL of successes from 3.1 to
   /// 1.8 but lost 1-NLOS / 2+-NLOS successes (0.69 -> 0.54, 0.29 -> 0.13) to misclassified LOS.
   bool straight_los = false;
-  int straight_after = 4;          ///< consecutive LOS predictions before the straight walk
-  double clearance = 0.15;         ///< m beyond the next forward move that the map must show free
+  int straight_after = 4;   ///< consecutive LOS predictions before the straight walk
+  double clearance = 0.15;  ///< m beyond the next forward move that the map must show free
 };
 
 class WanNavigator final : public Navigator {
@@ -69,11 +69,12 @@ class WanNavigator final : public Navigator {
   ModelState state_;
   std::vector<std::vector<float>> outputs_;
   std::vector<float*> output_ptrs_;
-  GoalWalker aoa_walker_;       ///< LOS: detours round what blocks the AoA (snapped subgoals)
-  GoalWalker subgoal_walker_;   ///< 1-NLOS: subgoals along the AoA
+  GoalWalker aoa_walker_;      ///< LOS: detours round what blocks the AoA (snapped subgoals)
+  GoalWalker subgoal_walker_;  ///< 1-NLOS: subgoals along the AoA
   FrontierExplorer explorer_;
   std::map<std::pair<int, int>, int> visits_;
-  std::set<std::pair<int, int>> bumped_cells_;  ///< map cells a straight LOS walk bumped into  ///< entries per 0.25 m cell (odometry frame)
+  std::set<std::pair<int, int>> bumped_cells_;  ///< map cells a straight LOS walk bumped into  ///< entries
+                                                ///< per 0.25 m cell (odometry frame)
   std::pair<int, int> last_cell_{0, 0};
   bool have_cell_ = false;
   int escape_left_ = 0;
