@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 
@@ -15,6 +16,14 @@
 #include "wdt/rf/field_builder.hpp"
 
 namespace {
+
+/// CPU seconds of the whole process (every thread): on a machine shared with other jobs the
+/// tracer's CPU time per field is a steadier figure than its wall time.
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 struct BenchScene {
   wdt::Scene scene;
@@ -102,15 +111,21 @@ void BM_FullField(benchmark::State& state) {
   const wdt::Tracer tracer(b.scene, cfg);
   wdt::TraceCounters counters;
   std::size_t fields = 0;
+  const double cpu0 = process_cpu_s();
   for (auto _ : state) {
     wdt::WirelessField f = wdt::trace_field(tracer, b.grid, b.tx, b.rx_z, pool, nullptr, &counters);
     benchmark::DoNotOptimize(f.channels().data());
     ++fields;
   }
+  const double cpu_s = process_cpu_s() - cpu0;
   const double rays = static_cast<double>(counters.sbr_rays + counters.check_rays);
   state.counters["rays_per_s"] = benchmark::Counter(rays, benchmark::Counter::kIsRate);
   state.counters["rays_per_s_per_thread"] =
       benchmark::Counter(rays / static_cast<double>(threads), benchmark::Counter::kIsRate);
+  // Per CPU second of all threads: comparable with BM_RawIntersect1's items_per_second (one
+  // thread, CPU time) even when other jobs share the cores.
+  state.counters["rays_per_cpu_s"] = rays / cpu_s;
+  state.counters["cpu_ms_per_field"] = 1e3 * cpu_s / static_cast<double>(fields);
   state.counters["rays_per_field"] = rays / static_cast<double>(fields);
   state.counters["sbr_share"] = static_cast<double>(counters.sbr_rays) / rays;
   state.counters["cells"] = static_cast<double>(b.grid.free_count());
