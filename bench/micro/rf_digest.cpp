@@ -1,6 +1,7 @@
-// rf_digest: a digest of every exact path the tracer finds for every target of the given maps
-// (all TracedPath fields, bit for bit, in cell order), one line per target. A speed change of the
-// tracer must leave every line unchanged: build this tool before and after and diff the outputs
+// rf_digest: per target of the given maps, a digest of every exact path the tracer finds (all
+// TracedPath fields, bit for bit, in cell order) and one of the wireless field (trace_field: every
+// channel member and the SNR ascent). A speed change of the tracer must leave every line
+// unchanged: build this tool before and after and diff the outputs
 //   build/release/bench/micro/rf_digest maps/P.yaml maps/A.yaml > after.txt
 // Thread count (WDT_RF_DIGEST_THREADS, default 2) must not matter either.
 #include <cstdint>
@@ -42,6 +43,18 @@ void digest_path(Digest& d, const wdt::TracedPath& p) {
   d.add(p.aoa), d.add(p.aod);
 }
 
+void digest_field(Digest& d, const wdt::WirelessField& f) {
+  for (const wdt::Channel& c : f.channels()) {
+    d.add(c.n_paths), d.add(c.link_state), d.add(c.outage), d.add(c.total_snr_db), d.add(c.n_detected);
+    for (const wdt::Path& p : c.paths) {
+      d.add(p.snr_db), d.add(p.aoa), d.add(p.aod), d.add(p.delay_s), d.add(p.length_m);
+      d.add(p.interactions), d.add(p.reflections), d.add(p.transmissions), d.add(p.diffractions);
+      d.add(p.kinds);
+    }
+  }
+  for (const auto a : f.ascent()) d.add(a);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -69,8 +82,11 @@ int main(int argc, char** argv) {
         for (const wdt::TracedPath& p : paths[c]) digest_path(d, p);
         n += paths[c].size();
       }
-      std::printf("%s target %zu: %zu paths, digest %016llx\n", plan.spec.name.c_str(), t, n,
-                  static_cast<unsigned long long>(d.h));
+      Digest fd;
+      digest_field(fd, wdt::trace_field(tracer, plan.grid, tx, wdt::rx_height_z(plan), pool));
+      std::printf("%s target %zu: %zu paths, digest %016llx, field digest %016llx\n",
+                  plan.spec.name.c_str(), t, n, static_cast<unsigned long long>(d.h),
+                  static_cast<unsigned long long>(fd.h));
       std::fflush(stdout);
     }
   }
