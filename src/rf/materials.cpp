@@ -77,14 +77,43 @@ Complex slab_transmission(Complex r, Complex eta, double theta, double thickness
   return (1.0 - r * r) * phase / (1.0 - r * r * e2);
 }
 
+TeTm fresnel_coefficients(Complex eta, double theta) {
+  const double c = std::cos(theta);
+  const Complex r = root_term(eta, theta);
+  return TeTm{(c - r) / (c + r), (eta * c - r) / (eta * c + r)};
+}
+
+TeTm slab_transmission_coefficients(Complex eta, double theta, double thickness_m, double frequency_hz) {
+  // The expressions of fresnel_te/tm and slab_transmission, evaluated once for both.
+  const double c = std::cos(theta);
+  const Complex root = root_term(eta, theta);
+  const Complex r_te = (c - root) / (c + root), r_tm = (eta * c - root) / (eta * c + root);
+  const double k0 = 2.0 * kPi * frequency_hz / 299792458.0;
+  const Complex q = (k0 * thickness_m) * root;
+  const Complex e2 = std::exp(Complex(0.0, -2.0) * q);
+  const Complex phase = std::exp(Complex(0.0, -1.0) * (q - k0 * thickness_m * std::cos(theta)));
+  auto slab = [&](Complex r) { return (1.0 - r * r) * phase / (1.0 - r * r * e2); };
+  return TeTm{slab(r_te), slab(r_tm)};
+}
+
 double magnitude_db(Complex c) { return 20.0 * std::log10(std::abs(c)); }
 
 namespace {
+/// |c| < limit without a hypot in the common case: |c| >= max(|re|, |im|), so only a value
+/// with both parts below the limit needs the exact modulus (same answer as std::abs(c) < limit).
+bool modulus_below(Complex c, double limit) {
+  return std::abs(c.real()) < limit && std::abs(c.imag()) < limit && std::abs(c) < limit;
+}
+
 /// Reflection and transmission of a stack for one polarisation, given each medium's transverse
-/// index w (w[0] and w[n+1] the air half-spaces) and each layer's phase thickness
-/// delta_i = k0 d_i sqrt(eta_i - sin^2 t) (delta[0] unused).
+/// index w (w[0] and w[n+1] the air half-spaces) and each layer's round-trip and one-way phase
+/// factors e2[i] = e^{-j2 delta_i}, e1[i] = e^{-j delta_i}, delta_i = k0 d_i sqrt(eta_i - sin^2 t)
+/// (index 0 unused; shared by both polarisations, so computed once per call). Without
+/// kTransmission only the reflection is computed (e1 unused, t returned as 0).
+template <bool kTransmission>
 std::pair<Complex, Complex> stack_one_polarisation(std::span<const Complex> w,
-                                                   std::span<const Complex> delta) {
+                                                   std::span<const Complex> e2,
+                                                   std::span<const Complex> e1) {
   const std::size_t n = w.size() - 2;  // layers
   auto rho = [&](std::size_t i) { return (w[i - 1] - w[i]) / (w[i - 1] + w[i]); };
   // Backward recursion of the reflection coefficient seen just before interface i.
@@ -92,49 +121,64 @@ std::pair<Complex, Complex> stack_one_polarisation(std::span<const Complex> w,
   Complex t = 1.0 + gamma;
   for (std::size_t i = n; i >= 1; --i) {
     const Complex r = rho(i);
-    const Complex gz = gamma * std::exp(Complex(0.0, -2.0) * delta[i]);
+    const Complex gz = gamma * e2[i];
     const Complex den = 1.0 + r * gz;
-    if (std::abs(den) < 1e-300) return {gamma, 0.0};  // lossless resonance at grazing incidence
+    if (modulus_below(den, 1e-300)) return {gamma, 0.0};  // lossless resonance at grazing incidence
     // Forward amplitude into layer i over the one arriving at interface i, times the crossing.
-    t *= (1.0 + r) * std::exp(Complex(0.0, -1.0) * delta[i]) / den;
+    if constexpr (kTransmission) t *= (1.0 + r) * e1[i] / den;
     gamma = (r + gz) / den;
   }
-  return {gamma, t};
+  return {gamma, kTransmission ? t : Complex(0.0)};
 }
-}  // namespace
 
-StackCoefficients stack_coefficients(std::span<const Layer> layers, double theta, double frequency_hz) {
+/// The stack recursion of both polarisations; kTransmission as stack_one_polarisation.
+template <bool kTransmission>
+StackCoefficients stack_recursion(std::span<const Layer> layers, double theta, double frequency_hz) {
   const double k0 = 2.0 * kPi * frequency_hz / 299792458.0;
   const double cos_t = std::cos(theta);
+  const double sin_t = std::sin(theta);
   const std::size_t n = layers.size();
   // Media 0 .. n+1: air, the layers, air. Transverse indices: E_t continuity (TE) uses
   // w = sqrt(eta - sin^2 t); H_t continuity (TM) uses w = sqrt(eta - sin^2 t) / eta, which makes
   // the interface coefficient equal fresnel_tm's (the reflected TM basis s x k_reflected).
   // The tracer calls this per ray hit: no heap for the stacks it uses.
   constexpr std::size_t kInline = 8;
-  std::array<Complex, 3 * (kInline + 2)> inline_buf;
+  std::array<Complex, 4 * (kInline + 2)> inline_buf;
   std::vector<Complex> heap_buf;
   Complex* buf = inline_buf.data();
   if (n > kInline) {
-    heap_buf.resize(3 * (n + 2));
+    heap_buf.resize(4 * (n + 2));
     buf = heap_buf.data();
   }
-  const std::span<Complex> w_te(buf, n + 2), w_tm(buf + n + 2, n + 2), delta(buf + 2 * (n + 2), n + 1);
+  const std::span<Complex> w_te(buf, n + 2), w_tm(buf + n + 2, n + 2), e2(buf + 2 * (n + 2), n + 1),
+      e1(buf + 3 * (n + 2), n + 1);
   std::fill(w_te.begin(), w_te.end(), Complex(cos_t, 0.0));
   std::fill(w_tm.begin(), w_tm.end(), Complex(cos_t, 0.0));
   double total = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Complex xi = root_term(layers[i].eta, theta);
+    const Complex xi = std::sqrt(layers[i].eta - sin_t * sin_t);  // root_term(eta, theta)
     w_te[i + 1] = xi;
     w_tm[i + 1] = xi / layers[i].eta;
-    delta[i + 1] = (k0 * layers[i].thickness_m) * xi;
+    const Complex delta = (k0 * layers[i].thickness_m) * xi;
+    e2[i + 1] = std::exp(Complex(0.0, -2.0) * delta);
+    if constexpr (kTransmission) e1[i + 1] = std::exp(Complex(0.0, -1.0) * delta);
     total += layers[i].thickness_m;
   }
-  const auto [r_te, t_te] = stack_one_polarisation(w_te, delta);
-  const auto [r_tm, t_tm] = stack_one_polarisation(w_tm, delta);
+  const auto [r_te, t_te] = stack_one_polarisation<kTransmission>(w_te, e2, e1);
+  const auto [r_tm, t_tm] = stack_one_polarisation<kTransmission>(w_tm, e2, e1);
+  if constexpr (!kTransmission) return StackCoefficients{TeTm{r_te, r_tm}, TeTm{}};
   // Refer the phase to the straight free-space crossing of the stack, as slab_transmission().
   const Complex free = std::exp(Complex(0.0, k0 * total * cos_t));
   return StackCoefficients{TeTm{r_te, r_tm}, TeTm{t_te * free, t_tm * free}};
+}
+}  // namespace
+
+StackCoefficients stack_coefficients(std::span<const Layer> layers, double theta, double frequency_hz) {
+  return stack_recursion<true>(layers, theta, frequency_hz);
+}
+
+TeTm stack_reflection(std::span<const Layer> layers, double theta, double frequency_hz) {
+  return stack_recursion<false>(layers, theta, frequency_hz).r;
 }
 
 double Assembly::thickness_m() const {
@@ -202,8 +246,7 @@ Vec3c reflect_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& n, const Te
 }
 
 Vec3c reflect_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& n, Complex eta) {
-  const double theta = incidence_angle(k_in, n);
-  return reflect_field(e_in, k_in, n, TeTm{fresnel_te(eta, theta), fresnel_tm(eta, theta)});
+  return reflect_field(e_in, k_in, n, fresnel_coefficients(eta, incidence_angle(k_in, n)));
 }
 
 Vec3c transmit_field(const Vec3c& e_in, const Vec3& k, const Vec3& n, const TeTm& t) {
@@ -214,11 +257,8 @@ Vec3c transmit_field(const Vec3c& e_in, const Vec3& k, const Vec3& n, const TeTm
 
 Vec3c transmit_field(const Vec3c& e_in, const Vec3& k, const Vec3& n, Complex eta,
                      double thickness_m, double frequency_hz) {
-  const double theta = incidence_angle(k, n);
-  return transmit_field(
-      e_in, k, n,
-      TeTm{slab_transmission(fresnel_te(eta, theta), eta, theta, thickness_m, frequency_hz),
-           slab_transmission(fresnel_tm(eta, theta), eta, theta, thickness_m, frequency_hz)});
+  return transmit_field(e_in, k, n,
+                        slab_transmission_coefficients(eta, incidence_angle(k, n), thickness_m, frequency_hz));
 }
 
 double vertical_reflection_loss_db(const Vec3& k_in, const Vec3& n, Complex eta) {

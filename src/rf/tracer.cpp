@@ -43,6 +43,9 @@ constexpr double kEdgePush = 1e-3;    // m: diffraction point pushed off the wed
 constexpr std::uint32_t kNoFace = 0xFFFFFFFFu;
 constexpr double kMaxSlab = 1.0;      // m: thickest slab a path may pass through
 constexpr double kPruneMarginDb = 6.0;  // dB: SBR keeps branches whose bound is within this
+// dB: a passive interaction's loss is >= 0 up to rounding (~1e-15 dB); a branch whose lossless
+// bound misses the pruning bound by more than this is pruned by the exact test as well.
+constexpr double kLosslessSlackDb = 1e-9;
 constexpr std::uint32_t kMaxFaces = 0xFFFFFu;  // face ids fit 20 bits of a SeqKey slot
 // Reflection + diffraction search bound: per edge, the kMaxEdgeFaces faces nearest to the edge
 // (horizontal distance of their bounding boxes, at most kEdgeFaceRadius) facing it.
@@ -476,18 +479,16 @@ void Tracer::Impl::deposit_segment(const Vec3& o, const Vec3& u, double len, dou
 
 TeTm Tracer::Impl::reflection(std::uint32_t face, double theta) const {
   const Assembly& a = assembly_of(face);
-  if (a.kind != AssemblyKind::kSolid) return stack_coefficients(a.layers, theta, config.radio.frequency_hz).r;
-  const Complex e = eta[static_cast<std::size_t>(faces[face].material)];
-  return TeTm{fresnel_te(e, theta), fresnel_tm(e, theta)};
+  if (a.kind != AssemblyKind::kSolid) return stack_reflection(a.layers, theta, config.radio.frequency_hz);
+  return fresnel_coefficients(eta[static_cast<std::size_t>(faces[face].material)], theta);
 }
 
 TeTm Tracer::Impl::transmission(std::uint32_t face, double theta, double thickness_m) const {
   const Assembly& a = assembly_of(face);
   const double f = config.radio.frequency_hz;
   if (a.kind != AssemblyKind::kSolid) return stack_coefficients(a.layers, theta, f).t;
-  const Complex e = eta[static_cast<std::size_t>(faces[face].material)];
-  return TeTm{slab_transmission(fresnel_te(e, theta), e, theta, thickness_m, f),
-              slab_transmission(fresnel_tm(e, theta), e, theta, thickness_m, f)};
+  return slab_transmission_coefficients(eta[static_cast<std::size_t>(faces[face].material)], theta,
+                                        thickness_m, f);
 }
 
 namespace {
@@ -536,16 +537,35 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
       // Transmission-only sequences are found exactly per cell (direct_through), not here.
       if (nd.n_refl > 0) deposit_segment(nd.o, nd.d, len, nd.travelled, alpha, grid, rx_z, mask, nd.key, out);
       if (!h.hit || nd.n >= kMaxTraceDepth) continue;
+      const double trav = nd.travelled + len;
+      // Every continuation loses power (|R|, |T| <= 1) and travels at least as far: when the
+      // distance alone puts it below the pruning bound, none is kept (exactly the test below, with
+      // a slack far above rounding), and its coefficients and exit-face ray are not needed.
+      if (snr_bound(trav, nd.loss_db) < keep - kLosslessSlackDb) continue;
       const std::uint32_t f = face_of(h.prim);
       const PlanarFace& pf = faces[f];
       const Vec3 p = nd.o + len * nd.d;
-      const double trav = nd.travelled + len;
       const double cos_i = std::min(1.0, std::abs(nd.d.dot(pf.normal)));
       const double theta = std::acos(cos_i);
-      const bool shell = assembly_of(f).kind == AssemblyKind::kShell;
+      const Assembly& as = assembly_of(f);
+      const bool shell = as.kind == AssemblyKind::kShell;
+      // An assembly's R and T come from one stack evaluation (solids: Fresnel and slab formulas).
+      StackCoefficients hit_stack;
+      bool have_stack = false;
+      auto stack_at_hit = [&]() -> const StackCoefficients& {
+        if (!have_stack) hit_stack = stack_coefficients(as.layers, theta, config.radio.frequency_hz);
+        have_stack = true;
+        return hit_stack;
+      };
+      auto transmission_at_hit = [&](double thickness_m) {
+        return as.kind != AssemblyKind::kSolid ? stack_at_hit().t : transmission(f, theta, thickness_m);
+      };
+      auto reflection_at_hit = [&]() {
+        return as.kind != AssemblyKind::kSolid ? stack_at_hit().r : reflection(f, theta);
+      };
       if (nd.n_trans < max_t && transmissible[f] != 0 && shell && cos_i > 1e-3) {
         // A shell's skin, entered or left: one transmission, going on from the hit point.
-        const double loss = nd.loss_db + loss_of(power_bound(transmission(f, theta, 0.0)));
+        const double loss = nd.loss_db + loss_of(power_bound(transmission_at_hit(0.0)));
         if (snr_bound(trav, loss) >= keep) {
           RayNode c = nd;
           c.o = p;
@@ -561,7 +581,7 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
         const RawHit x = raw_intersect(rtc, p, nd.d, kSegEps, kMaxSlab / cos_i + kSegEps);
         ++rays;
         if (x.hit && faces[face_of(x.prim)].normal.dot(pf.normal) < -0.999) {
-          const double loss = nd.loss_db + loss_of(power_bound(transmission(f, theta, x.t * cos_i)));
+          const double loss = nd.loss_db + loss_of(power_bound(transmission_at_hit(x.t * cos_i)));
           if (snr_bound(trav + x.t, loss) >= keep) {
             RayNode c = nd;
             c.o = p + x.t * nd.d;
@@ -575,7 +595,7 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
         }
       }
       if (nd.n_refl < config.max_depth) {
-        const double loss = nd.loss_db + loss_of(power_bound(reflection(f, theta)));
+        const double loss = nd.loss_db + loss_of(power_bound(reflection_at_hit()));
         if (snr_bound(trav, loss) >= keep) {
           RayNode c = nd;
           c.o = p;
@@ -1090,8 +1110,12 @@ std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const Gr
     SeqKey* kb = keys.data() + offset[lin];
     SeqKey* ke = keys.data() + offset[lin + 1];
     std::sort(kb, ke);
+    // Paths gather in a per-thread buffer: one allocation of the exact size per cell.
+    thread_local std::vector<TracedPath> cell_paths;
+    cell_paths.clear();
     im.trace_cell(tx, Vec3(c.x(), c.y(), rx_z), kb, static_cast<std::size_t>(ke - kb), vis,
-                  refl_edges, result[lin], checks[j]);
+                  refl_edges, cell_paths, checks[j]);
+    result[lin].assign(cell_paths.begin(), cell_paths.end());
     if (progress != nullptr) progress->tick();
   }, 16);
   if (counters != nullptr) {

@@ -67,6 +67,11 @@ struct TeTm {
   Complex tm{0.0, 0.0};
 };
 
+/// fresnel_te and fresnel_tm together (bit for bit the same values, their shared terms once).
+TeTm fresnel_coefficients(Complex eta, double theta);
+/// slab_transmission of both polarisations (bit for bit the same values, shared terms once).
+TeTm slab_transmission_coefficients(Complex eta, double theta, double thickness_m, double frequency_hz);
+
 /// Reflection and transmission of a stack.
 struct StackCoefficients {
   TeTm r;  ///< reflection, same sign convention as fresnel_te / fresnel_tm
@@ -85,6 +90,8 @@ struct StackCoefficients {
 ///       * e^{+j k0 cos t sum d_i}.
 /// One layer gives slab_reflection / slab_transmission; an all-air stack R = 0, T = 1.
 StackCoefficients stack_coefficients(std::span<const Layer> layers, double theta, double frequency_hz);
+/// stack_coefficients(...).r alone, bit for bit, without the transmission's terms.
+TeTm stack_reflection(std::span<const Layer> layers, double theta, double frequency_hz);
 
 /// How a Material's boxes interact with a ray (include/wdt/scene/material.hpp):
 enum class AssemblyKind : std::uint8_t {
