@@ -1,7 +1,8 @@
 // rf micro-benchmarks, one run: raw Embree rtcIntersect1 rays/s on a scene, the tracer's
 // rays/s (Embree queries issued while tracing a full field / wall time of that field), and the
-// time per full field (the defaults: depth 3, diffraction, 3 transmissions, 50k SBR rays). The scene is maps/P.yaml when
-// present (WDT_RF_BENCH_MAP overrides), else a generated 4 x 4 room box floor (24 x 24 m).
+// time per full field (the defaults: depth 3, diffraction, 3 transmissions, 50k SBR rays). The
+// scene is maps/P.yaml when present (WDT_RF_BENCH_MAP overrides), else a generated 4 x 4 room
+// box floor (24 x 24 m).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>

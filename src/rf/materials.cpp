@@ -257,8 +257,8 @@ Vec3c transmit_field(const Vec3c& e_in, const Vec3& k, const Vec3& n, const TeTm
 
 Vec3c transmit_field(const Vec3c& e_in, const Vec3& k, const Vec3& n, Complex eta,
                      double thickness_m, double frequency_hz) {
-  return transmit_field(e_in, k, n,
-                        slab_transmission_coefficients(eta, incidence_angle(k, n), thickness_m, frequency_hz));
+  return transmit_field(
+      e_in, k, n, slab_transmission_coefficients(eta, incidence_angle(k, n), thickness_m, frequency_hz));
 }
 
 double vertical_reflection_loss_db(const Vec3& k_in, const Vec3& n, Complex eta) {
