@@ -78,6 +78,9 @@ struct NavCommand {
   static NavCommand toward(double relative_heading) { return {Kind::kHeading, Action::kForward, relative_heading}; }
 };
 
+/// What a navigator is doing with its last command (for episode anatomy and telemetry).
+enum class NavMode : std::uint8_t { kPolicy = 0, kFollowAoa, kExplore, kEscape, kApproach, kTrack, kLookAround };
+
 /// What every navigator may know at an episode's start: the episode's seed (for its own random
 /// choices). Nothing of the true state.
 struct TaskContext {
@@ -95,6 +98,7 @@ class Navigator {
   virtual void reset(const TaskContext& context, RobotView& view) = 0;
   /// Next command. Called until the episode ends.
   virtual NavCommand act(RobotView& view) = 0;
+  virtual NavMode mode() const { return NavMode::kPolicy; }
 };
 
 }  // namespace wdt
