@@ -8,6 +8,11 @@
 
 namespace wdt {
 
+namespace {
+constexpr double kPathTolerance = 0.12;  ///< m, lateral miss allowed at an intermediate path point
+constexpr double kGoalMargin = 0.15;     ///< m, kept inside the success radius when aiming at the target
+}  // namespace
+
 void OracleNavigator::reset(const TaskContext& /*context*/, RobotView& /*view*/) {
   const World& w = truth_.world();
   const FloorPlan& plan = *truth_.task().plan;
@@ -47,7 +52,7 @@ NavCommand OracleNavigator::act(RobotView& /*view*/) {
     if (near && safe) return NavCommand::primitive(plan_[next_++]);
     on_plan_ = false;  // noise moved the robot off the exact plan: track it from here on
   }
-  // Nearest path point at or after the last one (monotone progress), then ~0.5 m beyond it.
+  // Nearest path point at or after the last one (monotone progress).
   double best = std::numeric_limits<double>::infinity();
   std::size_t nearest = progress_;
   for (std::size_t i = progress_; i < path_.size() && i < progress_ + 16; ++i) {
@@ -59,24 +64,34 @@ NavCommand OracleNavigator::act(RobotView& /*view*/) {
   }
   progress_ = nearest;
   const FloorGrid& grid = truth_.task().plan->grid;
-  std::size_t aim_i = std::min(path_.size() - 1, nearest + 2);
-  // Prefer the farthest of the next few points still in straight, collision-free reach.
-  for (std::size_t i = std::min(path_.size() - 1, nearest + 12); i > nearest + 2; --i) {
-    if (grid.segment_free(p.position(), path_[i])) {
-      aim_i = i;
-      break;
+  const Vec2 target = truth_.task().target().position;
+  // Aim as far ahead as a straight, collision-free line reaches: the target itself if it can, else
+  // the farthest path point (a far aim point makes a heading error cost little lateral miss).
+  Vec2 aim = path_[std::min(path_.size() - 1, nearest + 2)];
+  double tolerance = kPathTolerance;
+  if (grid.segment_free(p.position(), target)) {
+    aim = target;
+    tolerance = std::max(0.0, w.config().success_radius - kGoalMargin);
+  } else {
+    for (std::size_t i = path_.size() - 1; i > nearest + 2; --i) {
+      if (grid.segment_free(p.position(), path_[i])) {
+        aim = path_[i];
+        break;
+      }
     }
   }
-  Vec2 aim = path_[aim_i];
-  if ((aim - p.position()).norm() < 0.05) aim = truth_.task().target().position;
+  const double dist = (aim - p.position()).norm();
   const double err = angle_diff(std::atan2(aim.y() - p.y, aim.x() - p.x), p.phi);
   const double half_turn = 0.5 * w.config().steps.turn;
+  // A heading error costs nothing while going straight on still passes within `tolerance` of the
+  // aim point: a correction is a whole action, taken only when the miss would exceed it.
+  const bool straight_is_fine = std::abs(err) < 0.5 * kPi && dist * std::abs(std::sin(err)) <= tolerance;
   // Hysteresis: reversing the last turn needs a full turn step of error, or heading noise makes
   // the robot rock left-right around the +-5 deg band.
   const double left_band = w.last_action() == static_cast<int>(Action::kRight) ? w.config().steps.turn : half_turn;
   const double right_band = w.last_action() == static_cast<int>(Action::kLeft) ? w.config().steps.turn : half_turn;
-  if (err > left_band) return NavCommand::primitive(Action::kLeft);
-  if (err < -right_band) return NavCommand::primitive(Action::kRight);
+  if (!straight_is_fine && err > left_band) return NavCommand::primitive(Action::kLeft);
+  if (!straight_is_fine && err < -right_band) return NavCommand::primitive(Action::kRight);
   if (grid.segment_free(p.position(), apply_action(p, Action::kForward, w.config().steps).position())) {
     blocked_ = 0;
     return NavCommand::primitive(Action::kForward);

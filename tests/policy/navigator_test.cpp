@@ -43,6 +43,9 @@ std::unique_ptr<Navigator> make_oracle(const GroundTruth& truth) {
   return std::make_unique<OracleNavigator>(truth);
 }
 
+/// Mean NPL bound of the noisy oracle on the fixture room (Oracle.NoisyNplStaysNearTheOptimum).
+constexpr double kOracleNoisyNplBound = 1.10;
+
 float in_prev_heading(VecEnv& env) { return env.prev()[obs::kPrevHeading]; }
 
 SimConfig noise_free() {
@@ -82,6 +85,12 @@ TEST(Oracle, NoiseFreeTakesTheFewestActions) {
                                        SimConfig{}.steps);
     ASSERT_TRUE(fewest);
     EXPECT_EQ(w->steps(), fewest->count);
+    // Exactly the plan: its noise-free replay ends where the robot did, bit for bit.
+    Pose2 end = room().plan->spec.start;
+    for (Action a : fewest->actions) end = apply_action(end, a, SimConfig{}.steps);
+    EXPECT_EQ(w->true_pose().x, end.x);
+    EXPECT_EQ(w->true_pose().y, end.y);
+    EXPECT_EQ(w->true_pose().phi, end.phi);
   }
 }
 
@@ -91,6 +100,35 @@ TEST(Oracle, SucceedsWithNoise) {
     EXPECT_TRUE(w->success()) << "seed " << seed;
     EXPECT_LT(w->steps(), 80);
   }
+}
+
+// With the default actuation noise (1.5 deg heading per action, 2.5 / 1.5 cm forward / lateral)
+// the careful tracker stays close to the noise-free optimum on the fixture room: mean NPL over
+// 40 fixed episodes (both targets, seeds 0..19) at most 1.10. Measured: 1.01 with the tracker of
+// docs/planning.md "Oracle"; the earlier one (aim 0.5 m ahead, turn on every 5 deg of error) took
+// 1.24 on the same episodes, so the bound fails for it. A heading random walk of 1.5 deg per
+// action crosses the 5 deg half-turn band about every 11 actions: correcting each crossing costs
+// ~9 %, correcting only errors that would miss the aim point by more than its tolerance costs
+// almost nothing on short, open paths; 1.10 leaves room for seed-to-seed spread.
+TEST(Oracle, NoisyNplStaysNearTheOptimum) {
+  double sum = 0.0;
+  int n = 0;
+  for (int t = 0; t < 2; ++t) {
+    const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start,
+                                       room().plan->spec.targets[static_cast<std::size_t>(t)].position,
+                                       SimConfig{}.steps);
+    ASSERT_TRUE(fewest);
+    for (std::uint64_t seed = 0; seed < 20; ++seed) {
+      const auto w = run(make_oracle, false, t, SimConfig{}, seed);
+      ASSERT_TRUE(w->success()) << "target " << t << " seed " << seed;
+      sum += static_cast<double>(w->steps()) / fewest->count;
+      ++n;
+    }
+  }
+  const double npl = sum / n;
+  RecordProperty("oracle_noisy_npl", std::to_string(npl));
+  EXPECT_LE(npl, kOracleNoisyNplBound) << "mean NPL " << npl;
+  EXPECT_GE(npl, 1.0);
 }
 
 TEST(Learned, ConstantPolicyPicksItsBinAndResetsState) {
@@ -229,6 +267,71 @@ TEST(Wan, ExploresWhenItBelievesNlos2) {
   const auto w = run(make, WanNavigator::kNeedsMap, 0, cfg);
   EXPECT_GT(w->steps(), 0);
   EXPECT_THROW(load_link_state_classifier(kPolicyData / "const_heading.wdtm"), Error);
+}
+
+/// Two 4 x 3 m rooms side by side (x 0..4 and 4.1..8.1), joined by a 1 m door in the wall at
+/// x = 4..4.1 (y 1.0..2.0). Start in the left room's lower-left corner facing north; the target
+/// stands in the right room's lower-right corner, out of the start's line of sight.
+std::shared_ptr<FloorPlan> two_rooms() {
+  TriangleMesh mesh;
+  mesh.add_box(Vec3(-0.2, -0.2, -0.1), Vec3(8.3, 3.3, 0.0), Material::kConcrete);
+  mesh.add_box(Vec3(-0.2, -0.2, 2.5), Vec3(8.3, 3.3, 2.6), Material::kCeilingBoard);
+  mesh.add_box(Vec3(-0.2, -0.2, 0.0), Vec3(0.07, 3.3, 2.5), Material::kPlasterboard);
+  mesh.add_box(Vec3(8.07, -0.2, 0.0), Vec3(8.3, 3.3, 2.5), Material::kPlasterboard);
+  mesh.add_box(Vec3(0.07, -0.2, 0.0), Vec3(8.07, 0.07, 2.5), Material::kBrick);
+  mesh.add_box(Vec3(0.07, 3.07, 0.0), Vec3(8.07, 3.3, 2.5), Material::kBrick);
+  mesh.add_box(Vec3(3.98, 0.07, 0.0), Vec3(4.12, 1.0, 2.5), Material::kDrywallPartition);
+  mesh.add_box(Vec3(3.98, 2.0, 0.0), Vec3(4.12, 3.07, 2.5), Material::kDrywallPartition);
+  auto plan = std::make_shared<FloorPlan>();
+  plan->spec.name = "two_rooms";
+  plan->spec.start = Pose2{0.6, 0.6, kPi / 2};
+  plan->spec.targets.push_back(Target{1, Vec2(7.5, 0.5), TargetCategory::kNlos1});
+  plan->scene = Scene(std::move(mesh));
+  plan->grid = FloorGrid::build(plan->scene, plan->spec.grid);
+  plan->reachable = plan->grid.reachable_from(plan->grid.spec().cell_of(plan->spec.start.position()));
+  return plan;
+}
+
+TEST(Vslam, FindsAndReachesATargetInTheNextRoom) {
+  const auto plan = two_rooms();
+  const Vec2 target = plan->spec.targets[0].position;
+  ASSERT_FALSE(plan->grid.segment_free(plan->spec.start.position(), target));  // not in view at the start
+  auto field = std::make_shared<WirelessField>();  // V-SLAM takes no wireless input: an untraced field
+  field->set_spec(plan->grid.spec());
+  field->channels().assign(plan->grid.spec().size(), Channel{});
+  field->traced().assign(plan->grid.spec().size(), 0);
+  field->ascent().assign(plan->grid.spec().size(), 0.0f);
+  const auto fewest = fewest_actions(plan->grid, plan->spec.start, target, SimConfig{}.steps);
+  ASSERT_TRUE(fewest);
+  for (const bool noisy : {false, true}) {
+    SimConfig cfg = noisy ? SimConfig{} : noise_free();
+    cfg.mapping = true;
+    cfg.horizon = 600;
+    World world(cfg);
+    const Task task{plan, field, 0, 7};
+    world.reset(task);
+    VslamNavigator nav;
+    RobotView view(world);
+    nav.reset(TaskContext{task.seed}, view);
+    bool saw = false;
+    while (!world.done()) {
+      const NavCommand c = nav.act(view);
+      saw = saw || nav.target_estimate().has_value();
+      world.step(c.action);
+    }
+    EXPECT_TRUE(world.success()) << (noisy ? "noisy" : "noise-free");
+    EXPECT_TRUE(saw);
+    // Noise-free it explores (look-around, the door) and then walks straight there: a few times
+    // the optimum. With noise, odometry drift makes the estimate and the map disagree: success
+    // within the horizon is what is asserted.
+    if (!noisy) {
+      EXPECT_LT(world.steps(), 4 * fewest->count);
+    }
+    // Looks are rationed: far fewer frames than actions.
+    EXPECT_LT(nav.camera_frames(), world.steps() / 2);
+    EXPECT_EQ(nav.camera_frames(), view.camera_frames());
+    EXPECT_EQ(nav.mode(), NavMode::kApproach);
+  }
 }
 
 TEST(Vslam, SeesTheTargetAndGoesThere) {
