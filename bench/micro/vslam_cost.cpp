@@ -83,9 +83,9 @@ int main(int argc, char** argv) {
             npl[k] += static_cast<double>(e.actions) / std::max(1, e.fewest_actions);
           }
         }
-        std::printf("%s: %zu episodes, %.2f camera frames per episode, %.3f s CPU per episode (run %.1f s)\n",
+        std::printf("%s: %zu episodes, %.2f camera frames per episode, %.3f s per episode (one thread; run %.1f s CPU)\n",
                     name.c_str(), r.records.size(), static_cast<double>(frames) / static_cast<double>(std::max<std::size_t>(1, r.records.size())),
-                    (cpu - r.prepare_seconds) / static_cast<double>(std::max<std::size_t>(1, r.records.size())), cpu);
+                    r.run_seconds / static_cast<double>(std::max<std::size_t>(1, r.records.size())), cpu);
         const char* cat[3] = {"LOS", "1-NLOS", "2+-NLOS"};
         for (std::size_t k = 0; k < 3; ++k)
           std::printf("  %-8s n %4d success %.3f NPL(successes, actions/fewest) %.3f actions/ep %.1f wall s/ep %.4f\n",
