@@ -44,6 +44,9 @@ std::unique_ptr<Navigator> make_oracle(const GroundTruth& truth) {
   return std::make_unique<OracleNavigator>(truth);
 }
 
+/// Mean NPL bound of the noisy oracle on the fixture room (Oracle.NoisyNplStaysNearTheOptimum).
+constexpr double kOracleNoisyNplBound = 1.10;
+
 float in_prev_heading(VecEnv& env) { return env.prev()[obs::kPrevHeading]; }
 
 SimConfig noise_free() {
@@ -83,6 +86,12 @@ TEST(Oracle, NoiseFreeTakesTheFewestActions) {
                                        SimConfig{}.steps);
     ASSERT_TRUE(fewest);
     EXPECT_EQ(w->steps(), fewest->count);
+    // Exactly the plan: its noise-free replay ends where the robot did, bit for bit.
+    Pose2 end = room().plan->spec.start;
+    for (Action a : fewest->actions) end = apply_action(end, a, SimConfig{}.steps);
+    EXPECT_EQ(w->true_pose().x, end.x);
+    EXPECT_EQ(w->true_pose().y, end.y);
+    EXPECT_EQ(w->true_pose().phi, end.phi);
   }
 }
 
@@ -92,6 +101,32 @@ TEST(Oracle, SucceedsWithNoise) {
     EXPECT_TRUE(w->success()) << "seed " << seed;
     EXPECT_LT(w->steps(), 80);
   }
+}
+
+// With the default actuation noise (1.5 deg heading per action, 2.5 / 1.5 cm forward / lateral)
+// the careful tracker stays close to the noise-free optimum on the fixture room: mean NPL over
+// 40 fixed episodes (both targets, seeds 0..19) at most 1.10. Measured: 1.01 with the tracker of
+// docs/planning.md "Oracle"; the earlier one (aim 0.5 m ahead, turn on every 5 deg of error) took
+// 1.24 on the same episodes, so the bound fails for it.
+TEST(Oracle, NoisyNplStaysNearTheOptimum) {
+  double sum = 0.0;
+  int n = 0;
+  for (int t = 0; t < 2; ++t) {
+    const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start,
+                                       room().plan->spec.targets[static_cast<std::size_t>(t)].position,
+                                       SimConfig{}.steps);
+    ASSERT_TRUE(fewest);
+    for (std::uint64_t seed = 0; seed < 20; ++seed) {
+      const auto w = run(make_oracle, false, t, SimConfig{}, seed);
+      ASSERT_TRUE(w->success()) << "target " << t << " seed " << seed;
+      sum += static_cast<double>(w->steps()) / fewest->count;
+      ++n;
+    }
+  }
+  const double npl = sum / n;
+  RecordProperty("oracle_noisy_npl", std::to_string(npl));
+  EXPECT_LE(npl, kOracleNoisyNplBound) << "mean NPL " << npl;
+  EXPECT_GE(npl, 1.0);
 }
 
 TEST(Learned, ConstantPolicyPicksItsBinAndResetsState) {
