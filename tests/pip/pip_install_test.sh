@@ -47,7 +47,7 @@ t2=$(date +%s.%N)
 printf 'pip install .: %.1f s with a fresh build folder, %.1f s again (launcher: %s)\n' \
   "$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)" "${CMAKE_CXX_COMPILER_LAUNCHER:-none}"
 
-for f in wdt/__init__.py wdt/env.py; do [[ -f $site/$f ]] || fail "$f is not installed"; done
+for f in wdt/__init__.py wdt/gym.py; do [[ -f $site/$f ]] || fail "$f is not installed"; done
 ls "$site"/wdt/_native*.so >/dev/null 2>&1 || fail "the native module wdt/_native*.so is not installed"
 "$venv/bin/python" -m pip show wdt >"$work/show.txt" 2>&1 || fail "pip show wdt: $(cat "$work/show.txt")"
 grep -q "^Location: $site" "$work/show.txt" || fail "wdt is not installed in the fresh venv: $(cat "$work/show.txt")"
