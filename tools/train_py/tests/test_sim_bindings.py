@@ -36,7 +36,11 @@ def test_shapes_dtypes_and_views(room):
     assert env.pose.shape == (4, 3) and env.prev.shape == (4, 2)
     assert env.reward.shape == (4, len(wdt.REWARD_COLUMNS)) and env.reward.dtype == np.float32
     assert env.done.dtype == np.uint8 and env.episode_steps.dtype == np.int32
-    assert env.map_size == 0
+    assert wdt.SimConfig().mapping  # mapping is on by default (docs/simulator.md): the 2 x M x M map
+    assert env.map_size == 96
+    off = wdt.SimConfig()
+    off.mapping = False
+    assert wdt.VecEnv([wdt.Task(plan, field, 0)], 1, off, seed=3).map_size == 0
     view = env.pose
     assert not view.flags.owndata  # a view over the C++ buffer
     env.step(np.zeros(4, dtype=np.int32))
