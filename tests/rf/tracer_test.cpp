@@ -468,12 +468,16 @@ TEST(Transmission, TwoWallsTwoPenetrations) {
   EXPECT_EQ(find_kinds(one, {Interaction::kTransmission, Interaction::kTransmission}), nullptr);
 }
 
-TEST(Transmission, PenetrationThenReflection) {
-  // Metal mirror y in [4, 4.2]; plasterboard wall x in [3, 3.1] for y < 3.9.
+/// Metal mirror y in [4, 4.2]; plasterboard wall x in [3, 3.1] for y < 3.9.
+Scene mirror_behind_a_wall() {
   TriangleMesh mesh;
   mesh.add_box(Vec3(-10, 4, -5), Vec3(20, 4.2, 8), Material::kMetal);
   mesh.add_box(Vec3(3, -20, -5), Vec3(3.1, 3.9, 8), Material::kPlasterboard);
-  const Scene scene(std::move(mesh));
+  return Scene(std::move(mesh));
+}
+
+TEST(Transmission, PenetrationThenReflection) {
+  const Scene scene = mirror_behind_a_wall();
   TracerConfig cfg;
   cfg.diffraction = false;
   const Vec3 tx(0, 0, 1.5), rx(7, 0, 1.5);
@@ -499,10 +503,7 @@ TEST(Transmission, PenetrationThenReflection) {
 
 TEST(Channel, PathsRecordTheirKinds) {
   // Same scene as PenetrationThenReflection: the channel keeps, per path, what it went through.
-  TriangleMesh mesh;
-  mesh.add_box(Vec3(-10, 4, -5), Vec3(20, 4.2, 8), Material::kMetal);
-  mesh.add_box(Vec3(3, -20, -5), Vec3(3.1, 3.9, 8), Material::kPlasterboard);
-  const Scene scene(std::move(mesh));
+  const Scene scene = mirror_behind_a_wall();
   TracerConfig cfg;
   cfg.diffraction = false;
   cfg.radio.detection_snr_db = -200.0;  // keep every path, however weak
