@@ -4,6 +4,7 @@ import pathlib
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
+ROOM = ROOT / "tests" / "data" / "scene" / "room.yaml"
 
 
 def _stray_fields():
@@ -18,3 +19,13 @@ def no_fields_left_in_the_work_tree():
     yield
     left = sorted(str(p) for p in _stray_fields() - before)
     assert not left, f"the test wrote traced fields outside tmp_path: {left}"
+
+
+@pytest.fixture(scope="module")
+def room(tmp_path_factory):
+    """The test room and its target-1 field, traced cheaply into tmp_path (not into the cwd)."""
+    wdt = pytest.importorskip("wdt")
+    plan = wdt.load_floor_plan(str(ROOM))
+    cache = str(tmp_path_factory.mktemp("fields"))
+    field = wdt.load_or_trace_field(plan, 0, cache, rays=20000, max_depth=2, threads=1)
+    return plan, field

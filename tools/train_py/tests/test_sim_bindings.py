@@ -13,13 +13,6 @@ ROOT = pathlib.Path(__file__).resolve().parents[3]
 ROOM = ROOT / "tests" / "data" / "scene" / "room.yaml"
 
 
-@pytest.fixture(scope="module")
-def room(tmp_path_factory):
-    plan = wdt.load_floor_plan(str(ROOM))
-    cache = str(tmp_path_factory.mktemp("fields"))  # the traced field goes here, not into the cwd
-    field = wdt.load_or_trace_field(plan, 0, cache, rays=20000, max_depth=2, threads=1)
-    return plan, field
-
 
 def noiseless():
     c = wdt.SimConfig()
