@@ -55,6 +55,54 @@ std::vector<FrontierCluster> frontiers(const MapView& map, double obstacle_thres
   return out;
 }
 
+std::vector<double> explored_path_lengths(const MapView& map, const Vec2& from, double inflation_radius,
+                                          double obstacle_threshold) {
+  const GridSpec& s = map.spec;
+  std::vector<double> dist(s.size(), std::numeric_limits<double>::infinity());
+  if (!s.contains(s.cell_of(from))) return dist;
+  const auto offsets = detail::inflation_offsets(inflation_radius, s.cell);
+  std::vector<std::int8_t> ok(s.size(), -1);
+  auto passable = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= s.width || y >= s.height) return false;
+    const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(s.width) + static_cast<std::size_t>(x);
+    if (ok[i] < 0) {
+      bool good = map.is_explored(i);
+      for (const auto& [dx, dy] : offsets) {
+        if (!good) break;
+        const int a = x + dx, b = y + dy;
+        if (a >= 0 && b >= 0 && a < s.width && b < s.height && detail::map_obstacle(map, a, b, obstacle_threshold))
+          good = false;
+      }
+      ok[i] = good ? 1 : 0;
+    }
+    return ok[i] == 1;
+  };
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const std::size_t start = s.linear(s.cell_of(from));
+  dist[start] = 0.0;
+  open.push({0.0, start});
+  while (!open.empty()) {
+    const auto [d, i] = open.top();
+    open.pop();
+    if (d > dist[i]) continue;
+    const GridIndex g = s.unlinear(i);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || !passable(g.ix + dx, g.iy + dy)) continue;
+        if (dx != 0 && dy != 0 && (!passable(g.ix + dx, g.iy) || !passable(g.ix, g.iy + dy))) continue;
+        const std::size_t j = s.linear({g.ix + dx, g.iy + dy});
+        const double nd = d + s.cell * ((dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0);
+        if (nd < dist[j]) {
+          dist[j] = nd;
+          open.push({nd, j});
+        }
+      }
+    }
+  }
+  return dist;
+}
+
 std::optional<FrontierChoice> choose_frontier(const std::vector<FrontierCluster>& clusters,
                                               const Pose2& pose, const MapView& map,
                                               const FrontierChoiceOptions& options) {
@@ -64,49 +112,7 @@ std::optional<FrontierChoice> choose_frontier(const std::vector<FrontierCluster>
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<double> dist;
   if (options.metric == FrontierMetric::kPathCost && s.contains(s.cell_of(pos))) {
-    // Dijkstra from the robot's cell through explored cells clear of (inflated) obstacles.
-    const auto offsets = detail::inflation_offsets(options.inflation_radius, s.cell);
-    std::vector<std::int8_t> ok(s.size(), -1);
-    auto passable = [&](int x, int y) {
-      if (x < 0 || y < 0 || x >= s.width || y >= s.height) return false;
-      const std::size_t i = static_cast<std::size_t>(y * s.width + x);
-      if (ok[i] < 0) {
-        bool good = map.is_explored(i);
-        for (const auto& [dx, dy] : offsets) {
-          if (!good) break;
-          const int a = x + dx, b = y + dy;
-          if (a >= 0 && b >= 0 && a < s.width && b < s.height &&
-              detail::map_obstacle(map, a, b, options.obstacle_threshold))
-            good = false;
-        }
-        ok[i] = good ? 1 : 0;
-      }
-      return ok[i] == 1;
-    };
-    dist.assign(s.size(), kInf);
-    const GridIndex st = s.cell_of(pos);
-    using Entry = std::pair<double, std::size_t>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    dist[s.linear(st)] = 0.0;
-    open.push({0.0, s.linear(st)});
-    while (!open.empty()) {
-      const auto [d, i] = open.top();
-      open.pop();
-      if (d > dist[i]) continue;
-      const GridIndex g = s.unlinear(i);
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          if ((dx == 0 && dy == 0) || !passable(g.ix + dx, g.iy + dy)) continue;
-          if (dx != 0 && dy != 0 && (!passable(g.ix + dx, g.iy) || !passable(g.ix, g.iy + dy))) continue;
-          const std::size_t j = static_cast<std::size_t>((g.iy + dy) * s.width + g.ix + dx);
-          const double nd = d + s.cell * ((dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0);
-          if (nd < dist[j]) {
-            dist[j] = nd;
-            open.push({nd, j});
-          }
-        }
-      }
-    }
+    dist = explored_path_lengths(map, pos, options.inflation_radius, options.obstacle_threshold);
   }
   auto evaluate = [&](bool use_path, int min_size) {
     std::optional<FrontierChoice> best;

@@ -34,60 +34,13 @@ double visible_unknown_area(const MapView& map, const Vec2& p, double range, int
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Dijkstra path lengths (m) from the robot's cell through explored cells clear of inflated
-// obstacles, 8-connected without corner cutting (the frontier choice's metric).
-std::vector<double> path_lengths(const MapView& map, const Vec2& from, const GlobalGoalOptions& o) {
-  const GridSpec& s = map.spec;
-  std::vector<double> dist(s.size(), kInf);
-  if (!s.contains(s.cell_of(from))) return dist;
-  const auto offsets = detail::inflation_offsets(o.inflation_radius, s.cell);
-  std::vector<std::int8_t> ok(s.size(), -1);
-  auto passable = [&](int x, int y) {
-    if (x < 0 || y < 0 || x >= s.width || y >= s.height) return false;
-    const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(s.width) + static_cast<std::size_t>(x);
-    if (ok[i] < 0) {
-      bool good = map.is_explored(i);
-      for (const auto& [dx, dy] : offsets) {
-        if (!good) break;
-        const int a = x + dx, b = y + dy;
-        if (a >= 0 && b >= 0 && a < s.width && b < s.height && detail::map_obstacle(map, a, b, o.obstacle_threshold))
-          good = false;
-      }
-      ok[i] = good ? 1 : 0;
-    }
-    return ok[i] == 1;
-  };
-  using Entry = std::pair<double, std::size_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  const std::size_t start = s.linear(s.cell_of(from));
-  dist[start] = 0.0;
-  open.push({0.0, start});
-  while (!open.empty()) {
-    const auto [d, i] = open.top();
-    open.pop();
-    if (d > dist[i]) continue;
-    const GridIndex g = s.unlinear(i);
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if ((dx == 0 && dy == 0) || !passable(g.ix + dx, g.iy + dy)) continue;
-        if (dx != 0 && dy != 0 && (!passable(g.ix + dx, g.iy) || !passable(g.ix, g.iy + dy))) continue;
-        const std::size_t j = s.linear({g.ix + dx, g.iy + dy});
-        const double nd = d + s.cell * ((dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0);
-        if (nd < dist[j]) {
-          dist[j] = nd;
-          open.push({nd, j});
-        }
-      }
-    }
-  }
-  return dist;
-}
 }  // namespace
 
 std::vector<GlobalGoal> score_global_goals(const std::vector<FrontierCluster>& clusters, const Pose2& pose,
                                            const MapView& map, const GlobalGoalOptions& options) {
   const GridSpec& s = map.spec;
-  const std::vector<double> dist = path_lengths(map, pose.position(), options);
+  const std::vector<double> dist =
+      explored_path_lengths(map, pose.position(), options.inflation_radius, options.obstacle_threshold);
   bool any_large = false;
   for (const FrontierCluster& c : clusters) any_large = any_large || static_cast<int>(c.size()) >= options.min_size;
   std::vector<GlobalGoal> out(clusters.size());

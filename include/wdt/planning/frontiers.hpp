@@ -42,6 +42,12 @@ struct FrontierChoice {
 /// Picks the frontier to explore next from the robot's estimated pose (odometry frame). With
 /// kPathCost, clusters no explored path reaches are skipped; if none is reachable the choice falls
 /// back to kEuclidean. nullopt when there are no clusters.
+/// Dijkstra path lengths (m) from from's cell through explored cells clear of obstacles inflated by
+/// inflation_radius, 8-connected without corner cutting (the path metric of the frontier and
+/// global-goal choices); +inf where unreachable, everywhere if from is off the map.
+std::vector<double> explored_path_lengths(const MapView& map, const Vec2& from, double inflation_radius,
+                                          double obstacle_threshold);
+
 std::optional<FrontierChoice> choose_frontier(const std::vector<FrontierCluster>& clusters,
                                               const Pose2& pose, const MapView& map,
                                               const FrontierChoiceOptions& options = {});
