@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <string>
 
 #include "wdt/mapgen/generator.hpp"
 #include "wdt/mapgen/map_writer.hpp"
@@ -30,7 +31,10 @@ const std::vector<GeneratedMap>& catalog_maps() {
 /// The catalog maps written and loaded by the scene module (mesh -> Embree -> floor grid).
 const std::vector<FloorPlan>& catalog_plans() {
   static const std::vector<FloorPlan> plans = [] {
-    const fs::path dir = fs::path(WDT_BINARY_DIR) / "tests" / "mapgen_tmp" / "assemblies";
+    // ctest runs every test case as its own process, two at a time: each writes its own folder,
+    // or one process's remove_all deletes the maps the other is loading.
+    const fs::path dir = fs::path(WDT_BINARY_DIR) / "tests" / "mapgen_tmp" /
+                         ("assemblies_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     std::vector<FloorPlan> v;
