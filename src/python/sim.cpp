@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "python/registry.hpp"
 #include "wdt/core/error.hpp"
@@ -166,8 +167,10 @@ WDT_PY_PART(sim) {
          "interactions, reflections, transmissions, diffractions, sequence=[kind from the Tx ...])] strongest "
          "first, link_state, outage, total_snr_db, n_detected (all detected paths)");
 
-  m.def("load_or_trace_field", [](const FloorPlan& plan, int target_index, const std::filesystem::path& cache_dir,
-                                  int rays, int max_depth, bool diffraction, std::size_t threads) {
+  // The cache folder is optional (None: no cache). A default of path() would reach Python as
+  // PosixPath('.') and come back as ".", caching into the working directory.
+  m.def("load_or_trace_field", [](const FloorPlan& plan, int target_index,
+                                  const std::optional<std::filesystem::path>& cache_dir, int rays, int max_depth, bool diffraction, std::size_t threads) {
     if (target_index < 0 || static_cast<std::size_t>(target_index) >= plan.spec.targets.size())
       throw Error(plan.spec.file.string(), "target_index", "out of range");
     TracerConfig cfg;
@@ -177,12 +180,14 @@ WDT_PY_PART(sim) {
     cfg.validate();
     ThreadPool pool(threads);
     return std::make_shared<WirelessField>(wdt::load_or_trace_field(
-        plan, plan.spec.targets[static_cast<std::size_t>(target_index)].position, cfg, cache_dir, pool));
-  }, py::arg("plan"), py::arg("target_index"), py::arg("cache_dir") = std::filesystem::path(),
+        plan, plan.spec.targets[static_cast<std::size_t>(target_index)].position, cfg,
+        cache_dir.value_or(std::filesystem::path()), pool));
+  }, py::arg("plan"), py::arg("target_index"), py::arg("cache_dir") = py::none(),
      py::arg("rays") = TracerConfig{}.rays, py::arg("max_depth") = TracerConfig{}.max_depth,
      py::arg("diffraction") = TracerConfig{}.diffraction, py::arg("threads") = 0,
      py::call_guard<py::gil_scoped_release>(),
-     "The field of a plan's target (0-based index): from the cache folder when valid, else traced.");
+     "The field of a plan's target (0-based index): from the cache folder when valid, else traced "
+     "(cache_dir None: traced, nothing written).");
 
   py::class_<MotionNoise>(m, "MotionNoise", "Gaussian sigmas of one action: forward m, lateral m, heading rad.")
       .def(py::init<>())

@@ -127,3 +127,16 @@ def test_wrapper_decision_steps_mapping_and_image(room, tmp_path):
     poses = np.array([plan.start, env.env.true_pose(0)], dtype=np.float64)
     wdt.write_episode_image(str(out), plan, field, 0, [(poses, (0, 128, 0), "true")])
     assert out.read_bytes()[1:4] == b"PNG"
+
+
+def test_field_without_a_cache_folder_writes_nothing(tmp_path, monkeypatch):
+    """cache_dir defaults to None: the field is traced and no file appears in the working directory
+    (a default of path() once reached Python as '.' and cached there)."""
+    plan = wdt.load_floor_plan(str(ROOM))
+    monkeypatch.chdir(tmp_path)
+    field = wdt.load_or_trace_field(plan, 0, rays=20000, max_depth=2, threads=1)
+    assert field is not None
+    assert list(tmp_path.iterdir()) == []
+    cache = tmp_path / "cache"
+    wdt.load_or_trace_field(plan, 0, cache, rays=20000, max_depth=2, threads=1)
+    assert len(list(cache.glob("field_*.wdtf"))) == 1
