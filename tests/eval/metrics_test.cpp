@@ -5,20 +5,13 @@
 
 #include "wdt/core/file_io.hpp"
 #include "wdt/eval/metrics.hpp"
+#include "eval/records_fixture.hpp"
 #include "wdt/eval/report.hpp"
 
 namespace wdt {
 namespace {
 
-EpisodeRecord ep(const std::string& method, int target, int seed, int cat, bool success, int actions, int fewest) {
-  EpisodeRecord r;
-  r.key = {method, "P", target, seed};
-  r.category = cat;
-  r.success = success;
-  r.actions = actions;
-  r.fewest_actions = fewest;
-  return r;
-}
+using test::episode;
 
 // Hand-computed episodes (docs/metrics.md):
 //  seed 0: LOS   success 12/10 -> NPL 1.2,  SPL 10/12
@@ -26,17 +19,17 @@ EpisodeRecord ep(const std::string& method, int target, int seed, int cat, bool 
 //  seed 1: LOS   success 10/10 -> NPL 1.0,  SPL 1
 //          1-NLOS success 50/40 -> NPL 1.25, SPL 0.8
 std::vector<EpisodeRecord> hand_made() {
-  return {ep("a", 1, 0, 0, true, 12, 10), ep("a", 4, 0, 1, false, 1000, 40), ep("a", 1, 1, 0, true, 10, 10),
-          ep("a", 4, 1, 1, true, 50, 40)};
+  return {episode("a", 1, 0, 0, true, 12, 10), episode("a", 4, 0, 1, false, 1000, 40), episode("a", 1, 1, 0, true, 10, 10),
+          episode("a", 4, 1, 1, true, 50, 40)};
 }
 
 TEST(Metrics, EpisodeTerms) {
-  EXPECT_DOUBLE_EQ(episode_npl(ep("a", 1, 0, 0, true, 12, 10)), 1.2);
-  EXPECT_DOUBLE_EQ(episode_spl(ep("a", 1, 0, 0, true, 12, 10)), 10.0 / 12.0);
-  EXPECT_DOUBLE_EQ(episode_spl(ep("a", 1, 0, 0, false, 12, 10)), 0.0);
+  EXPECT_DOUBLE_EQ(episode_npl(episode("a", 1, 0, 0, true, 12, 10)), 1.2);
+  EXPECT_DOUBLE_EQ(episode_spl(episode("a", 1, 0, 0, true, 12, 10)), 10.0 / 12.0);
+  EXPECT_DOUBLE_EQ(episode_spl(episode("a", 1, 0, 0, false, 12, 10)), 0.0);
   // Noise can make a path shorter than the noise-free optimum: SPL caps at 1, NPL may dip below 1.
-  EXPECT_DOUBLE_EQ(episode_spl(ep("a", 1, 0, 0, true, 9, 10)), 1.0);
-  EXPECT_DOUBLE_EQ(episode_npl(ep("a", 1, 0, 0, true, 9, 10)), 0.9);
+  EXPECT_DOUBLE_EQ(episode_spl(episode("a", 1, 0, 0, true, 9, 10)), 1.0);
+  EXPECT_DOUBLE_EQ(episode_npl(episode("a", 1, 0, 0, true, 9, 10)), 0.9);
 }
 
 TEST(Metrics, PerCategoryAndOverallByHand) {

@@ -6,21 +6,13 @@
 #include <cmath>
 
 #include "wdt/core/error.hpp"
+#include "eval/records_fixture.hpp"
 #include "wdt/eval/report.hpp"
 
 namespace wdt {
 namespace {
 
-EpisodeRecord ep(const std::string& method, int target, int seed, int cat, bool success, int actions,
-                 int fewest) {
-  EpisodeRecord r;
-  r.key = {method, "P", target, seed};
-  r.category = cat;
-  r.success = success;
-  r.actions = actions;
-  r.fewest_actions = fewest;
-  return r;
-}
+using test::episode;
 
 TEST(StudentT, QuantilesMatchTheTables) {
   // Two-sided 95 % (p = 0.975) and one-sided 95 % values from statistical tables.
@@ -52,9 +44,9 @@ TEST(PairedDifferences, DefaultPairs) {
 //                   seed 1: a only (not paired)
 TEST(PairedDifferences, ByHand) {
   const std::vector<EpisodeRecord> records = {
-      ep("a", 1, 0, 0, true, 12, 10),   ep("a", 1, 1, 0, true, 10, 10), ep("a", 1, 2, 0, false, 50, 10),
-      ep("a", 4, 0, 1, true, 50, 40),   ep("a", 4, 1, 1, true, 40, 40), ep("b", 1, 0, 0, true, 10, 10),
-      ep("b", 1, 1, 0, false, 100, 10), ep("b", 1, 2, 0, true, 20, 10), ep("b", 4, 0, 1, false, 200, 40)};
+      episode("a", 1, 0, 0, true, 12, 10),   episode("a", 1, 1, 0, true, 10, 10), episode("a", 1, 2, 0, false, 50, 10),
+      episode("a", 4, 0, 1, true, 50, 40),   episode("a", 4, 1, 1, true, 40, 40), episode("b", 1, 0, 0, true, 10, 10),
+      episode("b", 1, 1, 0, false, 100, 10), episode("b", 1, 2, 0, true, 20, 10), episode("b", 4, 0, 1, false, 200, 40)};
   const auto d = paired_differences(records, {{"a", "b"}});
   ASSERT_EQ(d.size(), 4u);  // LOS, 1-NLOS, 2+-NLOS, all
   const auto interval = [](std::vector<double> x, double t) {
@@ -102,8 +94,8 @@ TEST(PairedDifferences, ByHand) {
 
 TEST(PairedDifferences, Table5ShowsEveryCategoryWithItsInterval) {
   const std::vector<EpisodeRecord> records = {
-      ep("pirl", 1, 0, 0, true, 12, 10), ep("pirl", 1, 1, 0, true, 10, 10), ep("wan", 1, 0, 0, true, 10, 10),
-      ep("wan", 1, 1, 0, false, 100, 10)};
+      episode("pirl", 1, 0, 0, true, 12, 10), episode("pirl", 1, 1, 0, true, 10, 10), episode("wan", 1, 0, 0, true, 10, 10),
+      episode("wan", 1, 1, 0, false, 100, 10)};
   ReportInput in;
   in.records = records;
   in.methods = {"wan", "pirl"};

@@ -34,6 +34,16 @@ const Fixture& fixture() {
   return f;
 }
 
+/// The fixture's scene and grid as a floor plan (Tx 1.5 m, Rx 1.0 m above the floor).
+FloorPlan fixture_plan() {
+  FloorPlan plan;
+  plan.scene = fixture().scene;
+  plan.grid = fixture().grid;
+  plan.spec.tx_height = 1.5;
+  plan.spec.rx_height = 1.0;
+  return plan;
+}
+
 TracerConfig small_config() {
   TracerConfig c;
   c.rays = 20000;
@@ -126,12 +136,7 @@ TEST(Field, CacheRoundTripAndRejection) {
 }
 
 TEST(Field, LoadOrTraceUsesTheCache) {
-  const Fixture& f = fixture();
-  FloorPlan plan;
-  plan.scene = f.scene;
-  plan.grid = f.grid;
-  plan.spec.tx_height = 1.5;
-  plan.spec.rx_height = 1.0;
+  const FloorPlan plan = fixture_plan();
   ThreadPool pool(2);
   const fs::path dir = fs::path(WDT_BINARY_DIR) / "tests" / "rf_cache_test2";
   fs::remove_all(dir);
@@ -155,12 +160,7 @@ TEST(Field, LoadOrTraceUsesTheCache) {
 
 // A cache that cannot be written (a file given as the folder) warns and returns the traced field.
 TEST(Field, UnwritableCacheStillGivesTheField) {
-  const Fixture& f = fixture();
-  FloorPlan plan;
-  plan.scene = f.scene;
-  plan.grid = f.grid;
-  plan.spec.tx_height = 1.5;
-  plan.spec.rx_height = 1.0;
+  const FloorPlan plan = fixture_plan();
   ThreadPool pool(2);
   const fs::path not_a_folder = fs::path(WDT_BINARY_DIR) / "tests" / "rf_cache_is_a_file";
   fs::create_directories(not_a_folder.parent_path());
