@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "wdt/core/error.hpp"
 #include "wdt/policy/learned.hpp"
@@ -23,38 +25,15 @@ LinkStateClassifier load_link_state_classifier(const std::filesystem::path& file
 }
 
 namespace {
-// 1-NLOS subgoals along the AoA are not snapped aside: the AoA then points at a wall (a reflection)
-// and one exploration step serves better than a detour to a nearby free cell.
-LocalPlannerOptions subgoal_planner_options() {
-  LocalPlannerOptions o = navigator_planner_options();
-  o.goal_snap_radius = 0.0;
-  return o;
-}
+double deg(double d) { return d * kPi / 180.0; }
 }  // namespace
-
-// True when no map cell (0.25 m) that the segment from `from` along `heading` for `distance`
-// crosses is a seen obstacle (explored, obstacle probability > 0.5): the next forward move is free
-// as far as the robot has seen. (Inflating by the robot radius would close every doorway at this
-// cell size; the world's collisions and the planner's detour handle the rest.)
-bool segment_free(const MapView& map, const Vec2& from, double heading, double distance) {
-  const GridSpec& s = map.spec;
-  const Vec2 dir(std::cos(heading), std::sin(heading));
-  const int samples = static_cast<int>(std::ceil(distance / (0.25 * s.cell)));
-  for (int k = 1; k <= samples; ++k) {
-    const GridIndex c = s.cell_of(from + (distance * k / samples) * dir);
-    if (!s.contains(c)) continue;
-    const std::size_t i = s.linear(c);
-    if (map.is_explored(i) && map.obstacle[i] > 0.5f) return false;
-  }
-  return true;
-}
 
 WanNavigator::WanNavigator(std::shared_ptr<const LinkStateClassifier> classifier, WanOptions options)
     : classifier_(std::move(classifier)),
       options_(options),
       evaluator_(classifier_->model, 1),
       state_(*classifier_->model, 1),
-      subgoal_walker_(subgoal_planner_options()) {
+      explorer_(options.explore) {
   for (const NnOutput& o : classifier_->model->outputs()) outputs_.emplace_back(static_cast<std::size_t>(o.size));
   for (auto& o : outputs_) output_ptrs_.push_back(o.data());
 }
@@ -76,14 +55,19 @@ std::span<const float> WanNavigator::last_logits() const {
 }
 
 void WanNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
-  aoa_walker_.reset();
-  subgoal_walker_.reset();
+  detour_.reset();
   explorer_.reset(derive_seed({"wan-explore", static_cast<std::int64_t>(context.seed)}));
   visits_.clear();
   bumped_cells_.clear();
+  dead_ends_.clear();
+  followed_aod_.reset();
+  steer_dev_ = 0.0;
+  heading_error_ = 0.0;  // the odometry starts at the known start pose
+  heading_error_var_ = 0.0;
   escape_left_ = 0;
+  escapes_ = 0;
+  replans_ = 0;
   last_turn_ = 0;
-  los_streak_ = 0;
   following_ = false;
   have_mode_ = false;
   streak_ = 0;
@@ -92,69 +76,198 @@ void WanNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
   state_.reset();
 }
 
-std::optional<Action> WanNavigator::follow_subgoals(RobotView& view) {
-  const Pose2& p = view.estimated_pose();
-  const WirelessObservation& w = view.wireless();
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    // Re-aim only once the subgoal is reached (or blocked, or walked on too long): re-aiming on
-    // every measurement turns the robot back and forth on AoA noise.
-    if (!subgoal_walker_.has_goal() || subgoal_walker_.steps_on_goal() >= options_.max_steps_per_subgoal) {
-      // Within one turn step of straight ahead, keep the heading.
-      const double aoa = static_cast<double>(w.features[obs::kAoa]);  // the strongest path's
-      const double h = p.phi + (std::abs(aoa) <= view.config().steps.turn ? 0.0 : aoa);
-      subgoal_walker_.set_goal(
-          Vec2(p.x + options_.subgoal_distance * std::cos(h), p.y + options_.subgoal_distance * std::sin(h)));
-    }
-    if (auto a = subgoal_walker_.next(view)) return a;
-  }
-  return std::nullopt;  // the AoA points into something the map calls blocked
+bool WanNavigator::walkable(const MapView& map, const Pose2& pose, double aoa, double distance) const {
+  // The AoA is relative to the true heading; the estimated heading + AoA is the direction in the
+  // odometry frame the map is built in.
+  return free_line_length(map, bumped_cells_, pose.position(), pose.phi + aoa, distance) >= distance - 1e-9;
 }
 
-std::optional<Action> WanNavigator::follow_aoa(RobotView& view) {
+int WanNavigator::choose_path(RobotView& view, const MapView& map) {
   const Pose2& p = view.estimated_pose();
   const WirelessObservation& w = view.wireless();
-  const ActionSteps& steps = view.config().steps;
-  // A detour the local planner is walking (the way along the AoA was blocked) runs to its end.
-  if (aoa_walker_.has_goal() && aoa_walker_.steps_on_goal() < options_.max_steps_per_subgoal) {
-    if (auto a = aoa_walker_.next(view)) return a;
+  const double look = view.config().steps.forward + options_.clearance;
+  const auto aoa = [&](int i) { return static_cast<double>(w.features[static_cast<std::size_t>(obs::kAoa + i)]); };
+  const auto aod = [&](int i) { return static_cast<double>(w.features[static_cast<std::size_t>(obs::kAod + i)]); };
+  const auto snr = [&](int i) { return w.features[static_cast<std::size_t>(obs::kSnr + i)]; };
+  const double same = deg(options_.same_path_deg);
+  const auto dead = [&](int i) {
+    for (const auto& [d, until] : dead_ends_)
+      if (std::abs(angle_diff(aod(i), d)) < same) return true;
+    return false;
+  };
+  const auto acquirable = [&](int i) {
+    return w.mask[static_cast<std::size_t>(i)] > 0 && !dead(i) && walkable(map, p, aoa(i), options_.acquire_free);
+  };
+  // The path followed so far: the one whose AoD (a world direction at the Tx, steady while the
+  // robot walks) is nearest to it. Paths change rank on 1 dB of SNR noise; following the AoA of
+  // whichever is strongest would swing the robot between them.
+  int followed = -1;
+  if (followed_aod_) {
+    double best = same;
+    for (int i = 0; i < kMaxPaths; ++i) {
+      if (w.mask[static_cast<std::size_t>(i)] <= 0) continue;
+      const double d = std::abs(angle_diff(aod(i), *followed_aod_));
+      if (d < best) {
+        best = d;
+        followed = i;
+      }
+    }
   }
-  aoa_walker_.clear();
-  const MapView map = robot_map_view(view);
+  if (followed >= 0 && walkable(map, p, aoa(followed), look)) {
+    const bool stronger = followed != 0 && snr(0) > snr(followed) + static_cast<float>(options_.prefer_strongest_db);
+    if (!(stronger && acquirable(0))) return followed;
+  }
+  for (int i = 0; i < kMaxPaths; ++i)
+    if (acquirable(i)) return i;
+  return -1;
+}
+
+std::optional<double> WanNavigator::steer(const MapView& map, const Pose2& pose, double aoa, double max_dev,
+                                          double look) {
+  // The deviation kept so far needs only the next move free; a new one the longer acquire line,
+  // so that the robot does not swing back to the AoA the moment one step along it is free.
+  const double step = deg(10.0);
+  const int n = static_cast<int>(std::round(max_dev / step));
+  for (int m = 0; m <= n; ++m) {
+    // Of +-m steps, first the side steered to before, else the one nearer the current heading.
+    const double first = steer_dev_ != 0.0 ? (steer_dev_ > 0 ? 1.0 : -1.0) : (aoa > 0 ? -1.0 : 1.0);
+    for (const double sign : {first, -first}) {
+      const double dev = sign * m * step;
+      const bool kept = std::abs(dev - steer_dev_) < 0.5 * step;
+      if (walkable(map, pose, aoa + dev, kept ? look : options_.acquire_free)) {
+        steer_dev_ = dev;
+        return aoa + dev;
+      }
+      if (m == 0) break;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Action> WanNavigator::walk_heading(RobotView& view, const MapView& map, double aoa, double max_dev) {
+  const Pose2& p = view.estimated_pose();
+  const ActionSteps& steps = view.config().steps;
   const double look = steps.forward + options_.clearance;
-  // Along the strongest path's AoA ([5]). It is measured relative to the true heading; the
-  // estimated heading + AoA is the odometry-frame direction the robot believes it.
-  const double bearing = p.phi + static_cast<double>(w.features[obs::kAoa]);
-  const double err = angle_diff(bearing, p.phi);
-  // Turn while the bearing is more than 3/4 of a turn step off; reversing the last turn needs a
+  // Round what stands on the AoA line by the smallest deviation whose line is free, not by a
+  // planner detour whose 0.25 m cells cost turns.
+  const std::optional<double> heading = steer(map, p, aoa, max_dev, look);
+  if (!heading) return std::nullopt;
+  // Turn while the heading is more than 3/4 of a turn step off; reversing the last turn needs a
   // full step (AoA noise must not rock the robot left-right).
-  const bool reverse = last_turn_ != 0 && (err > 0) != (last_turn_ > 0);
-  if (std::abs(err) > (reverse ? 1.0 : 0.75) * steps.turn) {
-    last_turn_ = err > 0 ? 1 : -1;
-    return err > 0 ? Action::kLeft : Action::kRight;
+  const bool reverse = last_turn_ != 0 && (*heading > 0) != (last_turn_ > 0);
+  if (std::abs(*heading) > (reverse ? 1.0 : 0.75) * steps.turn) {
+    last_turn_ = *heading > 0 ? 1 : -1;
+    return *heading > 0 ? Action::kLeft : Action::kRight;
   }
   last_turn_ = 0;
-  const bool bumped = view.collided() && view.last_action() == static_cast<int>(Action::kForward);
-  const Vec2 ahead = p.position() + look * Vec2(std::cos(bearing), std::sin(bearing));
-  const GridIndex ahead_cell = map.spec.cell_of(ahead);
-  // A bump marks the cell ahead: what the depth fan does not show (glazing, low furniture) stays
-  // blocked for the straight walk, else the robot walks into it again after every detour.
-  if (bumped) bumped_cells_.insert({ahead_cell.ix, ahead_cell.iy});
-  if (!bumped && !bumped_cells_.contains({ahead_cell.ix, ahead_cell.iy}) &&
-      segment_free(map, p.position(), bearing, look))
-    return Action::kForward;
-  // Blocked straight ahead (a collision, or the map): the local planner finds the way round to a
-  // point along the bearing (snapped to a free cell near it).
-  // Blocked straight ahead (a collision, the map, or a cell bumped into before): the local planner
-  // finds the way round to a point along the bearing (snapped to a free cell near it).
-  aoa_walker_.set_goal(p.position() + options_.subgoal_distance * Vec2(std::cos(bearing), std::sin(bearing)));
-  if (auto a = aoa_walker_.next(view)) return a;
+  if (walkable(map, p, *heading, look)) return Action::kForward;
+  steer_dev_ = 0.0;
   return std::nullopt;
+}
+
+std::optional<Action> WanNavigator::approach(RobotView& view) {
+  const Pose2& p = view.estimated_pose();
+  const WirelessObservation& w = view.wireless();
+  const MapView map = robot_map_view(view);
+  const Vec2 target = direct_target(p, w, map.spec);
+  // A detour the planner walks keeps the robot for a while: swapping between it and the straight
+  // walk turns the robot back and forth.
+  if (detour_.has_goal() && detour_.steps_on_goal() < options_.max_detour_steps) {
+    if ((detour_.goal() - target).norm() > 0.5) detour_.set_goal(target);
+    if (auto a = detour_.next(view)) return a;
+  }
+  detour_.clear();
+  const double aod = static_cast<double>(w.features[obs::kAod]);
+  if (!followed_aod_ || std::abs(angle_diff(aod, *followed_aod_)) > deg(options_.same_path_deg)) steer_dev_ = 0.0;
+  followed_aod_ = aod;
+  if (auto a = walk_heading(view, map, w.features[obs::kAoa], deg(options_.direct_max_dev_deg))) return a;
+  // The line is blocked (furniture, or the wall the path crosses): the planner walks round to
+  // where the target is, through what the map has not seen yet if need be.
+  steer_dev_ = 0.0;
+  detour_.set_goal(target);
+  ++replans_;
+  return detour_.next(view);
+}
+
+std::optional<Action> WanNavigator::follow_paths(RobotView& view) {
+  const WirelessObservation& w = view.wireless();
+  const MapView map = robot_map_view(view);
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const int k = choose_path(view, map);
+    if (k < 0) break;
+    const double aoa = static_cast<double>(w.features[static_cast<std::size_t>(obs::kAoa + k)]);
+    const double aod = static_cast<double>(w.features[static_cast<std::size_t>(obs::kAod + k)]);
+    if (!followed_aod_ || std::abs(angle_diff(aod, *followed_aod_)) > deg(options_.same_path_deg)) steer_dev_ = 0.0;
+    followed_aod_ = aod;
+    if (auto a = walk_heading(view, map, aoa, deg(options_.follow_max_dev_deg))) return a;
+    // The followed path runs into a wall here: its reflection point. Exclude it for a while and
+    // re-acquire another (near the reflection point the Tx is often in sight).
+    dead_ends_.emplace_back(aod, view.steps() + options_.dead_end_steps);
+    followed_aod_.reset();
+  }
+  return std::nullopt;  // no path's AoA can be walked from here
+}
+
+bool WanNavigator::confirm_straight(const Pose2& p, const WirelessObservation& w) {
+  // A path that is no reflection (LOS, or through walls: a slab shifts a ray but keeps its
+  // direction) arrives from where it left the Tx: true heading + AoA = AoD + pi. With the
+  // estimated heading the residual is the odometry's heading error (a random walk of a couple of
+  // degrees per action), which a one-state Kalman filter tracks from the confirmed measurements.
+  // The strongest path is confirmed straight when its residual lies within 3 sigma of the tracked
+  // error; a reflection arrives elsewhere (only a grazing one would pass).
+  if (w.mask[0] <= 0) return false;
+  const double z = angle_diff(p.phi + w.features[obs::kAoa], w.features[obs::kAod] + kPi);
+  const double e = angle_diff(z, heading_error_);
+  const double s = heading_error_var_ + std::pow(deg(options_.los_residual_deg), 2);
+  if (e * e > 9.0 * s || std::abs(e) > deg(options_.los_check_deg)) return false;
+  const double k = heading_error_var_ / s;
+  heading_error_ = wrap_angle(heading_error_ + k * e);
+  heading_error_var_ *= 1.0 - k;
+  return true;
+}
+
+Vec2 WanNavigator::direct_target(const Pose2& p, const WirelessObservation& w, const GridSpec& spec) const {
+  // Free space loses 20 log10 d; walls crossed lose more, so the distance is an upper bound there.
+  double d = std::min(options_.direct_max_distance,
+                      std::pow(10.0, (options_.los_snr_at_1m_db - w.features[obs::kSnr]) / 20.0));
+  const double bearing = p.phi + static_cast<double>(w.features[obs::kAoa]);
+  const Vec2 dir(std::cos(bearing), std::sin(bearing));
+  // Inside the map (the planner calls a goal off it blocked).
+  while (d > 0.5 && !spec.contains(spec.cell_of(p.position() + d * dir))) d -= 0.25;
+  return p.position() + d * dir;
 }
 
 NavCommand WanNavigator::act(RobotView& view) {
   const Pose2& p = view.estimated_pose();
   const WirelessObservation& w = view.wireless();
   const int link_state = classify(w);  // every step, escape included: the classifier's history
+  // The odometry's heading error grows by the actuation and odometry noise of every action.
+  const double drift = std::hypot(view.config().actuation.heading, view.config().odometry.heading);
+  heading_error_var_ += drift * drift;
+  if (std::getenv("WAN_DEBUG"))
+    std::fprintf(stderr, "step %d ls %d geo %.1f fol %d aod %.2f\n", view.steps(), link_state,
+                 angle_diff(p.phi + w.features[obs::kAoa], w.features[obs::kAod] + kPi) * 180 / kPi, following_ ? 1 : 0,
+                 followed_aod_ ? *followed_aod_ : -9.0);
+  explorer_.observe(p.position(), w);
+  // A forward that bumped marks the cell ahead: what the depth fan does not show (glazing, low
+  // furniture) stays blocked for the AoA walk, else the robot walks into it again.
+  if (view.collided() && view.last_action() == static_cast<int>(Action::kForward)) {
+    const MapView map = robot_map_view(view);
+    // The first cell ahead other than the robot's own (a 0.25 m move can stay inside a 0.25 m
+    // cell), and the cells beside it across the heading: what the fan misses is furniture wider
+    // than a cell, and marking one cell per bump makes the robot bump along it 10 deg at a time.
+    const GridIndex own = map.spec.cell_of(p.position());
+    const Vec2 ahead(std::cos(p.phi), std::sin(p.phi)), side(-ahead.y(), ahead.x());
+    for (double reach = 0.5 * map.spec.cell; reach <= 2.0 * map.spec.cell; reach += 0.25 * map.spec.cell) {
+      const Vec2 at = p.position() + reach * ahead;
+      if (map.spec.cell_of(at) == own) continue;
+      for (const double lateral : {0.0, -map.spec.cell, map.spec.cell}) {
+        const GridIndex c = map.spec.cell_of(at + lateral * side);
+        if (c != own) bumped_cells_.insert({c.ix, c.iy});
+      }
+      break;
+    }
+  }
   // Loop escape ([5]): a cell entered too often means the AoA keeps leading back here. Entries, not
   // steps, are counted: turning on the spot is no loop.
   const std::pair<int, int> cell{static_cast<int>(std::floor(p.x / 0.25)), static_cast<int>(std::floor(p.y / 0.25))};
@@ -163,19 +276,32 @@ NavCommand WanNavigator::act(RobotView& view) {
     last_cell_ = cell;
     if (++visits_[cell] > options_.loop_visits && escape_left_ == 0) {
       escape_left_ = options_.escape_steps;
+      ++escapes_;
       visits_[cell] = 0;
-      aoa_walker_.clear();
-      subgoal_walker_.clear();
+      detour_.clear();
+      followed_aod_.reset();
+      explorer_.clear();
     }
   }
   if (escape_left_ > 0) {
-    --escape_left_;
+    if (--escape_left_ == 0) explorer_.clear();  // back to guided goals
     mode_ = NavMode::kEscape;
-    return NavCommand::primitive(explorer_.next(view));
+    return NavCommand::primitive(explorer_.next(view, bumped_cells_, false));
   }
+  // The strongest path arrives straight from the Tx (LOS, or through walls), whatever the
+  // classifier says: the target lies along its AoA, walked to directly.
+  std::erase_if(dead_ends_, [&](const auto& d) { return d.second < view.steps(); });
+  if (confirm_straight(p, w)) {
+    if (auto a = approach(view)) {
+      if (mode_ == NavMode::kExplore) explorer_.clear();  // a new frontier choice when exploring again
+      mode_ = NavMode::kApproach;
+      return NavCommand::primitive(*a);
+    }
+  }
+  if (mode_ == NavMode::kApproach) detour_.clear();
   const bool follow_now = link_state <= 1 && w.mask[0] > 0;
-  // Mode hysteresis: the classifier is right ~78% of the time, so one contrary prediction must not
-  // flip between AoA following and exploration (each flip throws away the current subgoal).
+  // Mode hysteresis: one contrary prediction must not flip between AoA following and exploration
+  // (each flip throws the current goal away).
   if (!have_mode_ || follow_now == following_) {
     following_ = follow_now;  // the first prediction sets the mode
     have_mode_ = true;
@@ -183,23 +309,18 @@ NavCommand WanNavigator::act(RobotView& view) {
   } else if (++streak_ >= options_.switch_after) {
     following_ = follow_now;
     streak_ = 0;
-    aoa_walker_.clear();
-    subgoal_walker_.clear();
+    explorer_.clear();
   }
   if (following_ && w.mask[0] > 0) {
-    // Predicted LOS: the AoA is the target's direction, walked straight (turns, then forward moves)
-    // with a planner detour where something blocks it. Predicted 1-NLOS: the strongest path arrives
-    // off a reflector, so subgoals along it, re-aimed at each one, turn the robot round the corner.
-    los_streak_ = link_state == 0 ? los_streak_ + 1 : 0;
-    const bool straight = options_.straight_los && los_streak_ >= options_.straight_after;
-    if (auto a = straight ? follow_aoa(view) : follow_subgoals(view)) {
+    if (auto a = follow_paths(view)) {
+      if (mode_ == NavMode::kExplore) explorer_.clear();  // a new frontier choice when exploring again
       mode_ = NavMode::kFollowAoa;
       return NavCommand::primitive(*a);
     }
-    // Every path's AoA points into something the map calls blocked: explore this step instead.
+    // No path's AoA can be walked from here: explore this step instead.
   }
   mode_ = NavMode::kExplore;
-  return NavCommand::primitive(explorer_.next(view));
+  return NavCommand::primitive(explorer_.next(view, bumped_cells_));
 }
 
 }  // namespace wdt

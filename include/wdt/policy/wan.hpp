@@ -1,10 +1,13 @@
 #pragma once
-/// WAN, the wireless-assisted navigation baseline of the paper's reference [5]: a learned link-state
-/// classifier on the 15 wireless features (an MLP, or a GRU whose state carries the history of the
-/// episode's observations); in predicted LOS / 1-NLOS a subgoal 0.6 m along the strongest path's AoA
-/// (optionally a straight AoA walk in LOS, WanOptions::straight_los); in predicted 2+-NLOS (or
-/// outage) frontier exploration; a loop escape after a map cell has been entered 15 times.
-/// mode() tells which of these produced the last command (kFollowAoa, kExplore, kEscape).
+/// WAN, the wireless-assisted navigation baseline of the paper's reference [5] (docs/planning.md
+/// "WAN"): a learned link-state classifier on the 15 wireless features (an MLP, or a GRU whose state
+/// carries the history of the episode's observations); in predicted LOS / 1-NLOS it walks the AoA
+/// of a propagation path straight (turns only to correct the heading, forward moves while its map
+/// shows the way free), re-acquiring another path where the followed one runs into a wall (the
+/// reflection point); in predicted 2+-NLOS (or outage, or with no walkable path) frontier
+/// exploration steered by the AoA and the measured SNR gradient (wdt/policy/snr_explorer.hpp);
+/// a loop escape (blind frontier exploration) after a map cell has been entered 15 times.
+/// mode() tells which of these produced the last command (kFollowAoa, kApproach, kExplore, kEscape).
 #include <map>
 #include <memory>
 #include <set>
@@ -12,6 +15,7 @@
 
 #include "wdt/nn/model.hpp"
 #include "wdt/policy/explorer.hpp"
+#include "wdt/policy/snr_explorer.hpp"
 
 namespace wdt {
 
@@ -31,17 +35,24 @@ struct LinkStateClassifier {
 LinkStateClassifier load_link_state_classifier(const std::filesystem::path& file);
 
 struct WanOptions {
-  double subgoal_distance = 0.6;   ///< m along the AoA ([5])
-  int max_steps_per_subgoal = 12;
-  int loop_visits = 15;            ///< visits of one cell that trigger the escape ([5])
-  int escape_steps = 20;           ///< primitive actions of exploration after an escape
-  int switch_after = 3;            ///< consecutive contrary predictions that switch follow / explore
-  /// Predicted LOS: walk the AoA straight (turn, then forward while the map shows the way free) instead
-  /// of [5]'s 0.6 m subgoals. Off by default: on P..U x 3 it cut the LOS NPL of successes from 3.1 to
-  /// 1.8 but lost 1-NLOS / 2+-NLOS successes (0.69 -> 0.54, 0.29 -> 0.13) to misclassified LOS.
-  bool straight_los = false;
-  int straight_after = 4;   ///< consecutive LOS predictions before the straight walk
-  double clearance = 0.15;  ///< m beyond the next forward move that the map must show free
+  int loop_visits = 15;   ///< entries of one 0.25 m cell that trigger the escape ([5])
+  int escape_steps = 20;  ///< primitive actions of blind exploration after an escape
+  int switch_after = 3;   ///< consecutive contrary predictions that switch follow / explore
+  double clearance = 0.15;       ///< m beyond the next forward move that the map must show free
+  double acquire_free = 0.75;    ///< m of free line a path's AoA needs to be taken up (re-acquired)
+  double same_path_deg = 12.0;   ///< AoD difference (deg) under which two measurements are one path
+  double prefer_strongest_db = 3.0;  ///< the strongest path replaces the followed one this much stronger
+  int dead_end_steps = 60;       ///< actions a path that ran into a wall stays excluded (by its AoD)
+  double los_check_deg = 20.0;   ///< straight: heading + AoA - tracked error within this of AoD + pi
+  double los_residual_deg = 3.0; ///< std of that residual for a LOS path (AoA and AoD noise, 2 deg each)
+  /// LOS path SNR at 1 m (dB): free-space 20 log10 d below it gives the target's distance (the
+  /// twin's 28 GHz link: path-1 SNR + 20 log10 d = 62 +- 1.4 dB over LOS cells of P..U).
+  double los_snr_at_1m_db = 62.0;
+  int max_detour_steps = 16;     ///< actions of a planner detour before the straight walk is tried again
+  double direct_max_distance = 12.0;  ///< m, cap of the target estimate's distance
+  double direct_max_dev_deg = 60.0;   ///< steering round an obstacle on the way to the target
+  double follow_max_dev_deg = 30.0;   ///< steering along a reflected path
+  SnrExplorerOptions explore;
 };
 
 class WanNavigator final : public Navigator {
@@ -52,16 +63,35 @@ class WanNavigator final : public Navigator {
   void reset(const TaskContext& context, RobotView& view) override;
   NavCommand act(RobotView& view) override;
   NavMode mode() const override { return mode_; }
+  int replans() const override { return replans_; }
   /// Predicted link state of an observation (0, 1, 2); outage reads 2.
   int classify(const WirelessObservation& w);
   /// The classifier's logits of the last classify() call (LOS, 1-NLOS, 2+-NLOS).
   std::span<const float> last_logits() const;
+  /// Times the loop escape started this episode.
+  int escapes() const { return escapes_; }
 
  private:
-  /// One primitive toward the AoA (turn, forward, or a planner detour), nullopt when blocked.
-  std::optional<Action> follow_aoa(RobotView& view);
-  /// One primitive toward a 0.6 m subgoal along the AoA ([5]), nullopt when blocked.
-  std::optional<Action> follow_subgoals(RobotView& view);
+  /// Approach (the strongest path arrives straight from the Tx): along its AoA, or the planner's
+  /// way round to the target estimate where the line is blocked.
+  std::optional<Action> approach(RobotView& view);
+  /// One primitive along a walkable reflected path's AoA, re-acquiring another where the followed
+  /// one runs into a wall; nullopt when no path can be walked.
+  std::optional<Action> follow_paths(RobotView& view);
+  /// One primitive toward a relative AoA: turn, or forward while the map shows the way free,
+  /// steering by up to max_dev round what blocks it; nullopt when every such heading is blocked.
+  std::optional<Action> walk_heading(RobotView& view, const MapView& map, double aoa, double max_dev);
+  /// Index of the path to follow: the one followed so far (matched by AoD) unless the strongest is
+  /// much stronger, else the strongest walkable one; -1 when none is.
+  int choose_path(RobotView& view, const MapView& map);
+  bool walkable(const MapView& map, const Pose2& pose, double aoa, double distance) const;
+  /// The heading (relative) nearest the AoA, at most max_dev off it, whose line the map shows free.
+  std::optional<double> steer(const MapView& map, const Pose2& pose, double aoa, double max_dev, double look);
+  /// Where the target is when the strongest path comes straight: along its AoA, at the distance
+  /// its SNR gives (at most direct_max_distance), inside the map.
+  Vec2 direct_target(const Pose2& pose, const WirelessObservation& w, const GridSpec& spec) const;
+  /// True when the strongest path arrives straight from the Tx (and the heading error it tracks).
+  bool confirm_straight(const Pose2& pose, const WirelessObservation& w);
   std::string name_ = "wan";
   std::shared_ptr<const LinkStateClassifier> classifier_;
   WanOptions options_;
@@ -69,16 +99,20 @@ class WanNavigator final : public Navigator {
   ModelState state_;
   std::vector<std::vector<float>> outputs_;
   std::vector<float*> output_ptrs_;
-  GoalWalker aoa_walker_;      ///< LOS: detours round what blocks the AoA (snapped subgoals)
-  GoalWalker subgoal_walker_;  ///< 1-NLOS: subgoals along the AoA
-  FrontierExplorer explorer_;
-  std::map<std::pair<int, int>, int> visits_;
-  std::set<std::pair<int, int>> bumped_cells_;  ///< map cells a straight LOS walk bumped into  ///< entries
-                                                ///< per 0.25 m cell (odometry frame)
+  GoalWalker detour_;  ///< approach: the planner's way to the target round what blocks the AoA
+  SnrExplorer explorer_;
+  std::map<std::pair<int, int>, int> visits_;   ///< entries per 0.25 m cell (odometry frame)
+  CellSet bumped_cells_;  ///< map cells a forward move bumped into
+  std::vector<std::pair<double, int>> dead_ends_;  ///< AoD of a path that ran into a wall, until step
+  std::optional<double> followed_aod_;          ///< the followed path, by its AoD (world, rad)
+  double heading_error_ = 0.0;      ///< rad, estimated minus true heading, from confirmed LOS
+  double heading_error_var_ = 0.0;  ///< its variance, rad^2
+  double steer_dev_ = 0.0;  ///< rad off the followed AoA the robot steers (round an obstacle)
   std::pair<int, int> last_cell_{0, 0};
   bool have_cell_ = false;
   int escape_left_ = 0;
-  int los_streak_ = 0;      ///< consecutive LOS predictions
+  int escapes_ = 0;
+  int replans_ = 0;
   int last_turn_ = 0;       ///< +1 left, -1 right, 0: the last follow action was no turn
   bool following_ = false;  ///< AoA following (predicted LOS / 1-NLOS) vs exploration
   bool have_mode_ = false;
