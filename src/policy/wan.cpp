@@ -62,6 +62,7 @@ void WanNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
   dead_ends_.clear();
   followed_aod_.reset();
   steer_dev_ = 0.0;
+  approach_until_ = 0;
   heading_error_ = 0.0;  // the odometry starts at the known start pose
   heading_error_var_ = 0.0;
   escape_left_ = 0;
@@ -167,24 +168,23 @@ std::optional<Action> WanNavigator::walk_heading(RobotView& view, const MapView&
 
 std::optional<Action> WanNavigator::approach(RobotView& view) {
   const Pose2& p = view.estimated_pose();
-  const WirelessObservation& w = view.wireless();
   const MapView map = robot_map_view(view);
-  const Vec2 target = direct_target(p, w, map.spec);
-  // A detour the planner walks keeps the robot for a while: swapping between it and the straight
-  // walk turns the robot back and forth.
-  if (detour_.has_goal() && detour_.steps_on_goal() < options_.max_detour_steps) {
-    if ((detour_.goal() - target).norm() > 0.5) detour_.set_goal(target);
+  const Vec2 to = approach_target_ - p.position();
+  if (to.norm() < view.config().steps.forward) return std::nullopt;  // the estimate was off: re-estimate
+  const double rel = angle_diff(std::atan2(to.y(), to.x()), p.phi);  // the AoA when just estimated
+  // A detour the planner walks keeps the robot until the line to the target itself opens:
+  // swapping between it and the steered walk turns the robot back and forth.
+  if (detour_.has_goal() && detour_.steps_on_goal() < options_.max_detour_steps &&
+      !walkable(map, p, rel, options_.acquire_free)) {
+    if ((detour_.goal() - approach_target_).norm() > 0.5) detour_.set_goal(approach_target_);
     if (auto a = detour_.next(view)) return a;
   }
   detour_.clear();
-  const double aod = static_cast<double>(w.features[obs::kAod]);
-  if (!followed_aod_ || std::abs(angle_diff(aod, *followed_aod_)) > deg(options_.same_path_deg)) steer_dev_ = 0.0;
-  followed_aod_ = aod;
-  if (auto a = walk_heading(view, map, w.features[obs::kAoa], deg(options_.direct_max_dev_deg))) return a;
+  if (auto a = walk_heading(view, map, rel, deg(options_.direct_max_dev_deg))) return a;
   // The line is blocked (furniture, or the wall the path crosses): the planner walks round to
   // where the target is, through what the map has not seen yet if need be.
   steer_dev_ = 0.0;
-  detour_.set_goal(target);
+  detour_.set_goal(approach_target_);
   ++replans_;
   return detour_.next(view);
 }
@@ -292,11 +292,22 @@ NavCommand WanNavigator::act(RobotView& view) {
   // classifier says: the target lies along its AoA, walked to directly.
   std::erase_if(dead_ends_, [&](const auto& d) { return d.second < view.steps(); });
   if (confirm_straight(p, w)) {
+    const MapView map = robot_map_view(view);
+    approach_target_ = direct_target(p, w, map.spec);
+    approach_until_ = view.steps() + options_.approach_hold;
+    const double aod = static_cast<double>(w.features[obs::kAod]);
+    if (!followed_aod_ || std::abs(angle_diff(aod, *followed_aod_)) > deg(options_.same_path_deg)) steer_dev_ = 0.0;
+    followed_aod_ = aod;
+  }
+  // A confirmation holds for a few actions: an unconfirmed measurement in between (noise, a
+  // misclassified step) must not hand the robot to a mode that turns it elsewhere.
+  if (view.steps() < approach_until_) {
     if (auto a = approach(view)) {
       if (mode_ == NavMode::kExplore) explorer_.clear();  // a new frontier choice when exploring again
       mode_ = NavMode::kApproach;
       return NavCommand::primitive(*a);
     }
+    approach_until_ = 0;
   }
   if (mode_ == NavMode::kApproach) detour_.clear();
   const bool follow_now = link_state <= 1 && w.mask[0] > 0;

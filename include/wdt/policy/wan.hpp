@@ -48,7 +48,8 @@ struct WanOptions {
   /// LOS path SNR at 1 m (dB): free-space 20 log10 d below it gives the target's distance (the
   /// twin's 28 GHz link: path-1 SNR + 20 log10 d = 62 +- 1.4 dB over LOS cells of P..U).
   double los_snr_at_1m_db = 62.0;
-  int max_detour_steps = 16;     ///< actions of a planner detour before the straight walk is tried again
+  int max_detour_steps = 60;     ///< actions of a planner detour before the straight walk is tried again
+  int approach_hold = 8;         ///< actions a straight confirmation keeps the approach without another
   double direct_max_distance = 12.0;  ///< m, cap of the target estimate's distance
   double direct_max_dev_deg = 60.0;   ///< steering round an obstacle on the way to the target
   double follow_max_dev_deg = 30.0;   ///< steering along a reflected path
@@ -72,8 +73,8 @@ class WanNavigator final : public Navigator {
   int escapes() const { return escapes_; }
 
  private:
-  /// Approach (the strongest path arrives straight from the Tx): along its AoA, or the planner's
-  /// way round to the target estimate where the line is blocked.
+  /// Approach (the strongest path came straight from the Tx): toward the target estimate in a
+  /// straight line, or the planner's way round where the line is blocked; nullopt once there.
   std::optional<Action> approach(RobotView& view);
   /// One primitive along a walkable reflected path's AoA, re-acquiring another where the followed
   /// one runs into a wall; nullopt when no path can be walked.
@@ -105,6 +106,8 @@ class WanNavigator final : public Navigator {
   CellSet bumped_cells_;  ///< map cells a forward move bumped into
   std::vector<std::pair<double, int>> dead_ends_;  ///< AoD of a path that ran into a wall, until step
   std::optional<double> followed_aod_;          ///< the followed path, by its AoD (world, rad)
+  Vec2 approach_target_{0.0, 0.0};  ///< odometry frame: the target estimate of the approach
+  int approach_until_ = 0;          ///< step until which the approach holds
   double heading_error_ = 0.0;      ///< rad, estimated minus true heading, from confirmed LOS
   double heading_error_var_ = 0.0;  ///< its variance, rad^2
   double steer_dev_ = 0.0;  ///< rad off the followed AoA the robot steers (round an obstacle)
