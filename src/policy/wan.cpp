@@ -172,19 +172,30 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
   const Vec2 to = approach_target_ - p.position();
   if (to.norm() < view.config().steps.forward) return std::nullopt;  // the estimate was off: re-estimate
   const double rel = angle_diff(std::atan2(to.y(), to.x()), p.phi);  // the AoA when just estimated
-  // A detour the planner walks keeps the robot until the line to the target itself opens:
-  // swapping between it and the steered walk turns the robot back and forth.
-  if (detour_.has_goal() && detour_.steps_on_goal() < options_.max_detour_steps &&
-      !walkable(map, p, rel, options_.acquire_free)) {
-    if ((detour_.goal() - approach_target_).norm() > 0.5) detour_.set_goal(approach_target_);
-    if (auto a = detour_.next(view)) return a;
+  // A detour the planner walks keeps the robot until the line to the target itself is open far
+  // ahead: swapping between it and the steered walk whenever a short stretch opens turns the robot
+  // back and forth in front of the wall.
+  const double open_line = std::min(to.norm(), options_.detour_distance);
+  if (detour_.has_goal() && detour_steps_ < options_.max_detour_steps && !walkable(map, p, rel, open_line)) {
+    ++detour_steps_;
+    const Vec2 goal = detour_goal(p, map.spec);
+    if ((detour_.goal() - goal).norm() > 0.5) detour_.set_goal(goal);
+    if (auto a = detour_.next(view)) {
+      if (std::getenv("WAN_DEBUG")) std::fprintf(stderr, "  detour-cont rel %.2f d %.2f\n", rel, to.norm());
+      return a;
+    }
   }
   detour_.clear();
-  if (auto a = walk_heading(view, map, rel, deg(options_.direct_max_dev_deg))) return a;
+  if (auto a = walk_heading(view, map, rel, deg(options_.direct_max_dev_deg))) {
+    if (std::getenv("WAN_DEBUG")) std::fprintf(stderr, "  walk rel %.2f dev %.2f d %.2f\n", rel, steer_dev_, to.norm());
+    return a;
+  }
+  if (std::getenv("WAN_DEBUG")) std::fprintf(stderr, "  detour-new rel %.2f d %.2f\n", rel, to.norm());
   // The line is blocked (furniture, or the wall the path crosses): the planner walks round to
   // where the target is, through what the map has not seen yet if need be.
   steer_dev_ = 0.0;
-  detour_.set_goal(approach_target_);
+  detour_.set_goal(detour_goal(p, map.spec));
+  detour_steps_ = 0;
   ++replans_;
   return detour_.next(view);
 }
@@ -224,6 +235,17 @@ bool WanNavigator::confirm_straight(const Pose2& p, const WirelessObservation& w
   heading_error_ = wrap_angle(heading_error_ + k * e);
   heading_error_var_ *= 1.0 - k;
   return true;
+}
+
+Vec2 WanNavigator::detour_goal(const Pose2& p, const GridSpec& spec) const {
+  // Not beyond detour_distance: behind a wall the planner then looks for the nearest way through
+  // (a far goal through unexplored cells leads it round whole rooms).
+  const Vec2 to = approach_target_ - p.position();
+  const double d = to.norm();
+  if (d <= options_.detour_distance) return approach_target_;
+  Vec2 goal = p.position() + (options_.detour_distance / d) * to;
+  if (!spec.contains(spec.cell_of(goal))) goal = approach_target_;
+  return goal;
 }
 
 Vec2 WanNavigator::direct_target(const Pose2& p, const WirelessObservation& w, const GridSpec& spec) const {

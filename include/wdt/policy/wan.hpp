@@ -49,6 +49,7 @@ struct WanOptions {
   /// twin's 28 GHz link: path-1 SNR + 20 log10 d = 62 +- 1.4 dB over LOS cells of P..U).
   double los_snr_at_1m_db = 62.0;
   int max_detour_steps = 60;     ///< actions of a planner detour before the straight walk is tried again
+  double detour_distance = 2.5;  ///< m: the planner's detour goal, toward the target estimate
   int approach_hold = 8;         ///< actions a straight confirmation keeps the approach without another
   double direct_max_distance = 12.0;  ///< m, cap of the target estimate's distance
   double direct_max_dev_deg = 60.0;   ///< steering round an obstacle on the way to the target
@@ -91,6 +92,8 @@ class WanNavigator final : public Navigator {
   /// Where the target is when the strongest path comes straight: along its AoA, at the distance
   /// its SNR gives (at most direct_max_distance), inside the map.
   Vec2 direct_target(const Pose2& pose, const WirelessObservation& w, const GridSpec& spec) const;
+  /// The planner's goal round what blocks the line to the target: toward it, detour_distance away.
+  Vec2 detour_goal(const Pose2& pose, const GridSpec& spec) const;
   /// True when the strongest path arrives straight from the Tx (and the heading error it tracks).
   bool confirm_straight(const Pose2& pose, const WirelessObservation& w);
   std::string name_ = "wan";
@@ -106,6 +109,7 @@ class WanNavigator final : public Navigator {
   CellSet bumped_cells_;  ///< map cells a forward move bumped into
   std::vector<std::pair<double, int>> dead_ends_;  ///< AoD of a path that ran into a wall, until step
   std::optional<double> followed_aod_;          ///< the followed path, by its AoD (world, rad)
+  int detour_steps_ = 0;            ///< actions of the current detour
   Vec2 approach_target_{0.0, 0.0};  ///< odometry frame: the target estimate of the approach
   int approach_until_ = 0;          ///< step until which the approach holds
   double heading_error_ = 0.0;      ///< rad, estimated minus true heading, from confirmed LOS
