@@ -172,10 +172,10 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
   const Vec2 to = approach_target_ - p.position();
   if (to.norm() < view.config().steps.forward) return std::nullopt;  // the estimate was off: re-estimate
   const double rel = angle_diff(std::atan2(to.y(), to.x()), p.phi);  // the AoA when just estimated
-  // A detour the planner walks keeps the robot until the line to the target itself is open far
-  // ahead: swapping between it and the steered walk whenever a short stretch opens turns the robot
-  // back and forth in front of the wall.
-  const double open_line = std::min(to.norm(), options_.detour_distance);
+  // A detour the planner walks keeps the robot until the line to the target itself is open (as
+  // far as the map knows): swapping between it and the steered walk whenever a short stretch
+  // opens turns the robot back and forth in front of the wall.
+  const double open_line = std::min(to.norm(), options_.direct_max_distance);
   if (detour_.has_goal() && detour_steps_ < options_.max_detour_steps && !walkable(map, p, rel, open_line)) {
     ++detour_steps_;
     const Vec2 goal = detour_goal(p, map.spec);

@@ -49,7 +49,7 @@ struct WanOptions {
   /// twin's 28 GHz link: path-1 SNR + 20 log10 d = 62 +- 1.4 dB over LOS cells of P..U).
   double los_snr_at_1m_db = 62.0;
   int max_detour_steps = 60;     ///< actions of a planner detour before the straight walk is tried again
-  double detour_distance = 2.5;  ///< m: the planner's detour goal, toward the target estimate
+  double detour_distance = 5.0;  ///< m: the planner's detour goal, toward the target estimate
   int approach_hold = 8;         ///< actions a straight confirmation keeps the approach without another
   double direct_max_distance = 12.0;  ///< m, cap of the target estimate's distance
   double direct_max_dev_deg = 60.0;   ///< steering round an obstacle on the way to the target
