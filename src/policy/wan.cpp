@@ -67,6 +67,7 @@ void WanNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
   heading_error_var_ = 0.0;
   escape_left_ = 0;
   escapes_ = 0;
+  guarded_forwards_ = 0;
   replans_ = 0;
   last_turn_ = 0;
   following_ = false;
@@ -259,7 +260,7 @@ Vec2 WanNavigator::direct_target(const Pose2& p, const WirelessObservation& w, c
   return p.position() + d * dir;
 }
 
-NavCommand WanNavigator::act(RobotView& view) {
+Action WanNavigator::decide(RobotView& view) {
   const Pose2& p = view.estimated_pose();
   const WirelessObservation& w = view.wireless();
   const int link_state = classify(w);  // every step, escape included: the classifier's history
@@ -308,7 +309,7 @@ NavCommand WanNavigator::act(RobotView& view) {
   if (escape_left_ > 0) {
     if (--escape_left_ == 0) explorer_.clear();  // back to guided goals
     mode_ = NavMode::kEscape;
-    return NavCommand::primitive(explorer_.next(view, bumped_cells_, false));
+    return explorer_.next(view, bumped_cells_, false);
   }
   // The strongest path arrives straight from the Tx (LOS, or through walls), whatever the
   // classifier says: the target lies along its AoA, walked to directly.
@@ -327,7 +328,7 @@ NavCommand WanNavigator::act(RobotView& view) {
     if (auto a = approach(view)) {
       if (mode_ == NavMode::kExplore) explorer_.clear();  // a new frontier choice when exploring again
       mode_ = NavMode::kApproach;
-      return NavCommand::primitive(*a);
+      return *a;
     }
     approach_until_ = 0;
   }
@@ -348,12 +349,32 @@ NavCommand WanNavigator::act(RobotView& view) {
     if (auto a = follow_paths(view)) {
       if (mode_ == NavMode::kExplore) explorer_.clear();  // a new frontier choice when exploring again
       mode_ = NavMode::kFollowAoa;
-      return NavCommand::primitive(*a);
+      return *a;
     }
     // No path's AoA can be walked from here: explore this step instead.
   }
   mode_ = NavMode::kExplore;
-  return NavCommand::primitive(explorer_.next(view, bumped_cells_));
+  return explorer_.next(view, bumped_cells_);
+}
+
+NavCommand WanNavigator::act(RobotView& view) {
+  Action a = decide(view);
+  if (a == Action::kForward) {
+    // Never into what the robot's own map holds as occupied: the planner's 5 deg heading
+    // tolerance can clip a wall cell's corner. Turn toward the more open side.
+    const Pose2& p = view.estimated_pose();
+    const MapView map = robot_map_view(view);
+    const double forward = view.config().steps.forward;
+    static const CellSet kNone;
+    if (free_line_length(map, kNone, p.position(), p.phi, forward) < forward - 1e-9) {
+      const double turn = view.config().steps.turn;
+      const double left = free_line_length(map, kNone, p.position(), p.phi + 3.0 * turn, 1.0);
+      const double right = free_line_length(map, kNone, p.position(), p.phi - 3.0 * turn, 1.0);
+      a = left >= right ? Action::kLeft : Action::kRight;
+      ++guarded_forwards_;
+    }
+  }
+  return NavCommand::primitive(a);
 }
 
 }  // namespace wdt

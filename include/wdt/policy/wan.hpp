@@ -72,8 +72,12 @@ class WanNavigator final : public Navigator {
   std::span<const float> last_logits() const;
   /// Times the loop escape started this episode.
   int escapes() const { return escapes_; }
+  /// Forwards replaced by a turn this episode because the map held the way ahead as occupied.
+  int guarded_forwards() const { return guarded_forwards_; }
 
  private:
+  /// The next primitive before the guard against known obstacles (act() applies it).
+  Action decide(RobotView& view);
   /// Approach (the strongest path came straight from the Tx): toward the target estimate in a
   /// straight line, or the planner's way round where the line is blocked; nullopt once there.
   std::optional<Action> approach(RobotView& view);
@@ -119,6 +123,7 @@ class WanNavigator final : public Navigator {
   bool have_cell_ = false;
   int escape_left_ = 0;
   int escapes_ = 0;
+  int guarded_forwards_ = 0;
   int replans_ = 0;
   int last_turn_ = 0;       ///< +1 left, -1 right, 0: the last follow action was no turn
   bool following_ = false;  ///< AoA following (predicted LOS / 1-NLOS) vs exploration
