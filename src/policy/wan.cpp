@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "wdt/core/error.hpp"
 #include "wdt/policy/learned.hpp"
@@ -181,17 +179,10 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
     ++detour_steps_;
     const Vec2 goal = detour_goal(p, map.spec);
     if ((detour_.goal() - goal).norm() > 0.5) detour_.set_goal(goal);
-    if (auto a = detour_.next(view)) {
-      if (std::getenv("WAN_DEBUG")) std::fprintf(stderr, "  detour-cont rel %.2f d %.2f\n", rel, to.norm());
-      return a;
-    }
+    if (auto a = detour_.next(view)) return a;
   }
   detour_.clear();
-  if (auto a = walk_heading(view, map, rel, deg(options_.direct_max_dev_deg))) {
-    if (std::getenv("WAN_DEBUG")) std::fprintf(stderr, "  walk rel %.2f dev %.2f d %.2f\n", rel, steer_dev_, to.norm());
-    return a;
-  }
-  if (std::getenv("WAN_DEBUG")) std::fprintf(stderr, "  detour-new rel %.2f d %.2f\n", rel, to.norm());
+  if (auto a = walk_heading(view, map, rel, deg(options_.direct_max_dev_deg))) return a;
   // The line is blocked (furniture, or the wall the path crosses): the planner walks round to
   // where the target is, through what the map has not seen yet if need be.
   steer_dev_ = 0.0;
@@ -267,10 +258,6 @@ Action WanNavigator::decide(RobotView& view) {
   // The odometry's heading error grows by the actuation and odometry noise of every action.
   const double drift = std::hypot(view.config().actuation.heading, view.config().odometry.heading);
   heading_error_var_ += drift * drift;
-  if (std::getenv("WAN_DEBUG"))
-    std::fprintf(stderr, "step %d ls %d geo %.1f fol %d aod %.2f\n", view.steps(), link_state,
-                 angle_diff(p.phi + w.features[obs::kAoa], w.features[obs::kAod] + kPi) * 180 / kPi, following_ ? 1 : 0,
-                 followed_aod_ ? *followed_aod_ : -9.0);
   explorer_.observe(p.position(), w);
   // A forward that bumped marks the cell ahead: what the depth fan does not show (glazing, low
   // furniture) stays blocked for the AoA walk, else the robot walks into it again.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "wdt/core/error.hpp"
 #include "wdt/core/file_io.hpp"
@@ -280,13 +281,16 @@ TEST(Learned, NamedMethodsThatCannotLoadAreErrors) {
 TEST(Wan, FollowsTheAoaWhenItBelievesLos) {
   auto los = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(kPolicyData / "always_los.wdtm"));
   const auto make = [&](const GroundTruth&) { return std::make_unique<WanNavigator>(los); };
-  const auto w = run(make, WanNavigator::kNeedsMap, 0, noise_free());
-  EXPECT_TRUE(w->success());
-  // Target 1 hides behind the pillar from the start: the strongest path is a reflection, and
-  // 0.6 m subgoals along its AoA still lead there well within a few times the fewest actions.
-  const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start,
-                                     room().plan->spec.targets[0].position, SimConfig{}.steps);
-  EXPECT_LE(w->steps(), 5 * fewest->count);
+  for (int t = 0; t < 2; ++t) {
+    const auto w = run(make, WanNavigator::kNeedsMap, t, noise_free());
+    EXPECT_TRUE(w->success()) << "target " << t;
+    // Target 1 hides behind the pillar from the start: its strongest path is a reflection, and the
+    // walk along it, re-acquiring at the wall, still gets there within a few times the fewest.
+    const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start,
+                                       room().plan->spec.targets[static_cast<std::size_t>(t)].position,
+                                       SimConfig{}.steps);
+    EXPECT_LE(w->steps(), 3 * fewest->count) << "target " << t;
+  }
 }
 
 TEST(Wan, ExploresWhenItBelievesNlos2) {
@@ -301,61 +305,95 @@ TEST(Wan, ExploresWhenItBelievesNlos2) {
   EXPECT_THROW(load_link_state_classifier(kPolicyData / "const_heading.wdtm"), Error);
 }
 
-/// Runs one WAN episode on the room and returns the mode of every command (and the world).
+/// One WAN episode on the room: the mode of every command, and the world at the end. `check`
+/// runs before each command is stepped (the navigator, its view, the command).
+using WanCheck = std::function<void(const WanNavigator&, const RobotView&, const NavCommand&)>;
 std::pair<std::unique_ptr<World>, std::vector<NavMode>> run_wan(const char* classifier_file,
                                                                 WanOptions options, int target_index,
-                                                                SimConfig cfg) {
+                                                                SimConfig cfg, std::uint64_t seed = 1,
+                                                                const WanCheck& check = {},
+                                                                std::shared_ptr<const FloorPlan> plan = nullptr) {
   auto c =
       std::make_shared<const LinkStateClassifier>(load_link_state_classifier(kPolicyData / classifier_file));
   std::vector<NavMode> modes;
-  WanNavigator* wan = nullptr;
-  const auto make = [&](const GroundTruth&) {
-    auto n = std::make_unique<WanNavigator>(c, options);
-    wan = n.get();
-    return n;
-  };
   cfg.mapping = true;
   auto world = std::make_unique<World>(cfg);
-  const Task task{room().plan, room().fields[static_cast<std::size_t>(target_index)], target_index, 1};
+  const Task task{plan ? plan : room().plan, room().fields[static_cast<std::size_t>(target_index)], target_index,
+                  seed};
   world->reset(task);
-  const std::unique_ptr<Navigator> nav = make(GroundTruth(*world, task));
+  WanNavigator wan(c, options);
   RobotView view(*world);
-  nav->reset(TaskContext{task.seed}, view);
+  wan.reset(TaskContext{task.seed}, view);
   while (!world->done()) {
-    world->step(nav->act(view).action);
-    modes.push_back(wan->mode());
+    const NavCommand command = wan.act(view);
+    EXPECT_EQ(command.kind, NavCommand::Kind::kPrimitive) << "WAN commands primitive actions";
+    if (check) check(wan, view, command);
+    world->step(command.action);
+    modes.push_back(wan.mode());
   }
   return {std::move(world), modes};
 }
 
-TEST(Wan, WalksTheAoaStraightInLosWithCloseToTheFewestActions) {
-  WanOptions straight;
-  straight.straight_los = true;
-  straight.straight_after = 1;
-  const auto [w, modes] = run_wan("always_los.wdtm", straight, 0, noise_free());
-  ASSERT_TRUE(w->success());
-  // Every command followed the AoA: the straight walk never needed an exploration step here.
-  for (NavMode m : modes) EXPECT_EQ(m, NavMode::kFollowAoa);
-  const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start,
-                                     room().plan->spec.targets[0].position, SimConfig{}.steps);
-  EXPECT_LE(w->steps(), 2 * fewest->count);
-  // [5]'s 0.6 m subgoals take at least as many actions as the straight walk.
-  const auto [w5, modes5] = run_wan("always_los.wdtm", WanOptions{}, 0, noise_free());
-  EXPECT_TRUE(w5->success());
-  EXPECT_GE(w5->steps(), w->steps());
+std::size_t fewest_count(const FloorPlan& plan, int target_index) {
+  const auto fewest = fewest_actions(plan.grid, plan.spec.start,
+                                     plan.spec.targets[static_cast<std::size_t>(target_index)].position,
+                                     SimConfig{}.steps);
+  return fewest ? fewest->count : 0;
+}
+
+// In LOS without noise the strongest path's AoA is the target's direction and its SNR its
+// distance: WAN walks it straight, with at most 1.15 x the fewest actions (turns counted). Target
+// 2 of the room is in sight of the start; from the start as the map file has it (facing it) and
+// turned away by 90 and 180 deg, so that the walk starts with the turns.
+TEST(Wan, ReachesALosTargetWithinFifteenPercentOfTheFewestActions) {
+  for (const double heading_deg : {90.0, 0.0, -90.0}) {
+    auto plan = std::make_shared<FloorPlan>(*room().plan);
+    plan->spec.start.phi = heading_deg * kPi / 180.0;
+    const std::size_t fewest = fewest_count(*plan, 1);
+    ASSERT_GT(fewest, 0u);
+    const auto [w, modes] = run_wan("always_los.wdtm", WanOptions{}, 1, noise_free(), 1, {}, plan);
+    ASSERT_TRUE(w->success()) << heading_deg;
+    EXPECT_LE(static_cast<double>(w->steps()), 1.15 * static_cast<double>(fewest))
+        << "start heading " << heading_deg << " deg: " << w->steps() << " actions, fewest " << fewest;
+    // All of it is the approach: the geometry (heading + AoA = AoD + pi) confirms the path straight.
+    for (NavMode m : modes) EXPECT_EQ(m, NavMode::kApproach);
+  }
+}
+
+// The geometric test overrules the classifier: a path that arrives straight from the Tx is walked
+// even when the classifier calls the link 2+-NLOS (target 2, in sight), and a reflection is not
+// approached when it calls it LOS (target 1, behind the pillar from the start: the first
+// commands follow the reflected path).
+TEST(Wan, ApproachesWhatArrivesStraightWhateverTheClassifierSays) {
+  SimConfig cfg = noise_free();
+  const auto [w, modes] = run_wan("always_nlos2.wdtm", WanOptions{}, 1, cfg);
+  EXPECT_TRUE(w->success());
+  ASSERT_FALSE(modes.empty());
+  EXPECT_EQ(modes.front(), NavMode::kApproach);
+  const auto [w2, modes2] = run_wan("always_los.wdtm", WanOptions{}, 0, cfg);
+  EXPECT_TRUE(w2->success());
+  ASSERT_FALSE(modes2.empty());
+  EXPECT_EQ(modes2.front(), NavMode::kFollowAoa);
 }
 
 TEST(Wan, ModesSayExplorationInNlos2AndEscapeAfterALoop) {
   SimConfig cfg = noise_free();
   cfg.horizon = 200;
-  const auto [w, modes] = run_wan("always_nlos2.wdtm", WanOptions{}, 0, cfg);
+  // The geometric approach off (no residual passes a 0 deg test): the classifier alone decides.
+  WanOptions classifier_only;
+  classifier_only.los_check_deg = 0.0;
+  const auto [w, modes] = run_wan("always_nlos2.wdtm", classifier_only, 0, cfg);
   ASSERT_FALSE(modes.empty());
   EXPECT_EQ(std::count(modes.begin(), modes.end(), NavMode::kFollowAoa), 0);
+  EXPECT_EQ(std::count(modes.begin(), modes.end(), NavMode::kApproach), 0);
   EXPECT_GT(std::count(modes.begin(), modes.end(), NavMode::kExplore), 0);
+  // And with LOS predicted it follows the AoA instead.
+  const auto [w1, modes1] = run_wan("always_los.wdtm", classifier_only, 0, cfg);
+  EXPECT_GT(std::count(modes1.begin(), modes1.end(), NavMode::kFollowAoa), 0);
   // Loop escape: a cell entered more than loop_visits times starts escape_steps of exploration.
   // With loop_visits 0 the start cell's first entry already counts as a loop: the episode opens
   // with escape_steps of escape, then WAN's own modes.
-  WanOptions loopy;
+  WanOptions loopy = classifier_only;
   loopy.loop_visits = 0;
   loopy.escape_steps = 5;
   const auto [w2, modes2] = run_wan("always_nlos2.wdtm", loopy, 0, cfg);
@@ -366,11 +404,59 @@ TEST(Wan, ModesSayExplorationInNlos2AndEscapeAfterALoop) {
       << "15 entries of a cell: no loop here";
 }
 
-// A recurrent classifier (models/link_state_gru.wdtm) gets the observation groups as the
+// With the default noise, on both targets and with either belief: no forward WAN commands
+// crosses a cell its own map holds as occupied (explored, obstacle probability > 0.5).
+TEST(Wan, NeverDrivesIntoWhatItsMapHoldsOccupied) {
+  int forwards = 0;
+  const WanCheck check = [&](const WanNavigator&, const RobotView& view, const NavCommand& c) {
+    if (c.action != Action::kForward) return;
+    ++forwards;
+    const MapView map = robot_map_view(view);
+    const Pose2& p = view.estimated_pose();
+    const double f = view.config().steps.forward;
+    EXPECT_GE(free_line_length(map, CellSet{}, p.position(), p.phi, f), f - 1e-9)
+        << "forward into a known obstacle at step " << view.steps();
+  };
+  for (const char* belief : {"always_los.wdtm", "always_nlos2.wdtm"}) {
+    for (int t = 0; t < 2; ++t) {
+      for (std::uint64_t seed = 0; seed < 3; ++seed) {
+        SimConfig cfg;
+        cfg.horizon = 300;
+        const auto [w, modes] = run_wan(belief, WanOptions{}, t, cfg, seed, check);
+        EXPECT_TRUE(w->success()) << belief << " target " << t << " seed " << seed;
+      }
+    }
+  }
+  EXPECT_GT(forwards, 100);
+}
+
+// The SNR gradient: a plane fitted to samples recovers its slope; samples along a line give none
+// across it, and outages are no samples.
+TEST(SnrGradient, FitsThePlaneOfTheSamplesAndNeedsTheirSpread) {
+  SnrGradient g;
+  const Vec2 slope(2.0, -1.0);  // dB per m
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      const Vec2 p(0.3 * i, 0.3 * j);
+      g.add(p, static_cast<float>(30.0 + slope.dot(p)), false);
+      g.add(p + Vec2(0.01, 0.0), -100.0f, true);
+    }
+  }
+  const auto at = g.at(Vec2(0.6, 0.6));
+  ASSERT_TRUE(at.has_value());
+  EXPECT_NEAR(at->x(), 2.0, 1e-3);
+  EXPECT_NEAR(at->y(), -1.0, 1e-3);
+  EXPECT_FALSE(g.at(Vec2(10.0, 10.0)).has_value()) << "no samples within the radius";
+  SnrGradient line;
+  for (int i = 0; i < 20; ++i) line.add(Vec2(0.1 * i, 0.0), static_cast<float>(i), false);
+  EXPECT_FALSE(line.at(Vec2(1.0, 0.0)).has_value());
+}
+
+// A recurrent classifier (models/link_state.wdtm, the shipped GRU) gets the observation groups as the
 // vector environment writes them, and its state runs over the episode: the logits after each step
 // equal the model's evaluated on VecEnv's rows of the same episode, with one state carried along.
 TEST(Wan, ClassifierInputsAndStateEqualTheVectorEnvironments) {
-  const fs::path model_file = fs::path(WDT_SOURCE_DIR) / "models" / "link_state_gru.wdtm";
+  const fs::path model_file = fs::path(WDT_SOURCE_DIR) / "models" / "link_state.wdtm";
   auto c = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(model_file));
   ASSERT_FALSE(c->model->states().empty()) << "expected a recurrent classifier";
   const std::uint64_t seed = 11;

@@ -66,9 +66,9 @@ def main(argv=None) -> int:
     k.add_argument("--train-maps", default="A..O")
     k.add_argument("--test-maps", default="P..U")
     k.add_argument("--out", default="models/link_state.wdtm")
-    k.add_argument("--samples-per-task", type=int, default=4000,
+    k.add_argument("--samples-per-task", type=int, default=2000,
                    help="observations per task (16 walks of samples/16 primitive actions)")
-    k.add_argument("--epochs", type=int, default=30)
+    k.add_argument("--epochs", type=int, default=20)
     k.add_argument("--model", choices=("gru", "mlp"), default="gru",
                    help="gru: the history since the episode started (default); mlp: the last observation only")
     k.add_argument("--layers", type=int, nargs="*", default=[32], help="Linear-ReLU widths before the GRU / head")
