@@ -9,7 +9,8 @@
 
 namespace wdt {
 
-double free_line_length(const MapView& map, const CellSet& bumped, const Vec2& from, double heading, double max) {
+double free_line_length(const MapView& map, const CellSet& bumped, const Vec2& from, double heading,
+                        double max) {
   const GridSpec& s = map.spec;
   const Vec2 dir(std::cos(heading), std::sin(heading));
   const GridIndex own = s.cell_of(from);
@@ -18,7 +19,8 @@ double free_line_length(const MapView& map, const CellSet& bumped, const Vec2& f
     const GridIndex c = s.cell_of(from + t * dir);
     if (!s.contains(c)) return t - step;
     const std::size_t i = s.linear(c);
-    if (c != own && ((map.is_explored(i) && map.obstacle[i] > 0.5f) || bumped.contains({c.ix, c.iy}))) return t - step;
+    if (c != own && ((map.is_explored(i) && map.obstacle[i] > 0.5f) || bumped.contains({c.ix, c.iy})))
+      return t - step;
   }
   return max;
 }
@@ -101,7 +103,8 @@ std::optional<Vec2> SnrExplorer::choose(RobotView& view, bool guided) {
   const auto clusters = frontiers(map);
   if (clusters.empty()) return std::nullopt;
   const LocalPlannerOptions planner = navigator_planner_options();
-  const std::vector<double> dist = explored_path_lengths(map, pos, planner.inflation_radius, planner.obstacle_threshold);
+  const std::vector<double> dist =
+      explored_path_lengths(map, pos, planner.inflation_radius, planner.obstacle_threshold);
   const WirelessObservation& w = view.wireless();
   // The strongest path's direction in the odometry frame (the AoA is relative to the heading).
   const bool have_aoa = guided && !w.outage && w.mask[0] > 0;
@@ -127,7 +130,8 @@ std::optional<Vec2> SnrExplorer::choose(RobotView& view, bool guided) {
       const Vec2 target = s.center(at);
       const Vec2 to = target - pos;
       const double len = to.norm();
-      double score = cost - options_.size_bonus * std::min<double>(static_cast<double>(c.size()), options_.size_cap);
+      double score =
+          cost - options_.size_bonus * std::min<double>(static_cast<double>(c.size()), options_.size_cap);
       if (len > 1e-6) {
         if (have_aoa) score -= options_.aoa_weight * to.dot(aoa_dir) / len;
         if (grad) {
@@ -148,7 +152,8 @@ std::optional<Vec2> SnrExplorer::choose(RobotView& view, bool guided) {
 
 Action SnrExplorer::next(RobotView& view, const CellSet& bumped, bool guided) {
   for (int attempt = 0; attempt < 2; ++attempt) {
-    if (walker_.has_goal() && walker_.steps_on_goal() > 0 && walker_.steps_on_goal() % options_.recheck_every == 0) {
+    if (walker_.has_goal() && walker_.steps_on_goal() > 0 &&
+        walker_.steps_on_goal() % options_.recheck_every == 0) {
       // Seen: the goal is no frontier any more (walk on to the next one). Stuck on it: never again.
       if (!excursion_ && !near_frontier(robot_map_view(view), walker_.goal())) {
         walker_.clear();

@@ -86,8 +86,12 @@ int WanNavigator::choose_path(RobotView& view, const MapView& map) {
   const Pose2& p = view.estimated_pose();
   const WirelessObservation& w = view.wireless();
   const double look = view.config().steps.forward + options_.clearance;
-  const auto aoa = [&](int i) { return static_cast<double>(w.features[static_cast<std::size_t>(obs::kAoa + i)]); };
-  const auto aod = [&](int i) { return static_cast<double>(w.features[static_cast<std::size_t>(obs::kAod + i)]); };
+  const auto aoa = [&](int i) {
+    return static_cast<double>(w.features[static_cast<std::size_t>(obs::kAoa + i)]);
+  };
+  const auto aod = [&](int i) {
+    return static_cast<double>(w.features[static_cast<std::size_t>(obs::kAod + i)]);
+  };
   const auto snr = [&](int i) { return w.features[static_cast<std::size_t>(obs::kSnr + i)]; };
   const double same = deg(options_.same_path_deg);
   const auto dead = [&](int i) {
@@ -96,7 +100,8 @@ int WanNavigator::choose_path(RobotView& view, const MapView& map) {
     return false;
   };
   const auto acquirable = [&](int i) {
-    return w.mask[static_cast<std::size_t>(i)] > 0 && !dead(i) && walkable(map, p, aoa(i), options_.acquire_free);
+    return w.mask[static_cast<std::size_t>(i)] > 0 && !dead(i) &&
+           walkable(map, p, aoa(i), options_.acquire_free);
   };
   // The path followed so far: the one whose AoD (a world direction at the Tx, steady while the
   // robot walks) is nearest to it. Paths change rank on 1 dB of SNR noise; following the AoA of
@@ -114,7 +119,8 @@ int WanNavigator::choose_path(RobotView& view, const MapView& map) {
     }
   }
   if (followed >= 0 && walkable(map, p, aoa(followed), look)) {
-    const bool stronger = followed != 0 && snr(0) > snr(followed) + static_cast<float>(options_.prefer_strongest_db);
+    const bool stronger =
+        followed != 0 && snr(0) > snr(followed) + static_cast<float>(options_.prefer_strongest_db);
     if (!(stronger && acquirable(0))) return followed;
   }
   for (int i = 0; i < kMaxPaths; ++i)
@@ -144,7 +150,8 @@ std::optional<double> WanNavigator::steer(const MapView& map, const Pose2& pose,
   return std::nullopt;
 }
 
-std::optional<Action> WanNavigator::walk_heading(RobotView& view, const MapView& map, double aoa, double max_dev) {
+std::optional<Action> WanNavigator::walk_heading(RobotView& view, const MapView& map, double aoa,
+                                                 double max_dev) {
   const Pose2& p = view.estimated_pose();
   const ActionSteps& steps = view.config().steps;
   const double look = steps.forward + options_.clearance;
@@ -200,7 +207,8 @@ std::optional<Action> WanNavigator::follow_paths(RobotView& view) {
     if (k < 0) break;
     const double aoa = static_cast<double>(w.features[static_cast<std::size_t>(obs::kAoa + k)]);
     const double aod = static_cast<double>(w.features[static_cast<std::size_t>(obs::kAod + k)]);
-    if (!followed_aod_ || std::abs(angle_diff(aod, *followed_aod_)) > deg(options_.same_path_deg)) steer_dev_ = 0.0;
+    if (!followed_aod_ || std::abs(angle_diff(aod, *followed_aod_)) > deg(options_.same_path_deg))
+      steer_dev_ = 0.0;
     followed_aod_ = aod;
     if (auto a = walk_heading(view, map, aoa, deg(options_.follow_max_dev_deg))) return a;
     // The followed path runs into a wall here: its reflection point. Exclude it for a while and
@@ -306,7 +314,8 @@ Action WanNavigator::decide(RobotView& view) {
     approach_target_ = direct_target(p, w, map.spec);
     approach_until_ = view.steps() + options_.approach_hold;
     const double aod = static_cast<double>(w.features[obs::kAod]);
-    if (!followed_aod_ || std::abs(angle_diff(aod, *followed_aod_)) > deg(options_.same_path_deg)) steer_dev_ = 0.0;
+    if (!followed_aod_ || std::abs(angle_diff(aod, *followed_aod_)) > deg(options_.same_path_deg))
+      steer_dev_ = 0.0;
     followed_aod_ = aod;
   }
   // A confirmation holds for a few actions: an unconfirmed measurement in between (noise, a

@@ -286,9 +286,9 @@ TEST(Wan, FollowsTheAoaWhenItBelievesLos) {
     EXPECT_TRUE(w->success()) << "target " << t;
     // Target 1 hides behind the pillar from the start: its strongest path is a reflection, and the
     // walk along it, re-acquiring at the wall, still gets there within a few times the fewest.
-    const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start,
-                                       room().plan->spec.targets[static_cast<std::size_t>(t)].position,
-                                       SimConfig{}.steps);
+    const auto fewest =
+        fewest_actions(room().plan->grid, room().plan->spec.start,
+                       room().plan->spec.targets[static_cast<std::size_t>(t)].position, SimConfig{}.steps);
     EXPECT_LE(w->steps(), 3 * fewest->count) << "target " << t;
   }
 }
@@ -308,18 +308,16 @@ TEST(Wan, ExploresWhenItBelievesNlos2) {
 /// One WAN episode on the room: the mode of every command, and the world at the end. `check`
 /// runs before each command is stepped (the navigator, its view, the command).
 using WanCheck = std::function<void(const WanNavigator&, const RobotView&, const NavCommand&)>;
-std::pair<std::unique_ptr<World>, std::vector<NavMode>> run_wan(const char* classifier_file,
-                                                                WanOptions options, int target_index,
-                                                                SimConfig cfg, std::uint64_t seed = 1,
-                                                                const WanCheck& check = {},
-                                                                std::shared_ptr<const FloorPlan> plan = nullptr) {
+std::pair<std::unique_ptr<World>, std::vector<NavMode>> run_wan(
+    const char* classifier_file, WanOptions options, int target_index, SimConfig cfg, std::uint64_t seed = 1,
+    const WanCheck& check = {}, std::shared_ptr<const FloorPlan> plan = nullptr) {
   auto c =
       std::make_shared<const LinkStateClassifier>(load_link_state_classifier(kPolicyData / classifier_file));
   std::vector<NavMode> modes;
   cfg.mapping = true;
   auto world = std::make_unique<World>(cfg);
-  const Task task{plan ? plan : room().plan, room().fields[static_cast<std::size_t>(target_index)], target_index,
-                  seed};
+  const Task task{plan ? plan : room().plan, room().fields[static_cast<std::size_t>(target_index)],
+                  target_index, seed};
   world->reset(task);
   WanNavigator wan(c, options);
   RobotView view(*world);
@@ -335,9 +333,9 @@ std::pair<std::unique_ptr<World>, std::vector<NavMode>> run_wan(const char* clas
 }
 
 std::size_t fewest_count(const FloorPlan& plan, int target_index) {
-  const auto fewest = fewest_actions(plan.grid, plan.spec.start,
-                                     plan.spec.targets[static_cast<std::size_t>(target_index)].position,
-                                     SimConfig{}.steps);
+  const auto fewest =
+      fewest_actions(plan.grid, plan.spec.start,
+                     plan.spec.targets[static_cast<std::size_t>(target_index)].position, SimConfig{}.steps);
   return fewest ? fewest->count : 0;
 }
 

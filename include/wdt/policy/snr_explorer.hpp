@@ -22,9 +22,9 @@ struct SnrExplorerOptions {
   int gradient_samples = 120;    ///< the most recent samples kept
   double size_bonus = 0.1;       ///< m per frontier cell (at most size_cap), as choose_frontier
   int size_cap = 20;
-  int min_size = 3;              ///< smaller clusters only when no larger one is reachable
-  int recheck_every = 12;        ///< actions between checks that the goal is still a frontier
-  int give_up_after = 96;        ///< actions on one goal before it counts as unreachable
+  int min_size = 3;        ///< smaller clusters only when no larger one is reachable
+  int recheck_every = 12;  ///< actions between checks that the goal is still a frontier
+  int give_up_after = 96;  ///< actions on one goal before it counts as unreachable
 };
 
 /// Map cells (ix, iy) a forward move bumped into: obstacles the depth fan does not show (glazing,
@@ -34,7 +34,8 @@ using CellSet = std::set<std::pair<int, int>>;
 /// Length (m, at most max) of the line from `from` along `heading` (odometry frame) before the first
 /// cell the map holds as an obstacle (explored, probability > 0.5) or `bumped` holds; the robot's own
 /// cell is crossed. Unexplored cells count as free.
-double free_line_length(const MapView& map, const CellSet& bumped, const Vec2& from, double heading, double max);
+double free_line_length(const MapView& map, const CellSet& bumped, const Vec2& from, double heading,
+                        double max);
 
 /// The SNR gradient the robot measured: a plane snr = a + g . (p - p0) fitted by least squares to
 /// the total SNR at its recent estimated positions (odometry frame).
@@ -59,7 +60,9 @@ class SnrExplorer {
   /// seed: for the random excursion used when no frontier is left.
   void reset(std::uint64_t seed);
   /// Records this step's measurement at the estimated position (call every step, any mode).
-  void observe(const Vec2& position, const WirelessObservation& w) { gradient_.add(position, w.total_snr_db, w.outage); }
+  void observe(const Vec2& position, const WirelessObservation& w) {
+    gradient_.add(position, w.total_snr_db, w.outage);
+  }
   /// Next exploration action. guided = false: blind frontier coverage (the loop escape), no AoA
   /// or SNR bonus.
   /// bumped: cells the unstuck move (below) must not drive into.

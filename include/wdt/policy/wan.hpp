@@ -35,22 +35,22 @@ struct LinkStateClassifier {
 LinkStateClassifier load_link_state_classifier(const std::filesystem::path& file);
 
 struct WanOptions {
-  int loop_visits = 15;   ///< entries of one 0.25 m cell that trigger the escape ([5])
-  int escape_steps = 20;  ///< primitive actions of blind exploration after an escape
-  int switch_after = 3;   ///< consecutive contrary predictions that switch follow / explore
-  double clearance = 0.15;       ///< m beyond the next forward move that the map must show free
-  double acquire_free = 0.75;    ///< m of free line a path's AoA needs to be taken up (re-acquired)
-  double same_path_deg = 12.0;   ///< AoD difference (deg) under which two measurements are one path
+  int loop_visits = 15;              ///< entries of one 0.25 m cell that trigger the escape ([5])
+  int escape_steps = 20;             ///< primitive actions of blind exploration after an escape
+  int switch_after = 3;              ///< consecutive contrary predictions that switch follow / explore
+  double clearance = 0.15;           ///< m beyond the next forward move that the map must show free
+  double acquire_free = 0.75;        ///< m of free line a path's AoA needs to be taken up (re-acquired)
+  double same_path_deg = 12.0;       ///< AoD difference (deg) under which two measurements are one path
   double prefer_strongest_db = 3.0;  ///< the strongest path replaces the followed one this much stronger
-  int dead_end_steps = 60;       ///< actions a path that ran into a wall stays excluded (by its AoD)
-  double los_check_deg = 20.0;   ///< straight: heading + AoA - tracked error within this of AoD + pi
-  double los_residual_deg = 3.0; ///< std of that residual for a LOS path (AoA and AoD noise, 2 deg each)
+  int dead_end_steps = 60;           ///< actions a path that ran into a wall stays excluded (by its AoD)
+  double los_check_deg = 20.0;       ///< straight: heading + AoA - tracked error within this of AoD + pi
+  double los_residual_deg = 3.0;     ///< std of that residual for a LOS path (AoA and AoD noise, 2 deg each)
   /// LOS path SNR at 1 m (dB): free-space 20 log10 d below it gives the target's distance (the
   /// twin's 28 GHz link: path-1 SNR + 20 log10 d = 62 +- 1.4 dB over LOS cells of P..U).
   double los_snr_at_1m_db = 62.0;
-  int max_detour_steps = 60;     ///< actions of a planner detour before the straight walk is tried again
-  double detour_distance = 5.0;  ///< m: the planner's detour goal, toward the target estimate
-  int approach_hold = 8;         ///< actions a straight confirmation keeps the approach without another
+  int max_detour_steps = 60;          ///< actions of a planner detour before the straight walk is tried again
+  double detour_distance = 5.0;       ///< m: the planner's detour goal, toward the target estimate
+  int approach_hold = 8;              ///< actions a straight confirmation keeps the approach without another
   double direct_max_distance = 12.0;  ///< m, cap of the target estimate's distance
   double direct_max_dev_deg = 60.0;   ///< steering round an obstacle on the way to the target
   double follow_max_dev_deg = 30.0;   ///< steering along a reflected path
@@ -109,15 +109,15 @@ class WanNavigator final : public Navigator {
   std::vector<float*> output_ptrs_;
   GoalWalker detour_;  ///< approach: the planner's way to the target round what blocks the AoA
   SnrExplorer explorer_;
-  std::map<std::pair<int, int>, int> visits_;   ///< entries per 0.25 m cell (odometry frame)
-  CellSet bumped_cells_;  ///< map cells a forward move bumped into
+  std::map<std::pair<int, int>, int> visits_;      ///< entries per 0.25 m cell (odometry frame)
+  CellSet bumped_cells_;                           ///< map cells a forward move bumped into
   std::vector<std::pair<double, int>> dead_ends_;  ///< AoD of a path that ran into a wall, until step
-  std::optional<double> followed_aod_;          ///< the followed path, by its AoD (world, rad)
-  int detour_steps_ = 0;            ///< actions of the current detour
-  Vec2 approach_target_{0.0, 0.0};  ///< odometry frame: the target estimate of the approach
-  int approach_until_ = 0;          ///< step until which the approach holds
-  double heading_error_ = 0.0;      ///< rad, estimated minus true heading, from confirmed LOS
-  double heading_error_var_ = 0.0;  ///< its variance, rad^2
+  std::optional<double> followed_aod_;             ///< the followed path, by its AoD (world, rad)
+  int detour_steps_ = 0;                           ///< actions of the current detour
+  Vec2 approach_target_{0.0, 0.0};                 ///< odometry frame: the target estimate of the approach
+  int approach_until_ = 0;                         ///< step until which the approach holds
+  double heading_error_ = 0.0;                     ///< rad, estimated minus true heading, from confirmed LOS
+  double heading_error_var_ = 0.0;                 ///< its variance, rad^2
   double steer_dev_ = 0.0;  ///< rad off the followed AoA the robot steers (round an obstacle)
   std::pair<int, int> last_cell_{0, 0};
   bool have_cell_ = false;
