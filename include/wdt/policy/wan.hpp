@@ -16,6 +16,7 @@
 #include "wdt/nn/model.hpp"
 #include "wdt/policy/explorer.hpp"
 #include "wdt/policy/snr_explorer.hpp"
+#include "wdt/rf/radio.hpp"
 
 namespace wdt {
 
@@ -45,9 +46,10 @@ struct WanOptions {
   int dead_end_steps = 60;           ///< actions a path that ran into a wall stays excluded (by its AoD)
   double los_check_deg = 20.0;       ///< straight: heading + AoA - tracked error within this of AoD + pi
   double los_residual_deg = 3.0;     ///< std of that residual for a LOS path (AoA and AoD noise, 2 deg each)
-  /// LOS path SNR at 1 m (dB): free-space 20 log10 d below it gives the target's distance (the
-  /// twin's 28 GHz link: path-1 SNR + 20 log10 d = 62 +- 1.4 dB over LOS cells of P..U).
-  double los_snr_at_1m_db = 62.0;
+  /// LOS path SNR at 1 m (dB): free-space 20 log10 d below it gives the target's distance. The
+  /// radio's own link budget (Tx power + array gain - noise - Friis loss at 1 m = 62.6 dB at 28 GHz),
+  /// a system constant the robot knows, not a fit to any map's field.
+  double los_snr_at_1m_db = path_snr_db(RadioConfig{}, 1.0, 0.0);
   int max_detour_steps = 60;          ///< actions of a planner detour before the straight walk is tried again
   double detour_distance = 5.0;       ///< m: the planner's detour goal, toward the target estimate
   int approach_hold = 8;              ///< actions a straight confirmation keeps the approach without another
