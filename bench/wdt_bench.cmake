@@ -1,8 +1,8 @@
 # wdt_bench: the evaluation benchmark (README.md). Telemetry is linked when the module exists.
-wdt_missing_dep(missing wdt::eval)
+wdt_missing_dep(missing wdt::eval wdt::floorgen)
 if(NOT missing)
   add_executable(wdt_bench ${CMAKE_CURRENT_LIST_DIR}/wdt_bench.cpp)
-  target_link_libraries(wdt_bench PRIVATE wdt::eval CLI11::CLI11)
+  target_link_libraries(wdt_bench PRIVATE wdt::eval wdt::floorgen CLI11::CLI11)
   if(TARGET wdt_telemetry)
     target_link_libraries(wdt_bench PRIVATE wdt::telemetry)
     target_compile_definitions(wdt_bench PRIVATE WDT_HAVE_TELEMETRY=1)

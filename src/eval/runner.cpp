@@ -114,6 +114,8 @@ BenchResult run_benchmark(const BenchConfig& config) {
   config.tracer.validate();
   if (config.seeds < 1) throw Error("", "--seeds", "must be at least 1");
   if (config.first_seed < 0) throw Error("", "seed", "must be at least 0");
+  if (config.shard.count < 1 || config.shard.index < 1 || config.shard.index > config.shard.count)
+    throw Error("", "--shard", "K/N needs 1 <= K <= N");
   BenchResult result;
   const auto t0 = std::chrono::steady_clock::now();
   ThreadPool pool(config.threads);
@@ -207,10 +209,17 @@ BenchResult run_benchmark(const BenchConfig& config) {
     else result.missing[m.name] = m.missing_reason;
   }
   result.prepare_seconds = seconds_since(t0);
+  if (config.prepare_only) return result;
 
-  // 5. Episodes: method-major, then task, then seed (the order of the records).
+  // 5. Episodes: method-major, then task, then seed (the order of the records). A shard runs
+  // every shard.count-th episode of that list, from shard.index - 1.
   const std::size_t per_method = tasks.size() * static_cast<std::size_t>(config.seeds);
-  const std::size_t total = runnable.size() * per_method;
+  result.planned_episodes = config.prepare_only ? 0 : runnable.size() * per_method;
+  const auto shard_count = static_cast<std::size_t>(config.shard.count);
+  const auto shard_first = static_cast<std::size_t>(config.shard.index - 1);
+  const std::size_t total = result.planned_episodes > shard_first
+                                ? (result.planned_episodes - shard_first + shard_count - 1) / shard_count
+                                : 0;
   std::vector<EpisodeRecord> records(total);
   std::vector<std::uint8_t> finished(total, 0);
   Progress progress("wdt_bench", total, "episodes", config.progress);
@@ -219,8 +228,9 @@ BenchResult run_benchmark(const BenchConfig& config) {
   const auto t_run = std::chrono::steady_clock::now();
   std::atomic<std::int64_t> done_count{0};
 
-  pool.parallel_for(total, [&](std::size_t e) {
+  pool.parallel_for(total, [&](std::size_t slot) {
     if (config.stop != nullptr && config.stop->load()) return;
+    const std::size_t e = shard_first + slot * shard_count;  // index in the whole list
     const MethodSpec& method = *runnable[e / per_method];
     const TaskData& t = tasks[(e % per_method) / static_cast<std::size_t>(config.seeds)];
     const int seed = config.first_seed + static_cast<int>(e % static_cast<std::size_t>(config.seeds));
@@ -236,7 +246,7 @@ BenchResult run_benchmark(const BenchConfig& config) {
     std::unique_ptr<Navigator> nav = method.factory(GroundTruth(world, task, t.geometry, t.fewest_plan));
     RobotView view(world);
     nav->reset(TaskContext{navigator_seed(method.name, t.info.map, t.info.target_id, seed)}, view);
-    EpisodeRecord& r = records[e];
+    EpisodeRecord& r = records[slot];
     r.key = {method.name, t.info.map, t.info.target_id, seed};
     r.category = t.info.category;
     r.fewest_actions = t.info.fewest_actions;
@@ -320,7 +330,7 @@ BenchResult run_benchmark(const BenchConfig& config) {
       r.estimated_path = world.estimated_trajectory();
     }
     r.wall_seconds = seconds_since(te);
-    finished[e] = 1;
+    finished[slot] = 1;
     const std::int64_t done = ++done_count;
     progress.tick();
     if (config.on_episode) config.on_episode(r);
@@ -341,8 +351,10 @@ BenchResult run_benchmark(const BenchConfig& config) {
   }, 1);
   progress.finish();
   result.run_seconds = seconds_since(t_run);
-  for (std::size_t e = 0; e < total; ++e) {
-    if (finished[e]) result.records.push_back(std::move(records[e]));
+  for (std::size_t slot = 0; slot < total; ++slot) {
+    if (!finished[slot]) continue;
+    result.records.push_back(std::move(records[slot]));
+    result.episode_indices.push_back(shard_first + slot * shard_count);
   }
   result.interrupted = result.records.size() < total;
   return result;

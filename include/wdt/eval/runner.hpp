@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "wdt/eval/records.hpp"
+#include "wdt/eval/shards.hpp"
 #include "wdt/policy/navigator.hpp"
 #include "wdt/rf/field.hpp"
 #include "wdt/scene/map_file.hpp"
@@ -70,6 +71,8 @@ struct BenchConfig {
   std::function<void(const PrimitiveState&)> on_primitive;
   std::function<void(const RunProgress&)> on_progress;
   const std::atomic<bool>* stop = nullptr;          ///< set (e.g. by SIGINT) to stop after running episodes
+  ShardSpec shard;                                  ///< run only this part of the episode list (wdt/eval/shards.hpp)
+  bool prepare_only = false;                        ///< load maps, fields and fewest actions; run no episode
 };
 
 struct TaskInfo {
@@ -84,6 +87,8 @@ struct TaskInfo {
 
 struct BenchResult {
   std::vector<EpisodeRecord> records;        ///< finished episodes, in (method, map, target, seed) order
+  std::vector<std::uint64_t> episode_indices;///< each record's index in the whole episode list (all shards)
+  std::uint64_t planned_episodes = 0;        ///< episodes in the whole list (all shards)
   std::map<std::string, std::string> missing;///< method -> reason
   std::vector<std::string> methods;          ///< requested order
   std::vector<std::string> maps;             ///< map names in order
