@@ -11,7 +11,6 @@
 // runs one of 4 disjoint parts of the episode list, and builds the reports of the whole run from
 // the parts (byte-identical to the single run; wdt/eval/shards.hpp).
 #include <CLI/CLI.hpp>
-
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -127,7 +126,8 @@ void add_options(CLI::App& app, BenchOptions& o) {
                 "primitive actions per episode");
   app.add_option("--maps-dir", o.maps_dir, "folder of the map files")->capture_default_str();
   app.add_option("--models-dir", o.models_dir, "folder of the .wdtm models")->capture_default_str();
-  app.add_option("--cache-dir", o.cache_dir, "cache of wireless fields, fewest-actions results and generated floors")
+  app.add_option("--cache-dir", o.cache_dir,
+                 "cache of wireless fields, fewest-actions results and generated floors")
       ->capture_default_str();
   o.bounded.add(app, "--actuation-forward", o.act_fwd, 0.0, 1.0, "actuation noise, forward std (m)");
   o.bounded.add(app, "--actuation-lateral", o.act_lat, 0.0, 1.0, "actuation noise, lateral std (m)");
@@ -170,11 +170,14 @@ void configure(BenchOptions& o) {
     cfg.sim.wireless = {0, 0, 0};
   }
   if (!o.shard.empty()) cfg.shard = wdt::parse_shard(o.shard);
-  const std::vector<std::string> entries = wdt::parse_map_args(o.maps.empty() ? std::vector<std::string>{"P..U"} : o.maps);
+  const std::vector<std::string> entries =
+      wdt::parse_map_args(o.maps.empty() ? std::vector<std::string>{"P..U"} : o.maps);
   wdt::ThreadPool pool(cfg.threads);
-  cfg.maps = wdt::expand_generated_maps(entries, cfg.cache_dir / "floors", cfg.tracer, pool, cfg.progress, &o.floors);
+  cfg.maps = wdt::expand_generated_maps(entries, cfg.cache_dir / "floors", cfg.tracer, pool, cfg.progress,
+                                        &o.floors);
   if (!o.write_maps.empty()) {
-    if (o.floors.empty()) throw wdt::Error("", "--write-maps", "no generated floors to write (use --maps gen:N)");
+    if (o.floors.empty())
+      throw wdt::Error("", "--write-maps", "no generated floors to write (use --maps gen:N)");
     for (const wdt::GeneratedFloor& f : o.floors) wdt::write_generated_floor(f, o.write_maps);
   }
 }
@@ -192,7 +195,8 @@ void resolve_methods(const CLI::App& app, BenchOptions& o) {
       if (methods[k].name == methods.back().name)
         throw wdt::Error("", "--methods",
                          "two methods named '" + methods.back().name + "' (" + names[k] + ", " + n + ")");
-    if (!methods.back().factory) wdt::log_warn("method " + n + " shows as missing: " + methods.back().missing_reason);
+    if (!methods.back().factory)
+      wdt::log_warn("method " + n + " shows as missing: " + methods.back().missing_reason);
   }
 }
 
@@ -209,7 +213,9 @@ void write_run_reports(const wdt::BenchResult& result, const BenchOptions& o, co
   in.interrupted = result.interrupted;
   // The tables go to the terminal first, so a failure to write the files loses nothing.
   const auto metrics = wdt::compute_metrics(in.records);
-  std::cout << "\n" << wdt::table1_markdown(in, metrics) << "\n" << wdt::table2_markdown(in, metrics) << std::flush;
+  std::cout << "\n"
+            << wdt::table1_markdown(in, metrics) << "\n"
+            << wdt::table2_markdown(in, metrics) << std::flush;
   wdt::write_reports(out_dir.staging(), in);
   if (!o.no_pictures && !result.interrupted) wdt::write_trajectory_pictures(out_dir.staging(), result);
   out_dir.commit();
@@ -232,15 +238,17 @@ int explain_one(const CLI::App& app, BenchOptions& o) {
   wdt::write_reports(out_dir.staging(), in);
   out_dir.commit();
   const wdt::EpisodeRecord& r = e.record();
-  std::fprintf(stderr, "wdt_bench: %s %s target %d seed %d: %s after %d actions (fewest %d); %s/explain.csv\n",
+  std::fprintf(stderr,
+               "wdt_bench: %s %s target %d seed %d: %s after %d actions (fewest %d); %s/explain.csv\n",
                r.key.method.c_str(), r.key.map.c_str(), r.key.target_id, r.key.seed,
                r.success ? "success" : "failure", r.actions, r.fewest_actions, o.out.c_str());
   return 0;
 }
 
 int run(int argc, char** argv) {
-  CLI::App app{"wdt_bench: the paper's tables for every navigator on the WDT floor plans\n"
-               "  (wdt_bench merge DIR... --out OUT: the reports of a run from its --shard parts)"};
+  CLI::App app{
+      "wdt_bench: the paper's tables for every navigator on the WDT floor plans\n"
+      "  (wdt_bench merge DIR... --out OUT: the reports of a run from its --shard parts)"};
   BenchOptions o;
   add_options(app, o);
   if (const auto rc = wdt::parse_command_line(app, "wdt_bench", argc, argv)) return *rc;
@@ -256,7 +264,8 @@ int run(int argc, char** argv) {
     std::unique_ptr<wdt::TelemetryPublisher> telemetry;
     if (!o.no_lcm) {
       try {
-        telemetry = std::make_unique<wdt::TelemetryPublisher>(o.lcm_url, wdt::StepRate{o.lcm_step_every, 0.0});
+        telemetry =
+            std::make_unique<wdt::TelemetryPublisher>(o.lcm_url, wdt::StepRate{o.lcm_step_every, 0.0});
       } catch (const wdt::Error& e) {
         wdt::log_warn(std::string("telemetry off: ") + e.what());
       }
@@ -285,13 +294,14 @@ int run(int argc, char** argv) {
     } else {
       write_run_reports(result, o, command_text(arguments), out_dir);
     }
-    std::fprintf(stderr,
-                 "wdt_bench: %s%zu episodes in %.1f s (+ %.1f s preparing: %d fields traced, %d from cache), %.1f "
-                 "episodes/s; %s in %s\n",
-                 sharded ? ("shard " + o.shard + ": ").c_str() : "", result.records.size(), result.run_seconds,
-                 result.prepare_seconds, result.fields_traced, result.fields_cached,
-                 result.run_seconds > 0 ? static_cast<double>(result.records.size()) / result.run_seconds : 0.0,
-                 sharded ? "records" : "reports", o.out.c_str());
+    std::fprintf(
+        stderr,
+        "wdt_bench: %s%zu episodes in %.1f s (+ %.1f s preparing: %d fields traced, %d from cache), %.1f "
+        "episodes/s; %s in %s\n",
+        sharded ? ("shard " + o.shard + ": ").c_str() : "", result.records.size(), result.run_seconds,
+        result.prepare_seconds, result.fields_traced, result.fields_cached,
+        result.run_seconds > 0 ? static_cast<double>(result.records.size()) / result.run_seconds : 0.0,
+        sharded ? "records" : "reports", o.out.c_str());
     if (!result.interrupted) return 0;
     return g_signal.load() == SIGTERM ? 128 + SIGTERM : 128 + SIGINT;
   });
@@ -341,8 +351,8 @@ int merge(int argc, char** argv) {
     result.records = std::move(records);
     result.interrupted = interrupted;
     write_run_reports(result, o, command_text(arguments), out_dir);
-    std::fprintf(stderr, "wdt_bench: %zu episodes merged from %zu shards; reports in %s\n", result.records.size(),
-                 dirs.size(), out.c_str());
+    std::fprintf(stderr, "wdt_bench: %zu episodes merged from %zu shards; reports in %s\n",
+                 result.records.size(), dirs.size(), out.c_str());
     return 0;
   });
 }

@@ -104,7 +104,8 @@ class Reader {
 ShardSpec parse_shard(const std::string& text) {
   const auto slash = text.find('/');
   const auto bad = [&]() {
-    return Error("", "--shard", "bad shard '" + text + "': give K/N with 1 <= K <= N <= " + std::to_string(kMaxShards));
+    return Error("", "--shard",
+                 "bad shard '" + text + "': give K/N with 1 <= K <= N <= " + std::to_string(kMaxShards));
   };
   if (slash == std::string::npos) throw bad();
   ShardSpec s;
@@ -158,7 +159,8 @@ ShardRecords read_shard_records(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file, ec))
     throw Error(file.string(), "", "not found (a wdt_bench --shard K/N run writes it into its --out folder)");
   const std::string data = read_file(file);
-  if (data.size() < sizeof kMagic + sizeof(std::uint64_t) || std::memcmp(data.data(), kMagic, sizeof kMagic) != 0)
+  if (data.size() < sizeof kMagic + sizeof(std::uint64_t) ||
+      std::memcmp(data.data(), kMagic, sizeof kMagic) != 0)
     throw Error(file.string(), "", "not a wdt_bench --shard records file");
   const std::size_t body = data.size() - sizeof(std::uint64_t);
   std::uint64_t sum = 0;
@@ -169,8 +171,9 @@ ShardRecords read_shard_records(const std::filesystem::path& file) {
   r.skip(sizeof kMagic);
   const auto version = r.pod<std::uint32_t>();
   if (version != kVersion)
-    throw Error(file.string(), "", "records version " + std::to_string(version) + ", this wdt_bench reads " +
-                                       std::to_string(kVersion) + " (run the shard again)");
+    throw Error(file.string(), "",
+                "records version " + std::to_string(version) + ", this wdt_bench reads " +
+                    std::to_string(kVersion) + " (run the shard again)");
   ShardRecords s;
   s.arguments.resize(r.count(sizeof(std::uint64_t)));
   for (std::string& a : s.arguments) a = r.str();
@@ -215,19 +218,23 @@ std::vector<EpisodeRecord> merge_shard_records(std::vector<ShardRecords> parts,
     const ShardRecords& p = parts[i];
     const std::string name = files.at(i).string();
     if (p.shard.count != n)
-      throw Error(name, "", "is shard " + std::to_string(p.shard.index) + "/" + std::to_string(p.shard.count) +
-                                ", " + files[0].string() + " is one of " + std::to_string(n));
+      throw Error(name, "",
+                  "is shard " + std::to_string(p.shard.index) + "/" + std::to_string(p.shard.count) + ", " +
+                      files[0].string() + " is one of " + std::to_string(n));
     if (p.arguments != parts[0].arguments || p.planned != parts[0].planned)
       throw Error(name, "", "is a shard of another run than " + files[0].string() + " (the commands differ)");
     int& first = seen[static_cast<std::size_t>(p.shard.index)];
     if (first >= 0)
-      throw Error(name, "", "shard " + std::to_string(p.shard.index) + "/" + std::to_string(n) + " is also " +
-                                files[static_cast<std::size_t>(first)].string());
+      throw Error(name, "",
+                  "shard " + std::to_string(p.shard.index) + "/" + std::to_string(n) + " is also " +
+                      files[static_cast<std::size_t>(first)].string());
     first = static_cast<int>(i);
     for (std::size_t k = 0; k < p.indices.size(); ++k)
-      if (p.indices[k] >= p.planned || !p.shard.owns(p.indices[k]) || (k > 0 && p.indices[k] <= p.indices[k - 1]))
-        throw Error(name, "", "episode index " + std::to_string(p.indices[k]) + " does not belong to shard " +
-                                  std::to_string(p.shard.index) + "/" + std::to_string(n));
+      if (p.indices[k] >= p.planned || !p.shard.owns(p.indices[k]) ||
+          (k > 0 && p.indices[k] <= p.indices[k - 1]))
+        throw Error(name, "",
+                    "episode index " + std::to_string(p.indices[k]) + " does not belong to shard " +
+                        std::to_string(p.shard.index) + "/" + std::to_string(n));
     stopped = stopped || p.interrupted;
     total += p.records.size();
   }

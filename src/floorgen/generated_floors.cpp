@@ -40,8 +40,9 @@ bool parse_number(std::string_view s, T& v) {
 std::uint64_t floor_key(const FloorPlan& plan, const TracerConfig& tracer) {
   const Vec2 s = plan.spec.start.position();
   const double floor_z = plan.grid.options().floor_z;
-  const std::uint64_t k = field_cache_key(plan.scene, plan.grid, Vec3(s.x(), s.y(), floor_z + plan.spec.rx_height),
-                                          floor_z + plan.spec.tx_height, tracer);
+  const std::uint64_t k =
+      field_cache_key(plan.scene, plan.grid, Vec3(s.x(), s.y(), floor_z + plan.spec.rx_height),
+                      floor_z + plan.spec.tx_height, tracer);
   return mix64(k ^ mix64(kFloorCacheVersion));
 }
 
@@ -57,7 +58,8 @@ std::optional<GeneratedFloor> cached_floor(std::uint64_t seed, int index, const 
   if (!(in >> attempt >> key_hex) || attempt < 0 || attempt >= kMaxFloorAttempts) return std::nullopt;
   const GeneratedMap gm = generate_test_floor(seed, index, attempt);
   const fs::path obj = dir / (gm.name + ".obj"), yaml = dir / (gm.name + ".yaml");
-  if (!fs::is_regular_file(obj, ec) || read_file(obj) != map_to_obj(gm, gm.name + ".mtl")) return std::nullopt;
+  if (!fs::is_regular_file(obj, ec) || read_file(obj) != map_to_obj(gm, gm.name + ".mtl"))
+    return std::nullopt;
   try {
     const FloorPlan plan = load_floor_plan(yaml);
     if (hex64(floor_key(plan, tracer)) != key_hex) return std::nullopt;
@@ -69,7 +71,8 @@ std::optional<GeneratedFloor> cached_floor(std::uint64_t seed, int index, const 
 
 }  // namespace
 
-std::optional<GeneratedFloorsRequest> parse_generated_floors(std::string_view entry, const std::string& option) {
+std::optional<GeneratedFloorsRequest> parse_generated_floors(std::string_view entry,
+                                                             const std::string& option) {
   if (!entry.starts_with("gen:")) return std::nullopt;
   const std::string text(entry);
   const std::string_view rest = entry.substr(4);
@@ -170,13 +173,16 @@ GeneratedFloor prepare_generated_floor(std::uint64_t seed, int index, const fs::
     return GeneratedFloor{name, dir, dir / (name + ".yaml"), attempt, false};
   }
   fs::remove_all(staging, ec);
-  throw Error(dir.string(), "", "no layout of generated floor " + name + " holds 10 categorised targets after " +
-                                    std::to_string(kMaxFloorAttempts) + " attempts (last: " + last_problem + ")");
+  throw Error(dir.string(), "",
+              "no layout of generated floor " + name + " holds 10 categorised targets after " +
+                  std::to_string(kMaxFloorAttempts) + " attempts (last: " + last_problem + ")");
 }
 
-std::vector<std::string> expand_generated_maps(const std::vector<std::string>& entries, const fs::path& floors_dir,
-                                               const TracerConfig& tracer, ThreadPool& pool, bool progress,
-                                               std::vector<GeneratedFloor>* floors, const std::string& option) {
+std::vector<std::string> expand_generated_maps(const std::vector<std::string>& entries,
+                                               const fs::path& floors_dir, const TracerConfig& tracer,
+                                               ThreadPool& pool, bool progress,
+                                               std::vector<GeneratedFloor>* floors,
+                                               const std::string& option) {
   std::vector<std::string> out;
   const auto add = [&](const std::string& m) {
     if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);

@@ -77,24 +77,26 @@ std::vector<Target> choose_categorised_targets(const FloorPlan& plan, const Trac
           double d = 1e300;
           for (const Vec2& c : chosen) d = std::min(d, (cells[i].p - c).norm());
           dist[i] = d;
-          if (d < kMinSeparation) dead[i] = 1;
-          else best = std::max(best, d);
+          if (d < kMinSeparation)
+            dead[i] = 1;
+          else
+            best = std::max(best, d);
         }
         std::vector<std::size_t> pool_idx;
         for (std::size_t i = 0; i < cells.size(); ++i)
           if (dead[i] == 0 && dist[i] >= 0.5 * best) pool_idx.push_back(i);
         if (pool_idx.empty())
           throw Error(plan.spec.file.string(), "targets",
-                      "map " + plan.spec.name + ": cannot place " + std::to_string(kTargetsPerCategory[cat]) + " " +
-                          kCategoryText[cat] + " targets (" + std::to_string(k) + " placed, " +
+                      "map " + plan.spec.name + ": cannot place " + std::to_string(kTargetsPerCategory[cat]) +
+                          " " + kCategoryText[cat] + " targets (" + std::to_string(k) + " placed, " +
                           std::to_string(cells.size()) + " candidate cells)");
         const std::size_t pick = pool_idx[rng.below(pool_idx.size())];
         dead[pick] = 1;
         // Forward check: the target transmits, the robot receives at the start.
         const Vec3 tx = tx_position(plan, cells[pick].p);
         ++forward;
-        const Channel ch =
-            make_channel(tracer.trace(tx, Vec3(start.x(), start.y(), rx_height_z(plan))), tracer.config().radio);
+        const Channel ch = make_channel(tracer.trace(tx, Vec3(start.x(), start.y(), rx_height_z(plan))),
+                                        tracer.config().radio);
         if (ch.outage || static_cast<int>(ch.link_state) != cat) {
           ++rejected;
           continue;
@@ -106,8 +108,9 @@ std::vector<Target> choose_categorised_targets(const FloorPlan& plan, const Trac
         t.category = static_cast<TargetCategory>(cat);
         out.push_back(t);
         if (log) {
-          std::snprintf(line, sizeof line, "  %s%d (%.3f, %.3f) %s, %.1f dB at the start", plan.spec.name.c_str(),
-                        t.id, t.position.x(), t.position.y(), kCategoryText[cat], ch.total_snr_db);
+          std::snprintf(line, sizeof line, "  %s%d (%.3f, %.3f) %s, %.1f dB at the start",
+                        plan.spec.name.c_str(), t.id, t.position.x(), t.position.y(), kCategoryText[cat],
+                        ch.total_snr_db);
           log(line);
         }
         done = true;

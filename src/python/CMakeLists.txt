@@ -6,7 +6,7 @@ set_target_properties(wdt_python PROPERTIES OUTPUT_NAME _native
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/wdt)
 target_include_directories(wdt_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 set(wdt_py_libs)
-foreach(m core geometry scene rf mapping planning nn sim policy eval)
+foreach(m core geometry scene rf mapgen floorgen mapping planning nn sim policy eval)
   if(TARGET wdt_${m})
     list(APPEND wdt_py_libs wdt::${m})
   endif()

@@ -1,3 +1,5 @@
+#include "wdt/eval/shards.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 
 #include "wdt/core/error.hpp"
 #include "wdt/core/file_io.hpp"
-#include "wdt/eval/shards.hpp"
 
 namespace wdt {
 namespace {
@@ -106,31 +107,42 @@ TEST(Shards, RecordsComeBackBitForBit) {
   EXPECT_EQ(error_of([&] { read_shard_records(file); }),
             file.string() + ": checksum mismatch (the file is damaged)");
   write_file_atomic(file, bytes.substr(0, 5));
-  EXPECT_EQ(error_of([&] { read_shard_records(file); }), file.string() + ": not a wdt_bench --shard records file");
+  EXPECT_EQ(error_of([&] { read_shard_records(file); }),
+            file.string() + ": not a wdt_bench --shard records file");
 }
 
 TEST(Shards, MergeRestoresTheRunOrderAndChecksTheParts) {
   const std::vector<fs::path> files = {"p3", "p1", "p2"};
   bool interrupted = true;
-  const std::vector<EpisodeRecord> merged = merge_shard_records({part(3, 3, 11), part(1, 3, 11), part(2, 3, 11)},
-                                                                files, &interrupted);
+  const std::vector<EpisodeRecord> merged =
+      merge_shard_records({part(3, 3, 11), part(1, 3, 11), part(2, 3, 11)}, files, &interrupted);
   ASSERT_EQ(merged.size(), 11u);
   for (int e = 0; e < 11; ++e) EXPECT_EQ(merged[static_cast<std::size_t>(e)].key.seed, e);
   EXPECT_FALSE(interrupted);
 
-  EXPECT_EQ(error_of([&] { merge_shard_records({part(1, 3, 11), part(3, 3, 11)}, {"p1", "p3"}); }),
+  EXPECT_EQ(error_of([&] {
+              merge_shard_records({part(1, 3, 11), part(3, 3, 11)}, {"p1", "p3"});
+            }),
             "merge: shard 2/3 is missing");
-  EXPECT_EQ(error_of([&] { merge_shard_records({part(1, 2, 11), part(1, 2, 11)}, {"p1", "q1"}); }),
+  EXPECT_EQ(error_of([&] {
+              merge_shard_records({part(1, 2, 11), part(1, 2, 11)}, {"p1", "q1"});
+            }),
             "q1: shard 1/2 is also p1");
-  EXPECT_EQ(error_of([&] { merge_shard_records({part(1, 2, 11), part(2, 3, 11)}, {"p1", "q2"}); }),
+  EXPECT_EQ(error_of([&] {
+              merge_shard_records({part(1, 2, 11), part(2, 3, 11)}, {"p1", "q2"});
+            }),
             "q2: is shard 2/3, p1 is one of 2");
   ShardRecords other = part(2, 2, 11);
   other.arguments.back() = "3";
-  EXPECT_EQ(error_of([&] { merge_shard_records({part(1, 2, 11), other}, {"p1", "o2"}); }),
+  EXPECT_EQ(error_of([&] {
+              merge_shard_records({part(1, 2, 11), other}, {"p1", "o2"});
+            }),
             "o2: is a shard of another run than p1 (the commands differ)");
   ShardRecords stray = part(2, 2, 11);
   stray.indices[0] = 0;  // shard 2/2 owns the odd indices
-  EXPECT_EQ(error_of([&] { merge_shard_records({part(1, 2, 11), stray}, {"p1", "s2"}); }),
+  EXPECT_EQ(error_of([&] {
+              merge_shard_records({part(1, 2, 11), stray}, {"p1", "s2"});
+            }),
             "s2: episode index 0 does not belong to shard 2/2");
   ShardRecords stopped = part(2, 2, 11);
   stopped.interrupted = true;

@@ -1,3 +1,5 @@
+#include "wdt/floorgen/generated_floors.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -6,7 +8,6 @@
 #include "wdt/core/error.hpp"
 #include "wdt/core/file_io.hpp"
 #include "wdt/core/thread_pool.hpp"
-#include "wdt/floorgen/generated_floors.hpp"
 #include "wdt/mapgen/map_writer.hpp"
 #include "wdt/rf/field_builder.hpp"
 #include "wdt/scene/map_file.hpp"
@@ -37,8 +38,9 @@ TEST(GeneratedFloors, ParsesGenEntries) {
   EXPECT_EQ(b->count, 3);
   EXPECT_EQ(b->seed, 77u);
   for (const char* bad : {"gen:", "gen:0", "gen:1001", "gen:x", "gen:-3"})
-    EXPECT_EQ(error_of([&] { parse_generated_floors(bad); }),
-              std::string("--maps: bad generated floors '") + bad + "': N must be 1..1000 (gen:N or gen:N:SEED)")
+    EXPECT_EQ(
+        error_of([&] { parse_generated_floors(bad); }),
+        std::string("--maps: bad generated floors '") + bad + "': N must be 1..1000 (gen:N or gen:N:SEED)")
         << bad;
   for (const char* bad : {"gen:2:", "gen:2:-1", "gen:2:x", "gen:2:1:3"})
     EXPECT_EQ(error_of([&] { parse_generated_floors(bad, "--tasks"); }),
@@ -67,7 +69,8 @@ TEST(GeneratedFloors, NamesTopologiesAndSeedsAreFixedAndDistinct) {
   EXPECT_EQ(seeds.size(), 3u * 20u * 3u);
   EXPECT_EQ(generated_floor_seed(4, 5, 0), generated_floor_seed(4, 5, 0));
   // The layout is a function of (seed, index, attempt): the same mesh twice, another for another index.
-  const GeneratedMap a = generate_test_floor(3, 1, 0), b = generate_test_floor(3, 1, 0), c = generate_test_floor(3, 2, 0);
+  const GeneratedMap a = generate_test_floor(3, 1, 0), b = generate_test_floor(3, 1, 0),
+                     c = generate_test_floor(3, 2, 0);
   EXPECT_EQ(a.name, "g3-002");
   EXPECT_EQ(a.split, "test");
   EXPECT_EQ(a.topology, Topology::kUShape);
@@ -93,8 +96,8 @@ TEST(GeneratedFloors, PreparesCategorisedFloorAndCachesIt) {
   for (const Target& t : plan.spec.targets) {
     const int want = t.id <= 3 ? 0 : (t.id <= 6 ? 1 : 2);
     EXPECT_EQ(static_cast<int>(t.category), want) << t.id;
-    const Channel ch =
-        make_channel(tracer.trace(tx_position(plan, t.position), Vec3(s.x(), s.y(), rx_height_z(plan))), cfg.radio);
+    const Channel ch = make_channel(
+        tracer.trace(tx_position(plan, t.position), Vec3(s.x(), s.y(), rx_height_z(plan))), cfg.radio);
     EXPECT_FALSE(ch.outage) << t.id;
     EXPECT_EQ(static_cast<int>(ch.link_state), want) << t.id;
     EXPECT_GE((t.position - s).norm(), 3.0) << t.id;

@@ -18,7 +18,9 @@ struct ShardSpec {
   int index = 1;  ///< K, 1..count
   int count = 1;  ///< N
   /// Whether episode e of the whole run's list belongs to this part.
-  bool owns(std::size_t e) const { return e % static_cast<std::size_t>(count) == static_cast<std::size_t>(index - 1); }
+  bool owns(std::size_t e) const {
+    return e % static_cast<std::size_t>(count) == static_cast<std::size_t>(index - 1);
+  }
 };
 inline constexpr int kMaxShards = 100000;
 /// Parses "K/N" (1 <= K <= N <= kMaxShards); throws Error naming --shard otherwise.
@@ -30,10 +32,10 @@ struct ShardRecords {
   /// of one run has the same, and merge rebuilds the run's configuration from it.
   std::vector<std::string> arguments;
   ShardSpec shard;
-  std::uint64_t planned = 0;            ///< episodes in the whole run's list
-  std::vector<std::uint64_t> indices;   ///< each record's index in that list, increasing
-  std::vector<EpisodeRecord> records;   ///< the part's finished episodes (paths included)
-  bool interrupted = false;             ///< the part stopped early (Ctrl-C)
+  std::uint64_t planned = 0;           ///< episodes in the whole run's list
+  std::vector<std::uint64_t> indices;  ///< each record's index in that list, increasing
+  std::vector<EpisodeRecord> records;  ///< the part's finished episodes (paths included)
+  bool interrupted = false;            ///< the part stopped early (Ctrl-C)
 };
 
 /// File name of a part's records inside its --out folder.

@@ -25,8 +25,8 @@ class ThreadPool;
 
 /// What a "gen:N[:SEED]" entry asks for.
 struct GeneratedFloorsRequest {
-  int count = 0;            ///< N, 1..kMaxGeneratedFloors
-  std::uint64_t seed = 0;   ///< SEED, 0..2^63-1 (default 0)
+  int count = 0;           ///< N, 1..kMaxGeneratedFloors
+  std::uint64_t seed = 0;  ///< SEED, 0..2^63-1 (default 0)
 };
 inline constexpr int kMaxGeneratedFloors = 1000;
 /// Generator attempts per floor before giving up (an attempt whose layout cannot hold the 10
@@ -50,9 +50,9 @@ GeneratedMap generate_test_floor(std::uint64_t seed, int index, int attempt);
 /// A generated floor ready to load.
 struct GeneratedFloor {
   std::string name;
-  std::filesystem::path dir;    ///< its folder under the cache
-  std::filesystem::path yaml;   ///< the map file (10 categorised targets)
-  int attempt = 0;              ///< which generator attempt it is
+  std::filesystem::path dir;   ///< its folder under the cache
+  std::filesystem::path yaml;  ///< the map file (10 categorised targets)
+  int attempt = 0;             ///< which generator attempt it is
   bool from_cache = false;
 };
 

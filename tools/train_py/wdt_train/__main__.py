@@ -5,6 +5,8 @@
     python -m wdt_train fig4        --pirl models/pirl.tasks.csv --nprl models/nprl.tasks.csv
     python -m wdt_train interpret   --model models/pirl.wdtm [--map maps/P.yaml --target 7 --out docs/images]
     python -m wdt_train classifier  [--train-maps A..O] [--test-maps P..U] [--out models/link_state.wdtm]
+    python -m wdt_train evaluate    --ray ADDRESS --shards N --out OUT -- <wdt_bench arguments>
+    python -m wdt_train train ... --ray ADDRESS --workers W       (rollout workers as Ray actors)
 """
 from __future__ import annotations
 
@@ -44,6 +46,9 @@ def main(argv=None) -> int:
     t.add_argument("--resume", action="store_true", help="continue from <out>.ckpt.pt")
     t.add_argument("--horizon", type=int, default=0, help="primitives per episode (0: simulator default 1000)")
     t.add_argument("--max-updates", type=int, default=0, help="stop after this many PPO updates (0: no cap)")
+    t.add_argument("--ray", default=None, metavar="ADDRESS",
+                   help="train with rollout workers as Ray actors on the cluster at ADDRESS (docs/scale.md)")
+    t.add_argument("--workers", type=int, default=1, help="with --ray: rollout workers, --envs envs each")
     d = PpoConfig()
     for k, v in asdict(d).items():
         t.add_argument(f"--{k.replace('_', '-')}", type=type(v), default=v, help=f"PPO {k} (default {v})")
@@ -94,6 +99,13 @@ def main(argv=None) -> int:
     i.add_argument("--fig4-logs", nargs=2, metavar=("PIRL_CSV", "NPRL_CSV"),
                    help="also write <out>/fig4.json: training episodes per category, PIRL vs NPRL")
 
+    e = sub.add_parser("evaluate", help="wdt_bench in --shard parts as Ray tasks, merged (docs/scale.md)")
+    e.add_argument("--ray", required=True, metavar="ADDRESS", help="Ray cluster address (host:port, or auto)")
+    e.add_argument("--shards", type=int, default=2, help="parts of the episode list, one Ray task each")
+    e.add_argument("--out", default="results/latest", help="folder of the merged reports")
+    e.add_argument("--bench", default="build/release/bench/wdt_bench", help="the wdt_bench executable")
+    e.add_argument("bench_args", nargs=argparse.REMAINDER, help="-- then the wdt_bench arguments")
+
     a = ap.parse_args(argv)
     if a.cmd == "train":
         from wdt_train.train import TrainConfig, train
@@ -104,7 +116,19 @@ def main(argv=None) -> int:
                           mlp=list(a.mlp), hidden=a.hidden, activation=a.activation, device=a.device,
                           field_cache=a.field_cache, ppo=ppo, max_updates_total=a.max_updates,
                           horizon=a.horizon)
-        train(cfg, resume=a.resume)
+        if a.ray:
+            if a.resume:
+                raise ValueError("--resume: not with --ray")
+            from wdt_train.ray_train import train_ray
+
+            train_ray(cfg, a.ray, a.workers)
+        else:
+            train(cfg, resume=a.resume)
+    elif a.cmd == "evaluate":
+        from wdt_train.ray_eval import evaluate_ray
+
+        args = a.bench_args[1:] if a.bench_args[:1] == ["--"] else a.bench_args
+        evaluate_ray(a.ray, a.shards, args, a.out, bench=a.bench)
     elif a.cmd == "calibrate":
         from wdt_train import calibrate
 

@@ -42,15 +42,28 @@ def expand_maps(spec: str) -> list[str]:
     return out
 
 
-def parse_tasks(spec: str, maps_dir: Path, target_ids=None) -> list[TaskRef]:
+GEN_FLOORS = re.compile(r"gen:(\d+)(?::(\d+))?")
+FLOORS_DIR = Path(".cache/wdt/floors")  # where wdt_bench --maps gen:N keeps them (its default --cache-dir)
+
+
+def parse_tasks(spec: str, maps_dir: Path, target_ids=None, floors_dir: Path = FLOORS_DIR) -> list[TaskRef]:
     """Tasks from a spec of maps ('A..O') and/or single tasks ('A3', 'room:1' for a map file or
     name with an explicit target). Without an explicit target, every target of the map file in
     file order (target_ids, if given, restricts them). Map names resolve to maps_dir/<name>.yaml;
-    anything ending in .yaml is a path."""
-    from wdt_train.envs import read_target_ids  # lazy: keeps this module importable without wdt
+    anything ending in .yaml is a path. 'gen:N' / 'gen:N:SEED': the N generated test floors of
+    wdt_bench --maps gen:N[:SEED] (made by the C++ generator under floors_dir, or reused)."""
+    from wdt_train.envs import native, read_target_ids  # lazy: keeps this module importable without wdt
 
-    tasks: list[TaskRef] = []
+    items: list[str] = []
     for item in expand_maps(spec):
+        if item.startswith("gen:"):
+            if not GEN_FLOORS.fullmatch(item):
+                native().generated_floors(item, str(floors_dir))  # raises the C++ one-line error
+            items += [str(f) for f in native().generated_floors(item, str(floors_dir))]
+        else:
+            items.append(item)
+    tasks: list[TaskRef] = []
+    for item in items:
         explicit = None
         m = re.fullmatch(r"([A-Z])(\d+)", item)
         if m:

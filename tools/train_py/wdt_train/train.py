@@ -162,27 +162,17 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
             obs = env.obs()
             last_print = time.perf_counter()
             while not stop:
-                ro = Rollout(ppo_cfg.rollout, cfg.envs, cfg.hidden)
-                ro.h0 = actor.h.detach().cpu().numpy().copy()
-                for _ in range(ppo_cfg.rollout):
-                    a, lp, v = actor.act(obs_to_torch(obs, device), gen)
-                    start = actor.start.copy()
-                    ing, done, success = env.step(heading_of_bin(a))
-                    r = compose(ing, cfg.policy, weights)
-                    ro.add(obs, start, a, lp, v, r, done)
-                    actor.episode_done(done)
-                    dec += cfg.envs
-                    prim += int(ing[:, ING["primitives"]].sum())
-                    for i in np.flatnonzero(done):
-                        ep += 1
-                        succ += int(success[i])
-                        window.add(bool(success[i]))
-                        if window.solved or ep >= cfg.max_episodes_per_task:
-                            stop = True
-                            break
-                    obs = env.obs()
-                    if stop:
-                        break
+                def on_episode(success: bool) -> bool:
+                    nonlocal ep, succ
+                    ep += 1
+                    succ += int(success)
+                    window.add(success)
+                    return window.solved or ep >= cfg.max_episodes_per_task
+
+                ro, obs, d, pr, stop = collect_rollout(env, actor, obs, gen, ppo_cfg.rollout, cfg, weights, device,
+                                                       on_episode)
+                dec += d
+                prim += pr
                 last_v = actor.value(obs_to_torch(obs, device))
                 stats = ppo_update(net, opt, ro, last_v, ppo_cfg, gen, device)
                 upd += 1
@@ -225,6 +215,35 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
     summary = {"config": meta_cfg, "counters": counters, "tasks": len(tasks), "model": str(p["model"])}
     p["config"].write_text(json.dumps(summary, indent=2) + "\n")
     return summary
+
+
+def collect_rollout(env, actor: Actor, obs, gen: torch.Generator, steps: int, cfg: TrainConfig,
+                    weights: RewardWeights, device: torch.device, on_episode):
+    """Up to `steps` decisions of every env of `env` with the actor's policy (the seam the Ray
+    trainer's rollout workers share, wdt_train/ray_train.py). on_episode(success) is called for
+    every finished episode in (step, env index) order; True ends the rollout after that episode's
+    step. Returns (rollout, observations after it, decisions, primitives, stopped)."""
+    ro = Rollout(steps, env.num_envs, cfg.hidden)
+    ro.h0 = actor.h.detach().cpu().numpy().copy()
+    dec = prim = 0
+    stop = False
+    for _ in range(steps):
+        a, lp, v = actor.act(obs_to_torch(obs, device), gen)
+        start = actor.start.copy()
+        ing, done, success = env.step(heading_of_bin(a))
+        r = compose(ing, cfg.policy, weights)
+        ro.add(obs, start, a, lp, v, r, done)
+        actor.episode_done(done)
+        dec += env.num_envs
+        prim += int(ing[:, ING["primitives"]].sum())
+        for i in np.flatnonzero(done):
+            if on_episode(bool(success[i])):
+                stop = True
+                break
+        obs = env.obs()
+        if stop:
+            break
+    return ro, obs, dec, prim, stop
 
 
 @torch.no_grad()
