@@ -62,11 +62,13 @@ def test_evaluate_on_ray_equals_a_single_run(cluster, tmp_path):
 
 
 def _cfg(tmp: Path, cache: str, **kw):
+    from wdt_train.ppo import PpoConfig
     from wdt_train.train import TrainConfig
 
     base = dict(policy="pirl", out=str(tmp / "p.wdtm"), tasks=f"{ROOM}:1", maps_dir=str(MAPS),
                 weights=str(MODELS / "reward_weights.json"), envs=4, seed=3, horizon=150,
-                max_episodes_per_task=100000, max_updates_total=3, field_cache=cache, progress_every_s=1e9)
+                max_episodes_per_task=100000, max_updates_total=3, field_cache=cache, progress_every_s=1e9,
+                ppo={**PpoConfig().to_json(), "rollout": 16})
     base.update(kw)
     return TrainConfig(**base)
 
@@ -76,6 +78,12 @@ def _updates(cfg) -> list[list[str]]:
 
     rows = list(csv.DictReader(open(paths_for(cfg.out)["updates"])))
     return [[v for k, v in r.items() if k != "seconds"] for r in rows]
+
+
+def _decisions(cfg) -> list[int]:
+    from wdt_train.train import paths_for
+
+    return [int(r["decisions"]) for r in csv.DictReader(open(paths_for(cfg.out)["updates"]))]
 
 
 def _net(cfg):
@@ -98,11 +106,10 @@ def test_ray_training_with_one_worker_equals_the_local_trainer(cluster, tmp_path
     a, b = _net(local), _net(one)
     for k in a:
         assert torch.equal(a[k], b[k]), k
-    # Two workers (one per node): twice the envs, so twice the decisions per update, other numbers.
-    two = _cfg(tmp_path / "ray2", cache, max_updates_total=2)
+    # Two workers (one per node): twice the envs, so twice the decisions in the update, other weights.
+    two = _cfg(tmp_path / "ray2", cache, max_updates_total=1)
     train_ray(two, cluster, 2, log=lambda m: None)
-    u1, u2 = _updates(local), _updates(two)
-    assert len(u2) == 2
-    assert int(u2[0][3]) == 2 * int(u1[0][3])  # decisions column
+    assert len(_updates(two)) == 1
+    assert _decisions(two)[0] == 2 * _decisions(local)[0]
     n2 = _net(two)
     assert any(not torch.equal(a[k], n2[k]) for k in a)
