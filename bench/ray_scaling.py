@@ -47,9 +47,11 @@ def main() -> int:
     # Warm-up: floors, fields and fewest actions in the cache, so every measurement below runs episodes.
     subprocess.run([a.bench, *args, "--out", str(tmp / "warm")], check=True, capture_output=True)
     episodes = len((tmp / "warm" / "episodes.csv").read_text().splitlines()) - 1
-    t0 = time.perf_counter()
-    subprocess.run([a.bench, *args, "--out", str(tmp / "base")], check=True, capture_output=True)
-    base_eval = time.perf_counter() - t0
+    def base_eval() -> float:
+        t0 = time.perf_counter()
+        subprocess.run([a.bench, *args, "--out", str(tmp / "base")], check=True, capture_output=True)
+        return episodes / (time.perf_counter() - t0)
+
     shard_bytes = 0
     for k in (1, 2):
         subprocess.run([a.bench, *args, "--shard", f"{k}/2", "--out", str(tmp / f"part{k}")], check=True,
@@ -68,26 +70,33 @@ def main() -> int:
         return (int(rows[-1]["decisions"]) - int(rows[0]["decisions"])) / (
             float(rows[-1]["seconds"]) - float(rows[0]["seconds"]))
 
-    local = cfg("local")
-    train(local, log=lambda m: None)
-    base_train = decisions_per_s(local)
+    def base_train(name: str) -> float:
+        c = cfg(name)
+        train(c, log=lambda m: None)
+        return decisions_per_s(c)
+
     # What one update moves: the weights (learner -> each worker) and one rollout (worker -> learner).
-    w = RolloutWorker(local, 0)
+    w = RolloutWorker(cfg("sizes"), 0)
     w.start_task(parse_tasks(a.task, ROOT / "maps")[0], 0)
     sd = {k: v.detach().cpu() for k, v in w.net.state_dict().items()}
     part = w.rollout(sd, [], 0, None)
     weights_bytes, rollout_bytes = len(pickle.dumps(sd)), len(pickle.dumps(part))
 
+    # The box is shared: every Ray measurement sits between two baseline measurements, and its
+    # ratio is against their mean.
     rows = []
     with local_cluster(nodes=2, cpus_per_node=1, object_store_bytes=100 * 1000 * 1000) as address:
         for n in (1, 2):
+            before = base_eval()
             t0 = time.perf_counter()
             evaluate_ray(address, n, args, str(tmp / f"ray{n}"), bench=a.bench, log=lambda m: None)
-            rows.append(("evaluate", n, episodes / (time.perf_counter() - t0), episodes / base_eval, "episodes/s"))
+            rate = episodes / (time.perf_counter() - t0)
+            rows.append(("evaluate", n, rate, (before + base_eval()) / 2, "episodes/s"))
         for n in (1, 2):
+            before = base_train(f"local{n}a")
             c = cfg(f"train{n}")
             train_ray(c, address, n, log=lambda m: None)
-            rows.append(("train", n, decisions_per_s(c), base_train, "decisions/s"))
+            rows.append(("train", n, decisions_per_s(c), (before + base_train(f"local{n}b")) / 2, "decisions/s"))
     print(f"evaluation: wdt_bench {' '.join(args)}  ({episodes} episodes)")
     print(f"training: task {a.task}, {a.envs} envs per worker, {a.updates} PPO updates")
     print(f"{'job':<9} {'workers':>7} {'rate':>10} {'baseline':>10} {'ratio':>6}")

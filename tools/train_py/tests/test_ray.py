@@ -1,6 +1,6 @@
 """Ray for evaluation and training, on a local cluster the test starts itself: a head and a
-second worker node on this machine (127.0.0.1, 1 CPU and a 100 MB object store each), stopped in
-teardown. Checks that a benchmark fanned out as Ray tasks (one wdt_bench --shard per task) and
+second worker node on this machine (joined at 127.0.0.1, 1 CPU and a 100 MB object store each),
+stopped in teardown. Checks that a benchmark fanned out as Ray tasks (one wdt_bench --shard per task) and
 merged equals a single wdt_bench run byte for byte, and that Ray training with one rollout
 worker equals the local trainer over a few PPO updates (two workers: twice the decisions)."""
 from __future__ import annotations
@@ -25,7 +25,7 @@ BENCH = Path(wdt.__file__).resolve().parents[2] / "bench" / "wdt_bench"
 
 @pytest.fixture(scope="module")
 def cluster():
-    """address of a 2-node Ray cluster on loopback, with this process connected to it."""
+    """address of a 2-node Ray cluster on this machine, with this process connected to it."""
     from wdt_train.ray_local import local_cluster
 
     with local_cluster(nodes=2, cpus_per_node=1, object_store_bytes=100 * 1000 * 1000, timeout_s=120) as address:
@@ -36,10 +36,12 @@ def _tree(folder: Path) -> dict[str, bytes]:
     return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
 
 
-def test_cluster_has_two_loopback_nodes(cluster):
+def test_cluster_has_two_nodes_on_this_machine(cluster):
     nodes = [n for n in ray.nodes() if n["Alive"]]
     assert len(nodes) == 2
     assert ray.cluster_resources()["CPU"] == 2
+    # Both on this machine: the address this process has in the cluster.
+    assert {n["NodeManagerAddress"] for n in nodes} == {ray.util.get_node_ip_address()}
 
 
 def test_evaluate_on_ray_equals_a_single_run(cluster, tmp_path):

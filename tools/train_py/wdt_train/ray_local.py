@@ -1,7 +1,12 @@
 """A Ray cluster on this machine for tests and measurements: a head node and further worker
-nodes started with `ray start` on 127.0.0.1 (each with its own CPUs and object store), joined by
-this process, and stopped on exit. A real cluster is started the same way on its machines, or
-with `ray up` (docs/scale.md)."""
+nodes started with `ray start` (each with its own CPUs and object store), joined by this process,
+and stopped on exit. A real cluster is started the same way on its machines, or with `ray up`
+(docs/scale.md).
+
+Every node is on this machine and is addressed through 127.0.0.1; Ray itself turns a loopback
+node address into the machine's own interface address (ray._private.services.
+resolve_ip_for_localhost) and its servers listen on all interfaces, so the traffic stays on this
+machine but is not confined to the loopback device."""
 from __future__ import annotations
 
 import contextlib
@@ -41,7 +46,7 @@ def local_cluster(nodes: int = 2, cpus_per_node: int = 1, object_store_bytes: in
     temp = tempfile.mkdtemp(prefix="wdtray", dir="/tmp")  # short: Ray's socket paths are length-limited
     path = os.pathsep.join(p or os.getcwd() for p in sys.path)
     env = {**os.environ, "PYTHONPATH": path, "RAY_USAGE_STATS_ENABLED": "0"}
-    node = ["--node-ip-address=127.0.0.1", f"--num-cpus={cpus_per_node}",
+    node = [f"--num-cpus={cpus_per_node}",
             f"--object-store-memory={object_store_bytes}", "--disable-usage-stats"]
     address = f"127.0.0.1:{port}"
     try:
@@ -49,7 +54,7 @@ def local_cluster(nodes: int = 2, cpus_per_node: int = 1, object_store_bytes: in
              timeout_s)
         for _ in range(nodes - 1):
             _ray(["start", f"--address={address}", *node], env, timeout_s)
-        connect(address, node_ip="127.0.0.1")
+        connect(address)
         deadline = time.time() + timeout_s
         while sum(n["Alive"] for n in ray.nodes()) < nodes:
             if time.time() > deadline:
