@@ -194,28 +194,53 @@ Vec3c diffract_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& k_out, con
   return -soft * eb * beta_out.cast<Complex>() - hard * ep * phi_out.cast<Complex>();
 }
 
-bool utd_edge_field(const WedgeFrame& frame, const UtdWedge& wedge, const Vec3& source, const Vec3& q,
-                    const Vec3& observer, const Vec3c& e_in, double k, Vec3c& out, double min_power) {
+namespace {
+/// What utd_edge_field() needs of the geometry source -> q -> observer; false where it finds no
+/// diffracted ray (an end inside the wedge, a caustic, grazing incidence along the edge).
+struct EdgeGeometry {
+  Vec3 k_in, k_out;
+  double beta0, l, ph, php, spread2;
+};
+bool edge_geometry(const WedgeFrame& frame, const Vec3& source, const Vec3& q, const Vec3& observer,
+                   EdgeGeometry& g) {
   const Vec3 din = q - source, dout = observer - q;
   const double sp = din.norm(), s = dout.norm();
   if (sp < 1e-3 || s < 1e-3) return false;
-  const Vec3 k_in = din / sp, k_out = dout / s;
-  const double sin_b0 = frame.edge.cross(k_in).norm();
-  if (sin_b0 < 1e-3 || frame.edge.cross(k_out).norm() < 1e-3) return false;
+  g.k_in = din / sp;
+  g.k_out = dout / s;
+  const double sin_b0 = frame.edge.cross(g.k_in).norm();
+  if (sin_b0 < 1e-3 || frame.edge.cross(g.k_out).norm() < 1e-3) return false;
   const double limit = frame.n * kPi + 1e-9;
-  const double phi_p = frame.angle(-k_in), phi = frame.angle(k_out);
+  const double phi_p = frame.angle(-g.k_in), phi = frame.angle(g.k_out);
   if (phi_p > limit || phi > limit) return false;
-  const double beta0 = std::asin(std::min(1.0, sin_b0));
-  const double l = s * sp * sin_b0 * sin_b0 / (s + sp);
-  const double ph = std::min(phi, frame.n * kPi), php = std::min(phi_p, frame.n * kPi);
-  const double spread2 = (s + sp) / (s * sp);
-  if (min_power > 0.0) {
-    const double b = utd_coefficient_bound(wedge.n, ph, php, beta0, l, k);
-    if (b * b * spread2 * e_in.squaredNorm() < min_power) return false;
-  }
-  const UtdCoefficients d = utd_coefficients(wedge, ph, php, beta0, l, k);
-  out = diffract_field(e_in, k_in, k_out, frame.edge, d.soft, d.hard) * std::sqrt(spread2);
+  g.beta0 = std::asin(std::min(1.0, sin_b0));
+  g.l = s * sp * sin_b0 * sin_b0 / (s + sp);
+  g.ph = std::min(phi, frame.n * kPi);
+  g.php = std::min(phi_p, frame.n * kPi);
+  g.spread2 = (s + sp) / (s * sp);
   return true;
+}
+bool below_power(const UtdWedge& wedge, const EdgeGeometry& g, double e_in_power, double k, double min_power) {
+  if (!(min_power > 0.0)) return false;
+  const double b = utd_coefficient_bound(wedge.n, g.ph, g.php, g.beta0, g.l, k);
+  return b * b * g.spread2 * e_in_power < min_power;
+}
+}  // namespace
+
+bool utd_edge_field(const WedgeFrame& frame, const UtdWedge& wedge, const Vec3& source, const Vec3& q,
+                    const Vec3& observer, const Vec3c& e_in, double k, Vec3c& out, double min_power) {
+  EdgeGeometry g;
+  if (!edge_geometry(frame, source, q, observer, g)) return false;
+  if (below_power(wedge, g, e_in.squaredNorm(), k, min_power)) return false;
+  const UtdCoefficients d = utd_coefficients(wedge, g.ph, g.php, g.beta0, g.l, k);
+  out = diffract_field(e_in, g.k_in, g.k_out, frame.edge, d.soft, d.hard) * std::sqrt(g.spread2);
+  return true;
+}
+
+bool utd_edge_may_reach(const WedgeFrame& frame, const UtdWedge& wedge, const Vec3& source, const Vec3& q,
+                        const Vec3& observer, double e_in_power, double k, double min_power) {
+  EdgeGeometry g;
+  return edge_geometry(frame, source, q, observer, g) && !below_power(wedge, g, e_in_power, k, min_power);
 }
 
 }  // namespace wdt

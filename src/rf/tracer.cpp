@@ -178,18 +178,29 @@ struct Tracer::Impl {
                 const std::uint32_t* expected, int n_expected, int max_new, SlabHit* out,
                 int& n_out, std::uint64_t& checks) const;
   bool direct_through(const Vec3& tx, const Vec3& rx, TracedPath& path, std::uint64_t& checks) const;
-  double snr_bound(double travelled, double loss_db) const {
-    return path_snr_db(config.radio, std::max(travelled, 1e-3), loss_db);
-  }
+  // path_snr_db()'s terms that do not depend on the path, once: snr_db() is path_snr_db() bit for
+  // bit, (((tx_power + array_gain) - free-space loss) - interaction loss) - noise.
+  double snr_base_db = 0.0, noise_dbm = 0.0;
+  double fsl_db(double length) const { return free_space_loss_db(length, config.radio.frequency_hz); }
+  double snr_with_fsl(double fsl, double loss_db) const { return snr_base_db - fsl - loss_db - noise_dbm; }
+  double snr_db(double length, double loss_db) const { return snr_with_fsl(fsl_db(length), loss_db); }
+  double snr_bound(double travelled, double loss_db) const { return snr_db(std::max(travelled, 1e-3), loss_db); }
   bool keller_point(const WedgeEdge& e, const Vec3& a, const Vec3& b, Vec3& q) const;
   bool edge_field(std::uint32_t edge_id, const Vec3& source, const Vec3& q, const Vec3& observer,
                   const Vec3c& e_in, Vec3c& out, double min_power = 0.0) const;
+  /// edge_field()'s cheap part: false where edge_field(..., min_power) would be false (UTD: the
+  /// geometry and utd_coefficient_bound(); knife edge: outside the geometric shadow). Paths test
+  /// occlusion between this and the full coefficient, which few candidates then need.
+  bool edge_may_reach(std::uint32_t edge_id, const Vec3& source, const Vec3& q, const Vec3& observer,
+                      const Vec3c& e_in, double min_power) const;
+  bool knife_shadowed(std::uint32_t edge_id, const Vec3& source, const Vec3& q, const Vec3& observer,
+                      Vec3& v) const;
   bool detectable(double length, double loss_db) const {
-    return path_snr_db(config.radio, length, loss_db) >= config.radio.detection_snr_db;
+    return snr_db(length, loss_db) >= config.radio.detection_snr_db;
   }
   /// |E|^2 (relative to free space) a path of this unfolded length needs to be detected.
   double detectable_power(double length) const {
-    return std::pow(10.0, (config.radio.detection_snr_db - path_snr_db(config.radio, length, 0.0)) / 10.0);
+    return std::pow(10.0, (config.radio.detection_snr_db - snr_db(length, 0.0)) / 10.0);
   }
   bool hits_face_at(const Vec3& from, const Vec3& p, std::uint32_t face, std::uint64_t& checks) const;
   bool diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_id, TracedPath& path,
@@ -402,6 +413,8 @@ Tracer::Tracer(const Scene& scene, const TracerConfig& config) : impl_(std::make
   impl_->scene = scene;
   impl_->rtc = detail::embree_scene(scene);
   impl_->config = config;
+  impl_->snr_base_db = config.radio.tx_power_dbm + config.radio.array_gain_db;
+  impl_->noise_dbm = config.radio.noise_dbm();
   for (int m = 0; m < kMaterialCount; ++m) {
     const auto mat = static_cast<Material>(m);
     impl_->eta[static_cast<std::size_t>(m)] = relative_permittivity(mat, config.radio.frequency_hz);
@@ -538,10 +551,11 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
       if (nd.n_refl > 0) deposit_segment(nd.o, nd.d, len, nd.travelled, alpha, grid, rx_z, mask, nd.key, out);
       if (!h.hit || nd.n >= kMaxTraceDepth) continue;
       const double trav = nd.travelled + len;
+      const double fsl_trav = fsl_db(std::max(trav, 1e-3));  // snr_bound(trav, .)'s, once per hit
       // Every continuation loses power (|R|, |T| <= 1) and travels at least as far: when the
       // distance alone puts it below the pruning bound, none is kept (exactly the test below, with
       // a slack far above rounding), and its coefficients and exit-face ray are not needed.
-      if (snr_bound(trav, nd.loss_db) < keep - kLosslessSlackDb) continue;
+      if (snr_with_fsl(fsl_trav, nd.loss_db) < keep - kLosslessSlackDb) continue;
       const std::uint32_t f = face_of(h.prim);
       const PlanarFace& pf = faces[f];
       const Vec3 p = nd.o + len * nd.d;
@@ -566,7 +580,7 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
       if (nd.n_trans < max_t && transmissible[f] != 0 && shell && cos_i > 1e-3) {
         // A shell's skin, entered or left: one transmission, going on from the hit point.
         const double loss = nd.loss_db + loss_of(power_bound(transmission_at_hit(0.0)));
-        if (snr_bound(trav, loss) >= keep) {
+        if (snr_with_fsl(fsl_trav, loss) >= keep) {
           RayNode c = nd;
           c.o = p;
           c.travelled = trav;
@@ -596,7 +610,7 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
       }
       if (nd.n_refl < config.max_depth) {
         const double loss = nd.loss_db + loss_of(power_bound(reflection_at_hit()));
-        if (snr_bound(trav, loss) >= keep) {
+        if (snr_with_fsl(fsl_trav, loss) >= keep) {
           RayNode c = nd;
           c.o = p;
           c.d = nd.d - 2.0 * nd.d.dot(pf.normal) * pf.normal;
@@ -620,7 +634,7 @@ void Tracer::Impl::finish(TracedPath& p) const {
   for (int i = 0; i <= n; ++i) len += (p.points[static_cast<std::size_t>(i + 1)] - p.points[static_cast<std::size_t>(i)]).norm();
   p.length_m = len;
   p.delay_s = len / kSpeedOfLight;
-  p.snr_db = path_snr_db(config.radio, len, p.interaction_loss_db);
+  p.snr_db = snr_db(len, p.interaction_loss_db);
   p.aod = azimuth(Vec3(p.points[1] - p.points[0]));
   p.aoa = azimuth(Vec3(p.points[static_cast<std::size_t>(n)] - p.points[static_cast<std::size_t>(n + 1)]));
 }
@@ -814,17 +828,32 @@ bool Tracer::Impl::edge_field(std::uint32_t edge_id, const Vec3& source, const V
   if (config.diffraction_model == DiffractionModel::kUtd)
     return utd_edge_field(edge_frames[edge_id], edge_utd[edge_id], source, q, observer, e_in,
                           2.0 * kPi / config.radio.wavelength_m(), out, min_power);
-  // Knife edge: only in the wedge's geometric shadow (the direct line passes through the wedge).
-  const WedgeEdge& e = edges[edge_id];
-  const Vec3 dl = observer - source;
-  const double s = std::clamp((q - source).dot(dl) / dl.squaredNorm(), 0.0, 1.0);
-  const Vec3 v = source + s * dl - q;
-  if (!(e.n1.dot(v) < 0.0 && e.n2.dot(v) < 0.0)) return false;
+  Vec3 v;
+  if (!knife_shadowed(edge_id, source, q, observer, v)) return false;
   const double d1 = (q - source).norm(), d2 = (observer - q).norm();
   const double nu = fresnel_kirchhoff_nu(v.norm(), d1, d2, config.radio.wavelength_m());
   const double a = std::pow(10.0, -knife_edge_loss_db(nu) / 20.0);
   out = diffract_field(e_in, (q - source) / d1, (observer - q) / d2, edge_frames[edge_id].edge, a, a);
   return true;
+}
+
+bool Tracer::Impl::knife_shadowed(std::uint32_t edge_id, const Vec3& source, const Vec3& q,
+                                  const Vec3& observer, Vec3& v) const {
+  // Knife edge: only in the wedge's geometric shadow (the direct line passes through the wedge).
+  const WedgeEdge& e = edges[edge_id];
+  const Vec3 dl = observer - source;
+  const double s = std::clamp((q - source).dot(dl) / dl.squaredNorm(), 0.0, 1.0);
+  v = source + s * dl - q;
+  return e.n1.dot(v) < 0.0 && e.n2.dot(v) < 0.0;
+}
+
+bool Tracer::Impl::edge_may_reach(std::uint32_t edge_id, const Vec3& source, const Vec3& q,
+                                  const Vec3& observer, const Vec3c& e_in, double min_power) const {
+  if (config.diffraction_model == DiffractionModel::kUtd)
+    return utd_edge_may_reach(edge_frames[edge_id], edge_utd[edge_id], source, q, observer, e_in.squaredNorm(),
+                              2.0 * kPi / config.radio.wavelength_m(), min_power);
+  Vec3 v;
+  return knife_shadowed(edge_id, source, q, observer, v);
 }
 
 bool Tracer::Impl::hits_face_at(const Vec3& from, const Vec3& p, std::uint32_t face,
@@ -846,19 +875,19 @@ bool Tracer::Impl::diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_i
   // coefficient) of undetectable ones.
   const bool utd = config.diffraction_model == DiffractionModel::kUtd;
   const double len = (q - tx).norm() + (rx - q).norm();
-  Vec3c e;
-  if (!edge_field(edge_id, tx, q, rx, vertical_polarisation(k_in).cast<Complex>(), e,
-                  utd ? detectable_power(len) : 0.0))
-    return false;
-  const double power = e.squaredNorm();
-  if (!(power > 0.0)) return false;
-  const double loss = -10.0 * std::log10(power);
-  if (utd && !detectable(len, loss)) return false;
+  const Vec3c e_in = vertical_polarisation(k_in).cast<Complex>();
+  if (!edge_may_reach(edge_id, tx, q, rx, e_in, utd ? detectable_power(len) : 0.0)) return false;
   const Vec3 q_air = q + edge_push[edge_id];
   checks += 1;
   if (blocked(tx, q_air)) return false;
   checks += 1;
   if (blocked(q_air, rx)) return false;
+  Vec3c e;
+  if (!edge_field(edge_id, tx, q, rx, e_in, e)) return false;
+  const double power = e.squaredNorm();
+  if (!(power > 0.0)) return false;
+  const double loss = -10.0 * std::log10(power);
+  if (utd && !detectable(len, loss)) return false;
   path.n_interactions = 1;
   path.points[0] = tx;
   path.points[1] = q;
@@ -894,18 +923,19 @@ bool Tracer::Impl::reflect_diffract(const Vec3& tx, const Vec3& rx, EdgeFace ef,
   const Vec3c e1 = reflect_field(vertical_polarisation(k0).cast<Complex>(), k0, pf.normal,
                                  eta[static_cast<std::size_t>(pf.material)]);
   const double len = (q - img).norm() + (rx - q).norm();
-  Vec3c e2;
-  if (!edge_field(ef.edge, img, q, rx, e1, e2, detectable_power(len))) return false;
-  const double power = e2.squaredNorm();
-  if (!(power > 0.0)) return false;
-  const double loss = -10.0 * std::log10(power);
-  if (!detectable(len, loss)) return false;
+  if (!edge_may_reach(ef.edge, img, q, rx, e1, detectable_power(len))) return false;
   const Vec3 q_air = q + edge_push[ef.edge];
   if (!hits_face_at(tx, p, ef.face, checks)) return false;
   ++checks;
   if (blocked(p, q_air)) return false;
   ++checks;
   if (blocked(q_air, rx)) return false;
+  Vec3c e2;
+  if (!edge_field(ef.edge, img, q, rx, e1, e2)) return false;
+  const double power = e2.squaredNorm();
+  if (!(power > 0.0)) return false;
+  const double loss = -10.0 * std::log10(power);
+  if (!detectable(len, loss)) return false;
   path.n_interactions = 2;
   path.points[0] = tx;
   path.points[1] = p;
@@ -936,22 +966,23 @@ bool Tracer::Impl::diffract_reflect(const Vec3& tx, const Vec3& rx, EdgeFace ef,
   if (!in_box(face_boxes[ef.face], p, kHitTol)) return false;
   const Vec3 k_in = (q - tx).normalized();
   const double len = (q - tx).norm() + (img - q).norm();
-  Vec3c e1;  // the reflection after it loses power (|R| <= 1): the same bound holds
-  if (!edge_field(ef.edge, tx, q, img, vertical_polarisation(k_in).cast<Complex>(), e1,
-                  detectable_power(len)))
-    return false;
-  const Vec3c e2 = reflect_field(e1, (img - q).normalized(), pf.normal,
-                                 eta[static_cast<std::size_t>(pf.material)]);
-  const double power = e2.squaredNorm();
-  if (!(power > 0.0)) return false;
-  const double loss = -10.0 * std::log10(power);
-  if (!detectable(len, loss)) return false;
+  // The reflection after the edge loses power (|R| <= 1): the edge's bound holds for the path.
+  const Vec3c e_in = vertical_polarisation(k_in).cast<Complex>();
+  if (!edge_may_reach(ef.edge, tx, q, img, e_in, detectable_power(len))) return false;
   const Vec3 q_air = q + edge_push[ef.edge];
   ++checks;
   if (blocked(tx, q_air)) return false;
   if (!hits_face_at(q_air, p, ef.face, checks)) return false;
   ++checks;
   if (blocked(p, rx)) return false;
+  Vec3c e1;
+  if (!edge_field(ef.edge, tx, q, img, e_in, e1)) return false;
+  const Vec3c e2 = reflect_field(e1, (img - q).normalized(), pf.normal,
+                                 eta[static_cast<std::size_t>(pf.material)]);
+  const double power = e2.squaredNorm();
+  if (!(power > 0.0)) return false;
+  const double loss = -10.0 * std::log10(power);
+  if (!detectable(len, loss)) return false;
   path.n_interactions = 2;
   path.points[0] = tx;
   path.points[1] = q;

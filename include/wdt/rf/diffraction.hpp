@@ -96,4 +96,10 @@ Vec3c diffract_field(const Vec3c& e_in, const Vec3& k_in, const Vec3& k_out, con
 bool utd_edge_field(const WedgeFrame& frame, const UtdWedge& wedge, const Vec3& source, const Vec3& q,
                     const Vec3& observer, const Vec3c& e_in, double k, Vec3c& out, double min_power = 0.0);
 
+/// Whether utd_edge_field() with a field of power e_in_power (|e_in|^2) and this min_power would
+/// return true, without the coefficient itself (geometry and utd_coefficient_bound() only): the
+/// tracer checks occlusion between this cheap test and the full coefficient.
+bool utd_edge_may_reach(const WedgeFrame& frame, const UtdWedge& wedge, const Vec3& source, const Vec3& q,
+                        const Vec3& observer, double e_in_power, double k, double min_power);
+
 }  // namespace wdt
