@@ -36,16 +36,18 @@ WirelessField trace_field(const Tracer& tracer, const FloorGrid& grid, const Vec
                           ThreadPool& pool, Progress* progress, TraceCounters* counters) {
   const std::vector<std::uint8_t> mask = free_mask(grid);
   const GridSpec& spec = grid.spec();
-  auto paths = tracer.trace_grid(tx, spec, rx_z, mask, pool, progress, counters);
   WirelessField field;
   field.set_spec(spec);
   field.set_tx(tx);
   field.traced() = mask;
   field.channels().assign(spec.size(), Channel{});
   std::vector<Channel>& ch = field.channels();
-  pool.parallel_for(spec.size(), [&](std::size_t i) {
-    if (mask[i] != 0) ch[i] = make_channel(std::move(paths[i]), tracer.config().radio);
-  }, 256);
+  // Each cell's channel straight from its paths: the paths themselves are not kept.
+  tracer.trace_grid_visit(tx, spec, rx_z, mask, pool,
+                          [&](std::size_t cell, std::span<TracedPath> paths) {
+                            ch[cell] = make_channel_in_place(paths, tracer.config().radio);
+                          },
+                          progress, counters);
   compute_snr_ascent(field);
   return field;
 }

@@ -1094,10 +1094,22 @@ std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const Gr
                                                         const std::vector<std::uint8_t>& mask,
                                                         ThreadPool& pool, Progress* progress,
                                                         TraceCounters* counters) const {
+  if (mask.size() != grid.size()) throw Error("trace_grid: mask size does not match the grid");
+  std::vector<std::vector<TracedPath>> result(grid.size());
+  trace_grid_visit(tx, grid, rx_z, mask, pool,
+                   [&](std::size_t cell, std::span<TracedPath> paths) {
+                     result[cell].assign(paths.begin(), paths.end());  // one allocation of the exact size
+                   },
+                   progress, counters);
+  return result;
+}
+
+void Tracer::trace_grid_visit(const Vec3& tx, const GridSpec& grid, double rx_z,
+                              const std::vector<std::uint8_t>& mask, ThreadPool& pool,
+                              const CellVisitor& visit, Progress* progress, TraceCounters* counters) const {
   const Impl& im = *impl_;
   if (mask.size() != grid.size()) throw Error("trace_grid: mask size does not match the grid");
   if (!tx.allFinite()) throw Error("trace_grid: transmitter position is not finite");
-  std::vector<std::vector<TracedPath>> result(grid.size());
 
   // 1. Shoot and bounce, in fixed chunks of rays (results independent of the thread count).
   std::vector<std::vector<Deposit>> chunks;
@@ -1141,12 +1153,12 @@ std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const Gr
     SeqKey* kb = keys.data() + offset[lin];
     SeqKey* ke = keys.data() + offset[lin + 1];
     std::sort(kb, ke);
-    // Paths gather in a per-thread buffer: one allocation of the exact size per cell.
+    // Paths gather in a per-thread buffer, reused from cell to cell.
     thread_local std::vector<TracedPath> cell_paths;
     cell_paths.clear();
     im.trace_cell(tx, Vec3(c.x(), c.y(), rx_z), kb, static_cast<std::size_t>(ke - kb), vis,
                   refl_edges, cell_paths, checks[j]);
-    result[lin].assign(cell_paths.begin(), cell_paths.end());
+    visit(lin, std::span<TracedPath>(cell_paths));
     if (progress != nullptr) progress->tick();
   }, 16);
   if (counters != nullptr) {
@@ -1154,7 +1166,6 @@ std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const Gr
     counters->check_rays += std::accumulate(checks.begin(), checks.end(), std::uint64_t{0}) +
                             static_cast<std::uint64_t>(vis_edge_checks);
   }
-  return result;
 }
 
 std::vector<TracedPath> Tracer::trace(const Vec3& tx, const Vec3& rx) const {
@@ -1171,6 +1182,10 @@ std::vector<TracedPath> Tracer::trace(const Vec3& tx, const Vec3& rx) const {
 // ---- channel ---------------------------------------------------------------------------------
 
 Channel make_channel(std::vector<TracedPath> paths, const RadioConfig& radio) {
+  return make_channel_in_place(paths, radio);
+}
+
+Channel make_channel_in_place(std::span<TracedPath> paths, const RadioConfig& radio) {
   auto key_less = [](const TracedPath& a, const TracedPath& b) {
     if (a.snr_db != b.snr_db) return a.snr_db > b.snr_db;
     if (a.length_m != b.length_m) return a.length_m < b.length_m;

@@ -9,7 +9,9 @@
 /// occlusion. World frame, metres, radians, seconds, dB.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "wdt/geometry/grid2d.hpp"
@@ -103,6 +105,8 @@ struct TracedPath {
 /// among detected paths (outage: no detected path, reads as kNlos2). Deterministic ordering
 /// (SNR, then length, then interaction ids) so results never depend on input order.
 Channel make_channel(std::vector<TracedPath> paths, const RadioConfig& radio);
+/// make_channel() on paths the caller gives up: sorts them in place (no copy).
+Channel make_channel_in_place(std::span<TracedPath> paths, const RadioConfig& radio);
 
 /// Counters of Embree queries issued by a tracer (for the benchmark).
 struct TraceCounters {
@@ -138,6 +142,16 @@ class Tracer {
                                                   const std::vector<std::uint8_t>& mask,
                                                   ThreadPool& pool, Progress* progress = nullptr,
                                                   TraceCounters* counters = nullptr) const;
+
+  /// Receives one cell's paths (linear cell index): the visitor may reorder or consume them.
+  /// Called from the pool's threads, concurrently for different cells.
+  using CellVisitor = std::function<void(std::size_t cell, std::span<TracedPath> paths)>;
+  /// trace_grid() without keeping every path: visit(cell, paths) once per cell with
+  /// mask[cell] != 0, the same paths in the same order as trace_grid()'s result[cell] (a field
+  /// needs each cell's channel only; the paths of a whole grid are tens of MB).
+  void trace_grid_visit(const Vec3& tx, const GridSpec& grid, double rx_z, const std::vector<std::uint8_t>& mask,
+                        ThreadPool& pool, const CellVisitor& visit, Progress* progress = nullptr,
+                        TraceCounters* counters = nullptr) const;
 
   struct Impl;
 
