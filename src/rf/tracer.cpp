@@ -16,6 +16,7 @@
 #include "wdt/core/thread_pool.hpp"
 #include "wdt/rf/diffraction.hpp"
 #include "wdt/rf/materials.hpp"
+#include "wdt/rf/power_bounds.hpp"
 
 namespace wdt {
 
@@ -166,6 +167,13 @@ struct Tracer::Impl {
     if (len <= 2 * kSegEps) return false;
     return raw_occluded(rtc, a, d / len, kSegEps, len - kSegEps);
   }
+
+  /// Bounds of the SBR's loss terms per material (reflection; transmission of assemblies).
+  struct SbrLoss {
+    explicit SbrLoss(const Impl& im);
+    std::array<PowerBoundTable, kMaterialCount> reflection, transmission;
+  };
+  std::unique_ptr<SbrLoss> sbr_loss;
 
   void shoot(const Vec3& tx, const GridSpec& grid, double rx_z, const std::vector<std::uint8_t>& mask,
              int ray_begin, int ray_end, std::vector<Deposit>& out, std::uint64_t& rays) const;
@@ -423,6 +431,7 @@ Tracer::Tracer(const Scene& scene, const TracerConfig& config) : impl_(std::make
   impl_->build_faces();
   if (impl_->faces.size() >= kMaxFaces) throw Error("tracer: more than 2^20 planar faces");
   impl_->build_edge_models();
+  impl_->sbr_loss = std::make_unique<Impl::SbrLoss>(*impl_);
   // Floor and ceiling slabs are not penetrated: nothing is traced on their far side. A shell's
   // faces are thin skins of a hollow box (a cabinet's top included): all penetrable.
   impl_->transmissible.resize(impl_->faces.size());
@@ -508,15 +517,97 @@ namespace {
 /// Power of the stronger polarisation after an interaction with coefficients c: an optimistic
 /// bound for pruning, since any field is a power mix of the two.
 double power_bound(const TeTm& c) { return std::max(std::norm(c.te), std::norm(c.tm)); }
-double loss_of(double power) { return power > 1e-30 ? -10.0 * std::log10(power) : 1e30; }
+double loss_of(double power) { return pruning_loss_db(power); }
+
+/// One interaction's term of an SBR branch's loss bound: loss_of(power_bound(c)) of the face's
+/// coefficients c at the hit's cosine of incidence, or already evaluated (exact >= 0).
+struct LossTerm {
+  std::uint32_t face = 0;
+  double cos_i = 1.0;
+  bool transmission = false;
+  double exact = -1.0;
+};
+
+/// An SBR branch's loss bound, the sum (in interaction order, as doubles) of its terms: known
+/// exactly for the first n_known terms, bounded by [lo, hi] with all of them.
+struct LazyLoss {
+  double known = 0.0, lo = 0.0, hi = 0.0;
+  int n_known = 0, n_terms = 0;
+  std::array<LossTerm, kMaxTraceDepth> terms{};
+};
 
 /// A ray of the SBR tree waiting to be traced.
 struct RayNode {
   Vec3 o, d;
-  double travelled = 0.0, loss_db = 0.0;
+  double travelled = 0.0;
+  LazyLoss loss;
   SeqKey key;
   int n = 0, n_refl = 0, n_trans = 0;
 };
+}  // namespace
+
+Tracer::Impl::SbrLoss::SbrLoss(const Impl& im) {
+  const double f = im.config.radio.frequency_hz;
+  std::array<bool, kMaterialCount> used{};
+  for (const PlanarFace& pf : im.faces) used[static_cast<std::size_t>(pf.material)] = true;
+  for (int m = 0; m < kMaterialCount; ++m) {
+    if (!used[static_cast<std::size_t>(m)]) continue;  // tables only for the scene's materials
+    const Assembly& as = im.assembly[static_cast<std::size_t>(m)];
+    const Complex eta = im.eta[static_cast<std::size_t>(m)];
+    if (as.kind == AssemblyKind::kSolid) {
+      reflection[static_cast<std::size_t>(m)] =
+          PowerBoundTable([&](double theta) { return fresnel_coefficients(eta, theta); });
+    } else {
+      reflection[static_cast<std::size_t>(m)] =
+          PowerBoundTable([&](double theta) { return stack_reflection(as.layers, theta, f); });
+      transmission[static_cast<std::size_t>(m)] =
+          PowerBoundTable([&](double theta) { return stack_coefficients(as.layers, theta, f).t; });
+    }
+  }
+}
+
+namespace {
+/// The exact term: the coefficients as the exact paths evaluate them (reflection(): a stack's R
+/// alone is bit for bit its stack_coefficients() R).
+double exact_term(const Tracer::Impl& im, const LossTerm& t) {
+  const double theta = std::acos(t.cos_i);
+  return loss_of(power_bound(t.transmission ? im.transmission(t.face, theta, 0.0) : im.reflection(t.face, theta)));
+}
+
+void resolve(const Tracer::Impl& im, LazyLoss& l) {
+  for (; l.n_known < l.n_terms; ++l.n_known) {
+    LossTerm& t = l.terms[static_cast<std::size_t>(l.n_known)];
+    if (t.exact < 0.0) t.exact = exact_term(im, t);
+    l.known = l.known + t.exact;
+  }
+  l.lo = l.hi = l.known;
+}
+
+/// The branch's bound with one more term of loss in [lo, hi] (lo == hi: exact).
+LazyLoss with_term(const LazyLoss& l, const LossTerm& t, double lo, double hi) {
+  LazyLoss c = l;
+  c.terms[static_cast<std::size_t>(c.n_terms++)] = t;
+  if (t.exact >= 0.0 && c.n_known + 1 == c.n_terms) {
+    c.known = c.known + t.exact;
+    c.n_known = c.n_terms;
+    c.lo = c.hi = c.known;
+  } else {
+    // Rounding is monotone: lo + lo' <= exact + exact' <= hi + hi' in doubles too.
+    c.lo = c.lo + lo;
+    c.hi = c.hi + hi;
+  }
+  return c;
+}
+
+/// Whether snr_with_fsl(fsl, the branch's exact loss) >= threshold. snr_with_fsl() is monotone
+/// (non-increasing) in the loss: the bounds decide unless they straddle the threshold, and only
+/// then are the exact terms evaluated.
+bool snr_at_least(const Tracer::Impl& im, LazyLoss& l, double fsl, double threshold) {
+  if (im.snr_with_fsl(fsl, l.hi) >= threshold) return true;
+  if (im.snr_with_fsl(fsl, l.lo) < threshold) return false;
+  resolve(im, l);
+  return im.snr_with_fsl(fsl, l.known) >= threshold;
+}
 }  // namespace
 
 void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
@@ -529,6 +620,7 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
   const double far = 2.0 * (box.hi - box.lo).norm() + 1.0;
   const int max_t = config.transmission ? config.max_transmissions : 0;
   const double keep = config.radio.detection_snr_db - kPruneMarginDb;
+  auto table_term = [](const PowerBoundTable& t, double c, double& lo, double& hi) { t.loss_bounds(c, lo, hi); };
   std::vector<RayNode> stack;
   stack.reserve(64);
   for (int i = ray_begin; i < ray_end; ++i) {
@@ -542,7 +634,7 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
     stack.push_back(root);
     // Depth-first over the tree of reflected and transmitted continuations.
     while (!stack.empty()) {
-      const RayNode nd = stack.back();
+      RayNode nd = stack.back();
       stack.pop_back();
       const RawHit h = raw_intersect(rtc, nd.o, nd.d, nd.n == 0 ? 0.0 : kSegEps, far);
       ++rays;
@@ -555,36 +647,27 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
       // Every continuation loses power (|R|, |T| <= 1) and travels at least as far: when the
       // distance alone puts it below the pruning bound, none is kept (exactly the test below, with
       // a slack far above rounding), and its coefficients and exit-face ray are not needed.
-      if (snr_with_fsl(fsl_trav, nd.loss_db) < keep - kLosslessSlackDb) continue;
+      if (!snr_at_least(*this, nd.loss, fsl_trav, keep - kLosslessSlackDb)) continue;
       const std::uint32_t f = face_of(h.prim);
       const PlanarFace& pf = faces[f];
       const Vec3 p = nd.o + len * nd.d;
       const double cos_i = std::min(1.0, std::abs(nd.d.dot(pf.normal)));
-      const double theta = std::acos(cos_i);
+      const auto mat = static_cast<std::size_t>(pf.material);
       const Assembly& as = assembly_of(f);
       const bool shell = as.kind == AssemblyKind::kShell;
-      // An assembly's R and T come from one stack evaluation (solids: Fresnel and slab formulas).
-      StackCoefficients hit_stack;
-      bool have_stack = false;
-      auto stack_at_hit = [&]() -> const StackCoefficients& {
-        if (!have_stack) hit_stack = stack_coefficients(as.layers, theta, config.radio.frequency_hz);
-        have_stack = true;
-        return hit_stack;
-      };
-      auto transmission_at_hit = [&](double thickness_m) {
-        return as.kind != AssemblyKind::kSolid ? stack_at_hit().t : transmission(f, theta, thickness_m);
-      };
-      auto reflection_at_hit = [&]() {
-        return as.kind != AssemblyKind::kSolid ? stack_at_hit().r : reflection(f, theta);
-      };
+      LossTerm term;
+      term.face = f;
+      term.cos_i = cos_i;
+      double lo = 0.0, hi = 0.0;
       if (nd.n_trans < max_t && transmissible[f] != 0 && shell && cos_i > 1e-3) {
         // A shell's skin, entered or left: one transmission, going on from the hit point.
-        const double loss = nd.loss_db + loss_of(power_bound(transmission_at_hit(0.0)));
-        if (snr_with_fsl(fsl_trav, loss) >= keep) {
-          RayNode c = nd;
+        term.transmission = true;
+        table_term(sbr_loss->transmission[mat], cos_i, lo, hi);
+        RayNode c = nd;
+        c.loss = with_term(nd.loss, term, lo, hi);
+        if (snr_at_least(*this, c.loss, fsl_trav, keep)) {
           c.o = p;
           c.travelled = trav;
-          c.loss_db = loss;
           c.key.set(nd.n, f, true);
           ++c.n;
           ++c.n_trans;
@@ -595,12 +678,19 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
         const RawHit x = raw_intersect(rtc, p, nd.d, kSegEps, kMaxSlab / cos_i + kSegEps);
         ++rays;
         if (x.hit && faces[face_of(x.prim)].normal.dot(pf.normal) < -0.999) {
-          const double loss = nd.loss_db + loss_of(power_bound(transmission_at_hit(x.t * cos_i)));
-          if (snr_bound(trav + x.t, loss) >= keep) {
-            RayNode c = nd;
+          term.transmission = true;
+          if (as.kind == AssemblyKind::kSolid) {
+            // A slab's coefficient depends on its thickness too: evaluated here, exactly.
+            term.exact = loss_of(power_bound(transmission(f, std::acos(cos_i), x.t * cos_i)));
+            lo = hi = term.exact;
+          } else {
+            table_term(sbr_loss->transmission[mat], cos_i, lo, hi);
+          }
+          RayNode c = nd;
+          c.loss = with_term(nd.loss, term, lo, hi);
+          if (snr_at_least(*this, c.loss, fsl_db(std::max(trav + x.t, 1e-3)), keep)) {
             c.o = p + x.t * nd.d;
             c.travelled = trav + x.t;
-            c.loss_db = loss;
             c.key.set(nd.n, f, true);
             ++c.n;
             ++c.n_trans;
@@ -609,13 +699,16 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
         }
       }
       if (nd.n_refl < config.max_depth) {
-        const double loss = nd.loss_db + loss_of(power_bound(reflection_at_hit()));
-        if (snr_with_fsl(fsl_trav, loss) >= keep) {
-          RayNode c = nd;
+        LossTerm r = term;
+        r.transmission = false;
+        r.exact = -1.0;
+        table_term(sbr_loss->reflection[mat], cos_i, lo, hi);
+        RayNode c = nd;
+        c.loss = with_term(nd.loss, r, lo, hi);
+        if (snr_at_least(*this, c.loss, fsl_trav, keep)) {
           c.o = p;
           c.d = nd.d - 2.0 * nd.d.dot(pf.normal) * pf.normal;
           c.travelled = trav;
-          c.loss_db = loss;
           c.key.set(nd.n, f, false);
           ++c.n;
           ++c.n_refl;

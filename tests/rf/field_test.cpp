@@ -84,6 +84,43 @@ TEST(Field, SameBitsForOneAndTwoThreads) {
   EXPECT_EQ(a.at(a.spec().cell_of(Vec2(7.0, 1.0))).link_state == LinkState::kLos, false);
 }
 
+TEST(Field, TraceFieldIsTheChannelsOfEveryTracedPath) {
+  // trace_field() keeps no paths (trace_grid_visit()); its channels must be make_channel() of
+  // trace_grid()'s paths, and the visitor must see those paths, in that order, bit for bit.
+  const Fixture& f = fixture();
+  ThreadPool pool(2);
+  const Tracer tracer(f.scene, small_config());
+  std::vector<std::uint8_t> mask(f.grid.spec().size());
+  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = f.grid.cells().data()[i] == CellState::kFree ? 1 : 0;
+  const auto paths = tracer.trace_grid(f.tx, f.grid.spec(), f.rx_z, mask, pool);
+  std::vector<std::vector<TracedPath>> visited(mask.size());
+  std::vector<int> visits(mask.size(), 0);
+  tracer.trace_grid_visit(f.tx, f.grid.spec(), f.rx_z, mask, pool, [&](std::size_t cell, std::span<TracedPath> p) {
+    visited[cell].assign(p.begin(), p.end());
+    ++visits[cell];
+  });
+  std::size_t n_paths = 0;
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    EXPECT_EQ(visits[i], mask[i] != 0 ? 1 : 0);
+    ASSERT_EQ(visited[i].size(), paths[i].size());
+    for (std::size_t k = 0; k < paths[i].size(); ++k) {
+      const TracedPath& a = paths[i][k];
+      const TracedPath& b = visited[i][k];
+      EXPECT_EQ(a.n_interactions, b.n_interactions);
+      EXPECT_EQ(a.ids, b.ids);
+      EXPECT_EQ(std::memcmp(&a.snr_db, &b.snr_db, sizeof(double)), 0);
+      EXPECT_EQ(std::memcmp(&a.length_m, &b.length_m, sizeof(double)), 0);
+    }
+    n_paths += paths[i].size();
+  }
+  EXPECT_GT(n_paths, 1000u);
+  const WirelessField field = trace_field(tracer, f.grid, f.tx, f.rx_z, pool);
+  WirelessField expected = field;
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    expected.channels()[i] = mask[i] != 0 ? make_channel(paths[i], tracer.config().radio) : Channel{};
+  EXPECT_TRUE(same_bits(field, expected));
+}
+
 TEST(Field, CacheRoundTripAndRejection) {
   const Fixture& f = fixture();
   ThreadPool pool(2);
