@@ -42,12 +42,13 @@ WirelessField trace_field(const Tracer& tracer, const FloorGrid& grid, const Vec
   field.traced() = mask;
   field.channels().assign(spec.size(), Channel{});
   std::vector<Channel>& ch = field.channels();
-  // Each cell's channel straight from its paths: the paths themselves are not kept.
+  // Each cell's channel straight from its detected paths (all a channel uses): the paths
+  // themselves are not kept.
   tracer.trace_grid_visit(tx, spec, rx_z, mask, pool,
                           [&](std::size_t cell, std::span<TracedPath> paths) {
                             ch[cell] = make_channel_in_place(paths, tracer.config().radio);
                           },
-                          progress, counters);
+                          progress, counters, true);
   compute_snr_ascent(field);
   return field;
 }

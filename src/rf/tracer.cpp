@@ -155,7 +155,12 @@ struct Tracer::Impl {
   /// Transmission coefficients of one crossing at incidence theta: the slab of the box's
   /// thickness for a solid, the stack's T for an assembly.
   TeTm transmission(std::uint32_t face, double theta, double thickness_m) const;
-  Vec3c path_field(const TracedPath& p) const;
+  /// stop_below > 0: returns 0 as soon as the field's power after an interaction is below it
+  /// (every later interaction is passive: the path's power can only be lower).
+  Vec3c path_field(const TracedPath& p, double stop_below = 0.0) const;
+  /// With detected_only, the power below which a path of p's unfolded length is surely not
+  /// detected (path_field()'s stop_below; 1e-6 of margin over rounding), else 0.
+  double stop_power(const TracedPath& p, bool detected_only) const;
 
   void build_faces();
   void build_edge_models();
@@ -180,12 +185,13 @@ struct Tracer::Impl {
   void deposit_segment(const Vec3& o, const Vec3& u, double len, double d0, double alpha,
                        const GridSpec& grid, double rx_z, const std::vector<std::uint8_t>& mask,
                        SeqKey key, std::vector<Deposit>& out) const;
-  bool refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path,
+  bool refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path, bool detected_only,
               std::uint64_t& checks) const;
   bool walk_leg(const Vec3& a, const Vec3& b, std::uint32_t end_face, bool from_tx,
                 const std::uint32_t* expected, int n_expected, int max_new, SlabHit* out,
                 int& n_out, std::uint64_t& checks) const;
-  bool direct_through(const Vec3& tx, const Vec3& rx, TracedPath& path, std::uint64_t& checks) const;
+  bool direct_through(const Vec3& tx, const Vec3& rx, TracedPath& path, bool detected_only,
+                      std::uint64_t& checks) const;
   // path_snr_db()'s terms that do not depend on the path, once: snr_db() is path_snr_db() bit for
   // bit, (((tx_power + array_gain) - free-space loss) - interaction loss) - noise.
   double snr_base_db = 0.0, noise_dbm = 0.0;
@@ -222,8 +228,8 @@ struct Tracer::Impl {
   void finish(TracedPath& p) const;
   void trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys, std::size_t n_keys,
                   const std::vector<std::uint32_t>& vis_edges,
-                  const std::vector<EdgeFace>& refl_edges, std::vector<TracedPath>& out,
-                  std::uint64_t& checks) const;
+                  const std::vector<EdgeFace>& refl_edges, bool detected_only,
+                  std::vector<TracedPath>& out, std::uint64_t& checks) const;
 };
 
 // ---- preprocessing ---------------------------------------------------------------------------
@@ -787,7 +793,7 @@ bool Tracer::Impl::walk_leg(const Vec3& a, const Vec3& b, std::uint32_t end_face
 }
 
 /// Field after the path's interactions, tracked from the Tx's vertical dipole (|E_in| = 1).
-Vec3c Tracer::Impl::path_field(const TracedPath& p) const {
+Vec3c Tracer::Impl::path_field(const TracedPath& p, double stop_below) const {
   Vec3 k = (p.points[1] - p.points[0]).normalized();
   Vec3c e = vertical_polarisation(k).cast<Complex>();
   for (int i = 0; i < p.n_interactions; ++i) {
@@ -799,13 +805,22 @@ Vec3c Tracer::Impl::path_field(const TracedPath& p) const {
       e = transmit_field(e, k, n, transmission(f, theta, p.thickness[ii]));
     else
       e = reflect_field(e, k, n, reflection(f, theta));
+    if (stop_below > 0.0 && e.squaredNorm() < stop_below) return Vec3c::Zero();
     k = (p.points[ii + 2] - p.points[ii + 1]).normalized();
   }
   return e;
 }
 
+double Tracer::Impl::stop_power(const TracedPath& p, bool detected_only) const {
+  if (!detected_only) return 0.0;
+  double len = 0.0;  // finish()'s length
+  for (int i = 0; i <= p.n_interactions; ++i)
+    len += (p.points[static_cast<std::size_t>(i + 1)] - p.points[static_cast<std::size_t>(i)]).norm();
+  return detectable_power(len) * (1.0 - 1e-6);
+}
+
 bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path,
-                          std::uint64_t& checks) const {
+                          bool detected_only, std::uint64_t& checks) const {
   const int n = key.size();
   // Reflections determine the geometry (image method); transmissions are points on the
   // straight legs between them.
@@ -871,7 +886,7 @@ bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath
     }
   }
   // Polarisation-tracked interaction loss (vertical dipole at the Tx, docs/physics.md).
-  const double power = path_field(path).squaredNorm();
+  const double power = path_field(path, stop_power(path, detected_only)).squaredNorm();
   if (!(power > 0.0)) return false;
   path.interaction_loss_db = -10.0 * std::log10(power);
   finish(path);
@@ -879,7 +894,7 @@ bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath
 }
 
 bool Tracer::Impl::direct_through(const Vec3& tx, const Vec3& rx, TracedPath& path,
-                                  std::uint64_t& checks) const {
+                                  bool detected_only, std::uint64_t& checks) const {
   std::array<SlabHit, kMaxTraceDepth> slabs;
   int n = 0;
   if (!walk_leg(tx, rx, kNoFace, true, nullptr, 0, config.max_transmissions, slabs.data(), n, checks) || n == 0)
@@ -894,7 +909,7 @@ bool Tracer::Impl::direct_through(const Vec3& tx, const Vec3& rx, TracedPath& pa
     path.thickness[qq] = static_cast<float>(slabs[qq].thickness);
   }
   path.points[static_cast<std::size_t>(n + 1)] = rx;
-  const double power = path_field(path).squaredNorm();
+  const double power = path_field(path, stop_power(path, detected_only)).squaredNorm();
   if (!(power > 0.0)) return false;
   path.interaction_loss_db = -10.0 * std::log10(power);
   finish(path);
@@ -1148,7 +1163,7 @@ std::vector<Tracer::Impl::EdgeFace> Tracer::Impl::reflecting_edges(const Vec3& t
 
 void Tracer::Impl::trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys, std::size_t n_keys,
                               const std::vector<std::uint32_t>& vis_edges,
-                              const std::vector<EdgeFace>& refl_edges,
+                              const std::vector<EdgeFace>& refl_edges, bool detected_only,
                               std::vector<TracedPath>& out, std::uint64_t& checks) const {
   TracedPath p;
   ++checks;
@@ -1160,12 +1175,12 @@ void Tracer::Impl::trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys
     finish(p);
     out.push_back(p);
   } else if (config.transmission && config.max_transmissions > 0) {
-    if (direct_through(tx, rx, p, checks)) out.push_back(p);
+    if (direct_through(tx, rx, p, detected_only, checks)) out.push_back(p);
   }
   for (std::size_t i = 0; i < n_keys; ++i) {
     if (i > 0 && keys[i] == keys[i - 1]) continue;
     TracedPath r;
-    if (refine(tx, rx, keys[i], r, checks)) out.push_back(r);
+    if (refine(tx, rx, keys[i], r, detected_only, checks)) out.push_back(r);
   }
   for (const std::uint32_t e : vis_edges) {
     TracedPath d;
@@ -1180,6 +1195,8 @@ void Tracer::Impl::trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys
     TracedPath rd;
     if (reflect_diffract(tx, rx, ef, rd, checks)) out.push_back(rd);
   }
+  if (detected_only)
+    std::erase_if(out, [&](const TracedPath& q) { return !(q.snr_db >= config.radio.detection_snr_db); });
 }
 
 std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const GridSpec& grid,
@@ -1193,13 +1210,14 @@ std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const Gr
                    [&](std::size_t cell, std::span<TracedPath> paths) {
                      result[cell].assign(paths.begin(), paths.end());  // one allocation of the exact size
                    },
-                   progress, counters);
+                   progress, counters, false);
   return result;
 }
 
 void Tracer::trace_grid_visit(const Vec3& tx, const GridSpec& grid, double rx_z,
                               const std::vector<std::uint8_t>& mask, ThreadPool& pool,
-                              const CellVisitor& visit, Progress* progress, TraceCounters* counters) const {
+                              const CellVisitor& visit, Progress* progress, TraceCounters* counters,
+                              bool detected_only) const {
   const Impl& im = *impl_;
   if (mask.size() != grid.size()) throw Error("trace_grid: mask size does not match the grid");
   if (!tx.allFinite()) throw Error("trace_grid: transmitter position is not finite");
@@ -1250,7 +1268,7 @@ void Tracer::trace_grid_visit(const Vec3& tx, const GridSpec& grid, double rx_z,
     thread_local std::vector<TracedPath> cell_paths;
     cell_paths.clear();
     im.trace_cell(tx, Vec3(c.x(), c.y(), rx_z), kb, static_cast<std::size_t>(ke - kb), vis,
-                  refl_edges, cell_paths, checks[j]);
+                  refl_edges, detected_only, cell_paths, checks[j]);
     visit(lin, std::span<TracedPath>(cell_paths));
     if (progress != nullptr) progress->tick();
   }, 16);

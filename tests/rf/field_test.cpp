@@ -114,6 +114,31 @@ TEST(Field, TraceFieldIsTheChannelsOfEveryTracedPath) {
     n_paths += paths[i].size();
   }
   EXPECT_GT(n_paths, 1000u);
+  // detected_only: exactly the detected paths, in the same order, bit for bit.
+  std::size_t n_detected = 0, n_undetected = 0;
+  tracer.trace_grid_visit(
+      f.tx, f.grid.spec(), f.rx_z, mask, pool,
+      [&](std::size_t cell, std::span<TracedPath> p) {
+        std::vector<const TracedPath*> want;
+        for (const TracedPath& q : paths[cell]) {
+          if (q.snr_db >= tracer.config().radio.detection_snr_db) want.push_back(&q);
+        }
+        ASSERT_EQ(p.size(), want.size()) << cell;
+        for (std::size_t k = 0; k < p.size(); ++k) {
+          EXPECT_EQ(std::memcmp(&p[k].snr_db, &want[k]->snr_db, sizeof(double)), 0);
+          EXPECT_EQ(p[k].ids, want[k]->ids);
+        }
+        // Cells run concurrently, each writes only its own entry.
+        visits[cell] = static_cast<int>(paths[cell].size() - want.size());
+      },
+      nullptr, nullptr, true);
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    n_undetected += static_cast<std::size_t>(mask[i] != 0 ? visits[i] : 0);
+    n_detected += paths[i].size();
+  }
+  n_detected -= n_undetected;
+  EXPECT_GT(n_detected, 100u);
+  EXPECT_GT(n_undetected, 100u);  // the scene has undetectable paths to drop
   const WirelessField field = trace_field(tracer, f.grid, f.tx, f.rx_z, pool);
   WirelessField expected = field;
   for (std::size_t i = 0; i < mask.size(); ++i)

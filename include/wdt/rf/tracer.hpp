@@ -148,10 +148,13 @@ class Tracer {
   using CellVisitor = std::function<void(std::size_t cell, std::span<TracedPath> paths)>;
   /// trace_grid() without keeping every path: visit(cell, paths) once per cell with
   /// mask[cell] != 0, the same paths in the same order as trace_grid()'s result[cell] (a field
-  /// needs each cell's channel only; the paths of a whole grid are tens of MB).
+  /// needs each cell's channel only; the paths of a whole grid are tens of MB). detected_only:
+  /// only those with snr_db >= radio.detection_snr_db (still in that order, bit for bit: all
+  /// that make_channel() uses), and a path's loss is not evaluated past the interaction where
+  /// it proves undetectable.
   void trace_grid_visit(const Vec3& tx, const GridSpec& grid, double rx_z, const std::vector<std::uint8_t>& mask,
                         ThreadPool& pool, const CellVisitor& visit, Progress* progress = nullptr,
-                        TraceCounters* counters = nullptr) const;
+                        TraceCounters* counters = nullptr, bool detected_only = false) const;
 
   struct Impl;
 
