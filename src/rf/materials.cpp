@@ -156,13 +156,29 @@ StackCoefficients stack_recursion(std::span<const Layer> layers, double theta, d
   std::fill(w_tm.begin(), w_tm.end(), Complex(cos_t, 0.0));
   double total = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
+    total += layers[i].thickness_m;
+    if (layers[i].eta == Complex(1.0, 0.0)) {
+      // An air gap: the same bits as the general branch below without its complex library
+      // calls (tested bit for bit): 1 - sin^2 t >= 0 has the real root sqrt(1 - sin^2 t) + 0j,
+      // dividing by 1 + 0j returns it, and exp(+0 + jb) is cos b + j sin b (the arguments as the
+      // complex products give them, 0 + (-2 delta), signed zeros included).
+      const double root = std::sqrt(1.0 - sin_t * sin_t);
+      w_te[i + 1] = w_tm[i + 1] = Complex(root, 0.0);
+      const double delta = (k0 * layers[i].thickness_m) * root;
+      const double b2 = 0.0 + (-2.0 * delta);
+      e2[i + 1] = Complex(std::cos(b2), std::sin(b2));
+      if constexpr (kTransmission) {
+        const double b1 = 0.0 + (-1.0 * delta);
+        e1[i + 1] = Complex(std::cos(b1), std::sin(b1));
+      }
+      continue;
+    }
     const Complex xi = std::sqrt(layers[i].eta - sin_t * sin_t);  // root_term(eta, theta)
     w_te[i + 1] = xi;
     w_tm[i + 1] = xi / layers[i].eta;
     const Complex delta = (k0 * layers[i].thickness_m) * xi;
     e2[i + 1] = std::exp(Complex(0.0, -2.0) * delta);
     if constexpr (kTransmission) e1[i + 1] = std::exp(Complex(0.0, -1.0) * delta);
-    total += layers[i].thickness_m;
   }
   const auto [r_te, t_te] = stack_one_polarisation<kTransmission>(w_te, e2, e1);
   const auto [r_tm, t_tm] = stack_one_polarisation<kTransmission>(w_tm, e2, e1);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,64 @@ TEST(Stack, AirIsInvisible) {
     EXPECT_NEAR(std::abs(a.r.te - b.r.te) + std::abs(a.r.tm - b.r.tm), 0.0, 1e-12);
     EXPECT_NEAR(std::abs(a.t.te - b.t.te) + std::abs(a.t.tm - b.t.tm), 0.0, 1e-12);
   }
+}
+
+// The recursion of materials.hpp with every layer, air gaps included, through the complex
+// library: the reference stack_coefficients() (which skips those calls for air) must match bit
+// for bit.
+StackCoefficients reference_stack(const std::vector<Layer>& layers, double theta) {
+  const double k0 = 2.0 * kPi * kF / 299792458.0;
+  const double cos_t = std::cos(theta), sin_t = std::sin(theta);
+  const std::size_t n = layers.size();
+  std::vector<Complex> w_te(n + 2, Complex(cos_t, 0.0)), w_tm(n + 2, Complex(cos_t, 0.0)), e2(n + 1), e1(n + 1);
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Complex xi = std::sqrt(layers[i].eta - sin_t * sin_t);
+    w_te[i + 1] = xi;
+    w_tm[i + 1] = xi / layers[i].eta;
+    const Complex delta = (k0 * layers[i].thickness_m) * xi;
+    e2[i + 1] = std::exp(Complex(0.0, -2.0) * delta);
+    e1[i + 1] = std::exp(Complex(0.0, -1.0) * delta);
+    total += layers[i].thickness_m;
+  }
+  auto one = [&](const std::vector<Complex>& w) {
+    auto rho = [&](std::size_t i) { return (w[i - 1] - w[i]) / (w[i - 1] + w[i]); };
+    Complex gamma = rho(n + 1), t = 1.0 + gamma;
+    for (std::size_t i = n; i >= 1; --i) {
+      const Complex r = rho(i), gz = gamma * e2[i], den = 1.0 + r * gz;
+      if (std::abs(den) < 1e-300) return std::pair<Complex, Complex>(gamma, 0.0);  // lossless grazing resonance
+      t *= (1.0 + r) * e1[i] / den;
+      gamma = (r + gz) / den;
+    }
+    return std::pair<Complex, Complex>(gamma, t);
+  };
+  const auto [r_te, t_te] = one(w_te);
+  const auto [r_tm, t_tm] = one(w_tm);
+  const Complex free = std::exp(Complex(0.0, k0 * total * cos_t));
+  return StackCoefficients{TeTm{r_te, r_tm}, TeTm{t_te * free, t_tm * free}};
+}
+
+bool same_bits(Complex a, Complex b) { return std::memcmp(&a, &b, sizeof(Complex)) == 0; }
+
+TEST(Stack, AirGapsBitForBitTheGeneralRecursion) {
+  std::vector<std::vector<Layer>> stacks = {material_assembly(Material::kDrywallPartition, kF).layers,
+                                            material_assembly(Material::kDoubleGlazing, kF).layers,
+                                            {layer(Material::kGlass, 0.004), air(0.0), layer(Material::kGlass, 0.002)},
+                                            {air(0.02), layer(Material::kWood, 0.018), air(0.5)}};
+  std::vector<double> thetas = {0.0, 0.5 * kPi, std::nextafter(0.5 * kPi, 0.0), 1e-300, 1.0};
+  for (int i = 1; i < 4000; ++i) thetas.push_back(0.5 * kPi * i / 4000.0);
+  int n = 0;
+  for (const auto& st : stacks) {
+    for (const double t : thetas) {
+      const StackCoefficients a = stack_coefficients(st, t, kF), b = reference_stack(st, t);
+      const TeTm r = stack_reflection(st, t, kF);
+      ASSERT_TRUE(same_bits(a.r.te, b.r.te) && same_bits(a.r.tm, b.r.tm) && same_bits(a.t.te, b.t.te) &&
+                  same_bits(a.t.tm, b.t.tm) && same_bits(r.te, b.r.te) && same_bits(r.tm, b.r.tm))
+          << "stack " << &st - stacks.data() << " theta " << t;
+      ++n;
+    }
+  }
+  EXPECT_EQ(n, 4 * 4004);
 }
 
 TEST(Stack, LosslessHalfWaveLayersAreTransparent) {
