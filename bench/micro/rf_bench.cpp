@@ -132,6 +132,18 @@ void BM_FullField(benchmark::State& state) {
   state.counters["cells"] = static_cast<double>(b.grid.free_count());
   state.SetLabel(b.name);
 }
+// Building a Tracer for the scene (planar faces, wedge edges, the SBR's coefficient-bound
+// tables): paid once per field by trace_field(scene, ...), so it belongs in the field's cost.
+void BM_TracerBuild(benchmark::State& state) {
+  const BenchScene& b = bench_scene();
+  for (auto _ : state) {
+    const wdt::Tracer tracer(b.scene, wdt::TracerConfig{});
+    benchmark::DoNotOptimize(tracer.faces().data());
+  }
+  state.SetLabel(b.name);
+}
+BENCHMARK(BM_TracerBuild)->Unit(benchmark::kMillisecond);
+
 BENCHMARK(BM_FullField)
     ->ArgNames({"threads", "knife_edge"})
     ->Args({1, 0})
