@@ -528,10 +528,10 @@ double loss_of(double power) { return pruning_loss_db(power); }
 /// One interaction's term of an SBR branch's loss bound: loss_of(power_bound(c)) of the face's
 /// coefficients c at the hit's cosine of incidence, or already evaluated (exact >= 0).
 struct LossTerm {
-  std::uint32_t face = 0;
   double cos_i = 1.0;
-  bool transmission = false;
   double exact = -1.0;
+  std::uint32_t face = 0;
+  bool transmission = false;
 };
 
 /// An SBR branch's loss bound, the sum (in interaction order, as doubles) of its terms: known
