@@ -1,13 +1,14 @@
 // The SBR's tables of pruning-power bounds (power_bounds.hpp): the exact coefficients lie inside
 // every cell's bounds for every material, densely sampled, and the bounds are tight enough to
 // decide almost every pruning test without the exact coefficient.
+#include "wdt/rf/power_bounds.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
 #include "wdt/core/error.hpp"
-#include "wdt/rf/power_bounds.hpp"
 
 namespace wdt {
 namespace {
