@@ -16,6 +16,7 @@
 #include "wdt/core/thread_pool.hpp"
 #include "wdt/rf/diffraction.hpp"
 #include "wdt/rf/materials.hpp"
+#include "wdt/rf/power_bounds.hpp"
 
 namespace wdt {
 
@@ -154,7 +155,12 @@ struct Tracer::Impl {
   /// Transmission coefficients of one crossing at incidence theta: the slab of the box's
   /// thickness for a solid, the stack's T for an assembly.
   TeTm transmission(std::uint32_t face, double theta, double thickness_m) const;
-  Vec3c path_field(const TracedPath& p) const;
+  /// stop_below > 0: returns 0 as soon as the field's power after an interaction is below it
+  /// (every later interaction is passive: the path's power can only be lower).
+  Vec3c path_field(const TracedPath& p, double stop_below = 0.0) const;
+  /// With detected_only, the power below which a path of p's unfolded length is surely not
+  /// detected (path_field()'s stop_below; 1e-6 of margin over rounding), else 0.
+  double stop_power(const TracedPath& p, bool detected_only) const;
 
   void build_faces();
   void build_edge_models();
@@ -167,29 +173,48 @@ struct Tracer::Impl {
     return raw_occluded(rtc, a, d / len, kSegEps, len - kSegEps);
   }
 
+  /// Bounds of the SBR's loss terms per material (reflection; transmission of assemblies).
+  struct SbrLoss {
+    explicit SbrLoss(const Impl& im);
+    std::array<PowerBoundTable, kMaterialCount> reflection, transmission;
+  };
+  std::unique_ptr<SbrLoss> sbr_loss;
+
   void shoot(const Vec3& tx, const GridSpec& grid, double rx_z, const std::vector<std::uint8_t>& mask,
              int ray_begin, int ray_end, std::vector<Deposit>& out, std::uint64_t& rays) const;
   void deposit_segment(const Vec3& o, const Vec3& u, double len, double d0, double alpha,
                        const GridSpec& grid, double rx_z, const std::vector<std::uint8_t>& mask,
                        SeqKey key, std::vector<Deposit>& out) const;
-  bool refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path,
+  bool refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path, bool detected_only,
               std::uint64_t& checks) const;
   bool walk_leg(const Vec3& a, const Vec3& b, std::uint32_t end_face, bool from_tx,
                 const std::uint32_t* expected, int n_expected, int max_new, SlabHit* out,
                 int& n_out, std::uint64_t& checks) const;
-  bool direct_through(const Vec3& tx, const Vec3& rx, TracedPath& path, std::uint64_t& checks) const;
-  double snr_bound(double travelled, double loss_db) const {
-    return path_snr_db(config.radio, std::max(travelled, 1e-3), loss_db);
-  }
+  bool direct_through(const Vec3& tx, const Vec3& rx, TracedPath& path, bool detected_only,
+                      std::uint64_t& checks) const;
+  // path_snr_db()'s terms that do not depend on the path, once: snr_db() is path_snr_db() bit for
+  // bit, (((tx_power + array_gain) - free-space loss) - interaction loss) - noise.
+  double snr_base_db = 0.0, noise_dbm = 0.0;
+  double fsl_db(double length) const { return free_space_loss_db(length, config.radio.frequency_hz); }
+  double snr_with_fsl(double fsl, double loss_db) const { return snr_base_db - fsl - loss_db - noise_dbm; }
+  double snr_db(double length, double loss_db) const { return snr_with_fsl(fsl_db(length), loss_db); }
+  double snr_bound(double travelled, double loss_db) const { return snr_db(std::max(travelled, 1e-3), loss_db); }
   bool keller_point(const WedgeEdge& e, const Vec3& a, const Vec3& b, Vec3& q) const;
   bool edge_field(std::uint32_t edge_id, const Vec3& source, const Vec3& q, const Vec3& observer,
                   const Vec3c& e_in, Vec3c& out, double min_power = 0.0) const;
+  /// edge_field()'s cheap part: false where edge_field(..., min_power) would be false (UTD: the
+  /// geometry and utd_coefficient_bound(); knife edge: outside the geometric shadow). Paths test
+  /// occlusion between this and the full coefficient, which few candidates then need.
+  bool edge_may_reach(std::uint32_t edge_id, const Vec3& source, const Vec3& q, const Vec3& observer,
+                      const Vec3c& e_in, double min_power) const;
+  bool knife_shadowed(std::uint32_t edge_id, const Vec3& source, const Vec3& q, const Vec3& observer,
+                      Vec3& v) const;
   bool detectable(double length, double loss_db) const {
-    return path_snr_db(config.radio, length, loss_db) >= config.radio.detection_snr_db;
+    return snr_db(length, loss_db) >= config.radio.detection_snr_db;
   }
   /// |E|^2 (relative to free space) a path of this unfolded length needs to be detected.
   double detectable_power(double length) const {
-    return std::pow(10.0, (config.radio.detection_snr_db - path_snr_db(config.radio, length, 0.0)) / 10.0);
+    return std::pow(10.0, (config.radio.detection_snr_db - snr_db(length, 0.0)) / 10.0);
   }
   bool hits_face_at(const Vec3& from, const Vec3& p, std::uint32_t face, std::uint64_t& checks) const;
   bool diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_id, TracedPath& path,
@@ -203,8 +228,8 @@ struct Tracer::Impl {
   void finish(TracedPath& p) const;
   void trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys, std::size_t n_keys,
                   const std::vector<std::uint32_t>& vis_edges,
-                  const std::vector<EdgeFace>& refl_edges, std::vector<TracedPath>& out,
-                  std::uint64_t& checks) const;
+                  const std::vector<EdgeFace>& refl_edges, bool detected_only,
+                  std::vector<TracedPath>& out, std::uint64_t& checks) const;
 };
 
 // ---- preprocessing ---------------------------------------------------------------------------
@@ -402,6 +427,8 @@ Tracer::Tracer(const Scene& scene, const TracerConfig& config) : impl_(std::make
   impl_->scene = scene;
   impl_->rtc = detail::embree_scene(scene);
   impl_->config = config;
+  impl_->snr_base_db = config.radio.tx_power_dbm + config.radio.array_gain_db;
+  impl_->noise_dbm = config.radio.noise_dbm();
   for (int m = 0; m < kMaterialCount; ++m) {
     const auto mat = static_cast<Material>(m);
     impl_->eta[static_cast<std::size_t>(m)] = relative_permittivity(mat, config.radio.frequency_hz);
@@ -410,6 +437,7 @@ Tracer::Tracer(const Scene& scene, const TracerConfig& config) : impl_(std::make
   impl_->build_faces();
   if (impl_->faces.size() >= kMaxFaces) throw Error("tracer: more than 2^20 planar faces");
   impl_->build_edge_models();
+  impl_->sbr_loss = std::make_unique<Impl::SbrLoss>(*impl_);
   // Floor and ceiling slabs are not penetrated: nothing is traced on their far side. A shell's
   // faces are thin skins of a hollow box (a cabinet's top included): all penetrable.
   impl_->transmissible.resize(impl_->faces.size());
@@ -495,15 +523,97 @@ namespace {
 /// Power of the stronger polarisation after an interaction with coefficients c: an optimistic
 /// bound for pruning, since any field is a power mix of the two.
 double power_bound(const TeTm& c) { return std::max(std::norm(c.te), std::norm(c.tm)); }
-double loss_of(double power) { return power > 1e-30 ? -10.0 * std::log10(power) : 1e30; }
+double loss_of(double power) { return pruning_loss_db(power); }
+
+/// One interaction's term of an SBR branch's loss bound: loss_of(power_bound(c)) of the face's
+/// coefficients c at the hit's cosine of incidence, or already evaluated (exact >= 0).
+struct LossTerm {
+  double cos_i = 1.0;
+  double exact = -1.0;
+  std::uint32_t face = 0;
+  bool transmission = false;
+};
+
+/// An SBR branch's loss bound, the sum (in interaction order, as doubles) of its terms: known
+/// exactly for the first n_known terms, bounded by [lo, hi] with all of them.
+struct LazyLoss {
+  double known = 0.0, lo = 0.0, hi = 0.0;
+  int n_known = 0, n_terms = 0;
+  std::array<LossTerm, kMaxTraceDepth> terms{};
+};
 
 /// A ray of the SBR tree waiting to be traced.
 struct RayNode {
   Vec3 o, d;
-  double travelled = 0.0, loss_db = 0.0;
+  double travelled = 0.0;
+  LazyLoss loss;
   SeqKey key;
   int n = 0, n_refl = 0, n_trans = 0;
 };
+}  // namespace
+
+Tracer::Impl::SbrLoss::SbrLoss(const Impl& im) {
+  const double f = im.config.radio.frequency_hz;
+  std::array<bool, kMaterialCount> used{};
+  for (const PlanarFace& pf : im.faces) used[static_cast<std::size_t>(pf.material)] = true;
+  for (int m = 0; m < kMaterialCount; ++m) {
+    if (!used[static_cast<std::size_t>(m)]) continue;  // tables only for the scene's materials
+    const Assembly& as = im.assembly[static_cast<std::size_t>(m)];
+    const Complex eta = im.eta[static_cast<std::size_t>(m)];
+    if (as.kind == AssemblyKind::kSolid) {
+      reflection[static_cast<std::size_t>(m)] =
+          PowerBoundTable([&](double theta) { return fresnel_coefficients(eta, theta); });
+    } else {
+      reflection[static_cast<std::size_t>(m)] =
+          PowerBoundTable([&](double theta) { return stack_reflection(as.layers, theta, f); });
+      transmission[static_cast<std::size_t>(m)] =
+          PowerBoundTable([&](double theta) { return stack_coefficients(as.layers, theta, f).t; });
+    }
+  }
+}
+
+namespace {
+/// The exact term: the coefficients as the exact paths evaluate them (reflection(): a stack's R
+/// alone is bit for bit its stack_coefficients() R).
+double exact_term(const Tracer::Impl& im, const LossTerm& t) {
+  const double theta = std::acos(t.cos_i);
+  return loss_of(power_bound(t.transmission ? im.transmission(t.face, theta, 0.0) : im.reflection(t.face, theta)));
+}
+
+void resolve(const Tracer::Impl& im, LazyLoss& l) {
+  for (; l.n_known < l.n_terms; ++l.n_known) {
+    LossTerm& t = l.terms[static_cast<std::size_t>(l.n_known)];
+    if (t.exact < 0.0) t.exact = exact_term(im, t);
+    l.known = l.known + t.exact;
+  }
+  l.lo = l.hi = l.known;
+}
+
+/// The branch's bound with one more term of loss in [lo, hi] (lo == hi: exact).
+LazyLoss with_term(const LazyLoss& l, const LossTerm& t, double lo, double hi) {
+  LazyLoss c = l;
+  c.terms[static_cast<std::size_t>(c.n_terms++)] = t;
+  if (t.exact >= 0.0 && c.n_known + 1 == c.n_terms) {
+    c.known = c.known + t.exact;
+    c.n_known = c.n_terms;
+    c.lo = c.hi = c.known;
+  } else {
+    // Rounding is monotone: lo + lo' <= exact + exact' <= hi + hi' in doubles too.
+    c.lo = c.lo + lo;
+    c.hi = c.hi + hi;
+  }
+  return c;
+}
+
+/// Whether snr_with_fsl(fsl, the branch's exact loss) >= threshold. snr_with_fsl() is monotone
+/// (non-increasing) in the loss: the bounds decide unless they straddle the threshold, and only
+/// then are the exact terms evaluated.
+bool snr_at_least(const Tracer::Impl& im, LazyLoss& l, double fsl, double threshold) {
+  if (im.snr_with_fsl(fsl, l.hi) >= threshold) return true;
+  if (im.snr_with_fsl(fsl, l.lo) < threshold) return false;
+  resolve(im, l);
+  return im.snr_with_fsl(fsl, l.known) >= threshold;
+}
 }  // namespace
 
 void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
@@ -516,6 +626,7 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
   const double far = 2.0 * (box.hi - box.lo).norm() + 1.0;
   const int max_t = config.transmission ? config.max_transmissions : 0;
   const double keep = config.radio.detection_snr_db - kPruneMarginDb;
+  auto table_term = [](const PowerBoundTable& t, double c, double& lo, double& hi) { t.loss_bounds(c, lo, hi); };
   std::vector<RayNode> stack;
   stack.reserve(64);
   for (int i = ray_begin; i < ray_end; ++i) {
@@ -529,7 +640,7 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
     stack.push_back(root);
     // Depth-first over the tree of reflected and transmitted continuations.
     while (!stack.empty()) {
-      const RayNode nd = stack.back();
+      RayNode nd = stack.back();
       stack.pop_back();
       const RawHit h = raw_intersect(rtc, nd.o, nd.d, nd.n == 0 ? 0.0 : kSegEps, far);
       ++rays;
@@ -538,39 +649,31 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
       if (nd.n_refl > 0) deposit_segment(nd.o, nd.d, len, nd.travelled, alpha, grid, rx_z, mask, nd.key, out);
       if (!h.hit || nd.n >= kMaxTraceDepth) continue;
       const double trav = nd.travelled + len;
+      const double fsl_trav = fsl_db(std::max(trav, 1e-3));  // snr_bound(trav, .)'s, once per hit
       // Every continuation loses power (|R|, |T| <= 1) and travels at least as far: when the
       // distance alone puts it below the pruning bound, none is kept (exactly the test below, with
       // a slack far above rounding), and its coefficients and exit-face ray are not needed.
-      if (snr_bound(trav, nd.loss_db) < keep - kLosslessSlackDb) continue;
+      if (!snr_at_least(*this, nd.loss, fsl_trav, keep - kLosslessSlackDb)) continue;
       const std::uint32_t f = face_of(h.prim);
       const PlanarFace& pf = faces[f];
       const Vec3 p = nd.o + len * nd.d;
       const double cos_i = std::min(1.0, std::abs(nd.d.dot(pf.normal)));
-      const double theta = std::acos(cos_i);
+      const auto mat = static_cast<std::size_t>(pf.material);
       const Assembly& as = assembly_of(f);
       const bool shell = as.kind == AssemblyKind::kShell;
-      // An assembly's R and T come from one stack evaluation (solids: Fresnel and slab formulas).
-      StackCoefficients hit_stack;
-      bool have_stack = false;
-      auto stack_at_hit = [&]() -> const StackCoefficients& {
-        if (!have_stack) hit_stack = stack_coefficients(as.layers, theta, config.radio.frequency_hz);
-        have_stack = true;
-        return hit_stack;
-      };
-      auto transmission_at_hit = [&](double thickness_m) {
-        return as.kind != AssemblyKind::kSolid ? stack_at_hit().t : transmission(f, theta, thickness_m);
-      };
-      auto reflection_at_hit = [&]() {
-        return as.kind != AssemblyKind::kSolid ? stack_at_hit().r : reflection(f, theta);
-      };
+      LossTerm term;
+      term.face = f;
+      term.cos_i = cos_i;
+      double lo = 0.0, hi = 0.0;
       if (nd.n_trans < max_t && transmissible[f] != 0 && shell && cos_i > 1e-3) {
         // A shell's skin, entered or left: one transmission, going on from the hit point.
-        const double loss = nd.loss_db + loss_of(power_bound(transmission_at_hit(0.0)));
-        if (snr_bound(trav, loss) >= keep) {
-          RayNode c = nd;
+        term.transmission = true;
+        table_term(sbr_loss->transmission[mat], cos_i, lo, hi);
+        RayNode c = nd;
+        c.loss = with_term(nd.loss, term, lo, hi);
+        if (snr_at_least(*this, c.loss, fsl_trav, keep)) {
           c.o = p;
           c.travelled = trav;
-          c.loss_db = loss;
           c.key.set(nd.n, f, true);
           ++c.n;
           ++c.n_trans;
@@ -581,12 +684,19 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
         const RawHit x = raw_intersect(rtc, p, nd.d, kSegEps, kMaxSlab / cos_i + kSegEps);
         ++rays;
         if (x.hit && faces[face_of(x.prim)].normal.dot(pf.normal) < -0.999) {
-          const double loss = nd.loss_db + loss_of(power_bound(transmission_at_hit(x.t * cos_i)));
-          if (snr_bound(trav + x.t, loss) >= keep) {
-            RayNode c = nd;
+          term.transmission = true;
+          if (as.kind == AssemblyKind::kSolid) {
+            // A slab's coefficient depends on its thickness too: evaluated here, exactly.
+            term.exact = loss_of(power_bound(transmission(f, std::acos(cos_i), x.t * cos_i)));
+            lo = hi = term.exact;
+          } else {
+            table_term(sbr_loss->transmission[mat], cos_i, lo, hi);
+          }
+          RayNode c = nd;
+          c.loss = with_term(nd.loss, term, lo, hi);
+          if (snr_at_least(*this, c.loss, fsl_db(std::max(trav + x.t, 1e-3)), keep)) {
             c.o = p + x.t * nd.d;
             c.travelled = trav + x.t;
-            c.loss_db = loss;
             c.key.set(nd.n, f, true);
             ++c.n;
             ++c.n_trans;
@@ -595,13 +705,16 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
         }
       }
       if (nd.n_refl < config.max_depth) {
-        const double loss = nd.loss_db + loss_of(power_bound(reflection_at_hit()));
-        if (snr_bound(trav, loss) >= keep) {
-          RayNode c = nd;
+        LossTerm r = term;
+        r.transmission = false;
+        r.exact = -1.0;
+        table_term(sbr_loss->reflection[mat], cos_i, lo, hi);
+        RayNode c = nd;
+        c.loss = with_term(nd.loss, r, lo, hi);
+        if (snr_at_least(*this, c.loss, fsl_trav, keep)) {
           c.o = p;
           c.d = nd.d - 2.0 * nd.d.dot(pf.normal) * pf.normal;
           c.travelled = trav;
-          c.loss_db = loss;
           c.key.set(nd.n, f, false);
           ++c.n;
           ++c.n_refl;
@@ -620,7 +733,7 @@ void Tracer::Impl::finish(TracedPath& p) const {
   for (int i = 0; i <= n; ++i) len += (p.points[static_cast<std::size_t>(i + 1)] - p.points[static_cast<std::size_t>(i)]).norm();
   p.length_m = len;
   p.delay_s = len / kSpeedOfLight;
-  p.snr_db = path_snr_db(config.radio, len, p.interaction_loss_db);
+  p.snr_db = snr_db(len, p.interaction_loss_db);
   p.aod = azimuth(Vec3(p.points[1] - p.points[0]));
   p.aoa = azimuth(Vec3(p.points[static_cast<std::size_t>(n)] - p.points[static_cast<std::size_t>(n + 1)]));
 }
@@ -680,7 +793,7 @@ bool Tracer::Impl::walk_leg(const Vec3& a, const Vec3& b, std::uint32_t end_face
 }
 
 /// Field after the path's interactions, tracked from the Tx's vertical dipole (|E_in| = 1).
-Vec3c Tracer::Impl::path_field(const TracedPath& p) const {
+Vec3c Tracer::Impl::path_field(const TracedPath& p, double stop_below) const {
   Vec3 k = (p.points[1] - p.points[0]).normalized();
   Vec3c e = vertical_polarisation(k).cast<Complex>();
   for (int i = 0; i < p.n_interactions; ++i) {
@@ -692,13 +805,22 @@ Vec3c Tracer::Impl::path_field(const TracedPath& p) const {
       e = transmit_field(e, k, n, transmission(f, theta, p.thickness[ii]));
     else
       e = reflect_field(e, k, n, reflection(f, theta));
+    if (stop_below > 0.0 && e.squaredNorm() < stop_below) return Vec3c::Zero();
     k = (p.points[ii + 2] - p.points[ii + 1]).normalized();
   }
   return e;
 }
 
+double Tracer::Impl::stop_power(const TracedPath& p, bool detected_only) const {
+  if (!detected_only) return 0.0;
+  double len = 0.0;  // finish()'s length
+  for (int i = 0; i <= p.n_interactions; ++i)
+    len += (p.points[static_cast<std::size_t>(i + 1)] - p.points[static_cast<std::size_t>(i)]).norm();
+  return detectable_power(len) * (1.0 - 1e-6);
+}
+
 bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path,
-                          std::uint64_t& checks) const {
+                          bool detected_only, std::uint64_t& checks) const {
   const int n = key.size();
   // Reflections determine the geometry (image method); transmissions are points on the
   // straight legs between them.
@@ -764,7 +886,7 @@ bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath
     }
   }
   // Polarisation-tracked interaction loss (vertical dipole at the Tx, docs/physics.md).
-  const double power = path_field(path).squaredNorm();
+  const double power = path_field(path, stop_power(path, detected_only)).squaredNorm();
   if (!(power > 0.0)) return false;
   path.interaction_loss_db = -10.0 * std::log10(power);
   finish(path);
@@ -772,7 +894,7 @@ bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath
 }
 
 bool Tracer::Impl::direct_through(const Vec3& tx, const Vec3& rx, TracedPath& path,
-                                  std::uint64_t& checks) const {
+                                  bool detected_only, std::uint64_t& checks) const {
   std::array<SlabHit, kMaxTraceDepth> slabs;
   int n = 0;
   if (!walk_leg(tx, rx, kNoFace, true, nullptr, 0, config.max_transmissions, slabs.data(), n, checks) || n == 0)
@@ -787,7 +909,7 @@ bool Tracer::Impl::direct_through(const Vec3& tx, const Vec3& rx, TracedPath& pa
     path.thickness[qq] = static_cast<float>(slabs[qq].thickness);
   }
   path.points[static_cast<std::size_t>(n + 1)] = rx;
-  const double power = path_field(path).squaredNorm();
+  const double power = path_field(path, stop_power(path, detected_only)).squaredNorm();
   if (!(power > 0.0)) return false;
   path.interaction_loss_db = -10.0 * std::log10(power);
   finish(path);
@@ -814,17 +936,32 @@ bool Tracer::Impl::edge_field(std::uint32_t edge_id, const Vec3& source, const V
   if (config.diffraction_model == DiffractionModel::kUtd)
     return utd_edge_field(edge_frames[edge_id], edge_utd[edge_id], source, q, observer, e_in,
                           2.0 * kPi / config.radio.wavelength_m(), out, min_power);
-  // Knife edge: only in the wedge's geometric shadow (the direct line passes through the wedge).
-  const WedgeEdge& e = edges[edge_id];
-  const Vec3 dl = observer - source;
-  const double s = std::clamp((q - source).dot(dl) / dl.squaredNorm(), 0.0, 1.0);
-  const Vec3 v = source + s * dl - q;
-  if (!(e.n1.dot(v) < 0.0 && e.n2.dot(v) < 0.0)) return false;
+  Vec3 v;
+  if (!knife_shadowed(edge_id, source, q, observer, v)) return false;
   const double d1 = (q - source).norm(), d2 = (observer - q).norm();
   const double nu = fresnel_kirchhoff_nu(v.norm(), d1, d2, config.radio.wavelength_m());
   const double a = std::pow(10.0, -knife_edge_loss_db(nu) / 20.0);
   out = diffract_field(e_in, (q - source) / d1, (observer - q) / d2, edge_frames[edge_id].edge, a, a);
   return true;
+}
+
+bool Tracer::Impl::knife_shadowed(std::uint32_t edge_id, const Vec3& source, const Vec3& q,
+                                  const Vec3& observer, Vec3& v) const {
+  // Knife edge: only in the wedge's geometric shadow (the direct line passes through the wedge).
+  const WedgeEdge& e = edges[edge_id];
+  const Vec3 dl = observer - source;
+  const double s = std::clamp((q - source).dot(dl) / dl.squaredNorm(), 0.0, 1.0);
+  v = source + s * dl - q;
+  return e.n1.dot(v) < 0.0 && e.n2.dot(v) < 0.0;
+}
+
+bool Tracer::Impl::edge_may_reach(std::uint32_t edge_id, const Vec3& source, const Vec3& q,
+                                  const Vec3& observer, const Vec3c& e_in, double min_power) const {
+  if (config.diffraction_model == DiffractionModel::kUtd)
+    return utd_edge_may_reach(edge_frames[edge_id], edge_utd[edge_id], source, q, observer, e_in.squaredNorm(),
+                              2.0 * kPi / config.radio.wavelength_m(), min_power);
+  Vec3 v;
+  return knife_shadowed(edge_id, source, q, observer, v);
 }
 
 bool Tracer::Impl::hits_face_at(const Vec3& from, const Vec3& p, std::uint32_t face,
@@ -846,19 +983,19 @@ bool Tracer::Impl::diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_i
   // coefficient) of undetectable ones.
   const bool utd = config.diffraction_model == DiffractionModel::kUtd;
   const double len = (q - tx).norm() + (rx - q).norm();
-  Vec3c e;
-  if (!edge_field(edge_id, tx, q, rx, vertical_polarisation(k_in).cast<Complex>(), e,
-                  utd ? detectable_power(len) : 0.0))
-    return false;
-  const double power = e.squaredNorm();
-  if (!(power > 0.0)) return false;
-  const double loss = -10.0 * std::log10(power);
-  if (utd && !detectable(len, loss)) return false;
+  const Vec3c e_in = vertical_polarisation(k_in).cast<Complex>();
+  if (!edge_may_reach(edge_id, tx, q, rx, e_in, utd ? detectable_power(len) : 0.0)) return false;
   const Vec3 q_air = q + edge_push[edge_id];
   checks += 1;
   if (blocked(tx, q_air)) return false;
   checks += 1;
   if (blocked(q_air, rx)) return false;
+  Vec3c e;
+  if (!edge_field(edge_id, tx, q, rx, e_in, e)) return false;
+  const double power = e.squaredNorm();
+  if (!(power > 0.0)) return false;
+  const double loss = -10.0 * std::log10(power);
+  if (utd && !detectable(len, loss)) return false;
   path.n_interactions = 1;
   path.points[0] = tx;
   path.points[1] = q;
@@ -894,18 +1031,19 @@ bool Tracer::Impl::reflect_diffract(const Vec3& tx, const Vec3& rx, EdgeFace ef,
   const Vec3c e1 = reflect_field(vertical_polarisation(k0).cast<Complex>(), k0, pf.normal,
                                  eta[static_cast<std::size_t>(pf.material)]);
   const double len = (q - img).norm() + (rx - q).norm();
-  Vec3c e2;
-  if (!edge_field(ef.edge, img, q, rx, e1, e2, detectable_power(len))) return false;
-  const double power = e2.squaredNorm();
-  if (!(power > 0.0)) return false;
-  const double loss = -10.0 * std::log10(power);
-  if (!detectable(len, loss)) return false;
+  if (!edge_may_reach(ef.edge, img, q, rx, e1, detectable_power(len))) return false;
   const Vec3 q_air = q + edge_push[ef.edge];
   if (!hits_face_at(tx, p, ef.face, checks)) return false;
   ++checks;
   if (blocked(p, q_air)) return false;
   ++checks;
   if (blocked(q_air, rx)) return false;
+  Vec3c e2;
+  if (!edge_field(ef.edge, img, q, rx, e1, e2)) return false;
+  const double power = e2.squaredNorm();
+  if (!(power > 0.0)) return false;
+  const double loss = -10.0 * std::log10(power);
+  if (!detectable(len, loss)) return false;
   path.n_interactions = 2;
   path.points[0] = tx;
   path.points[1] = p;
@@ -936,22 +1074,23 @@ bool Tracer::Impl::diffract_reflect(const Vec3& tx, const Vec3& rx, EdgeFace ef,
   if (!in_box(face_boxes[ef.face], p, kHitTol)) return false;
   const Vec3 k_in = (q - tx).normalized();
   const double len = (q - tx).norm() + (img - q).norm();
-  Vec3c e1;  // the reflection after it loses power (|R| <= 1): the same bound holds
-  if (!edge_field(ef.edge, tx, q, img, vertical_polarisation(k_in).cast<Complex>(), e1,
-                  detectable_power(len)))
-    return false;
-  const Vec3c e2 = reflect_field(e1, (img - q).normalized(), pf.normal,
-                                 eta[static_cast<std::size_t>(pf.material)]);
-  const double power = e2.squaredNorm();
-  if (!(power > 0.0)) return false;
-  const double loss = -10.0 * std::log10(power);
-  if (!detectable(len, loss)) return false;
+  // The reflection after the edge loses power (|R| <= 1): the edge's bound holds for the path.
+  const Vec3c e_in = vertical_polarisation(k_in).cast<Complex>();
+  if (!edge_may_reach(ef.edge, tx, q, img, e_in, detectable_power(len))) return false;
   const Vec3 q_air = q + edge_push[ef.edge];
   ++checks;
   if (blocked(tx, q_air)) return false;
   if (!hits_face_at(q_air, p, ef.face, checks)) return false;
   ++checks;
   if (blocked(p, rx)) return false;
+  Vec3c e1;
+  if (!edge_field(ef.edge, tx, q, img, e_in, e1)) return false;
+  const Vec3c e2 = reflect_field(e1, (img - q).normalized(), pf.normal,
+                                 eta[static_cast<std::size_t>(pf.material)]);
+  const double power = e2.squaredNorm();
+  if (!(power > 0.0)) return false;
+  const double loss = -10.0 * std::log10(power);
+  if (!detectable(len, loss)) return false;
   path.n_interactions = 2;
   path.points[0] = tx;
   path.points[1] = q;
@@ -1024,7 +1163,7 @@ std::vector<Tracer::Impl::EdgeFace> Tracer::Impl::reflecting_edges(const Vec3& t
 
 void Tracer::Impl::trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys, std::size_t n_keys,
                               const std::vector<std::uint32_t>& vis_edges,
-                              const std::vector<EdgeFace>& refl_edges,
+                              const std::vector<EdgeFace>& refl_edges, bool detected_only,
                               std::vector<TracedPath>& out, std::uint64_t& checks) const {
   TracedPath p;
   ++checks;
@@ -1036,12 +1175,12 @@ void Tracer::Impl::trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys
     finish(p);
     out.push_back(p);
   } else if (config.transmission && config.max_transmissions > 0) {
-    if (direct_through(tx, rx, p, checks)) out.push_back(p);
+    if (direct_through(tx, rx, p, detected_only, checks)) out.push_back(p);
   }
   for (std::size_t i = 0; i < n_keys; ++i) {
     if (i > 0 && keys[i] == keys[i - 1]) continue;
     TracedPath r;
-    if (refine(tx, rx, keys[i], r, checks)) out.push_back(r);
+    if (refine(tx, rx, keys[i], r, detected_only, checks)) out.push_back(r);
   }
   for (const std::uint32_t e : vis_edges) {
     TracedPath d;
@@ -1056,6 +1195,8 @@ void Tracer::Impl::trace_cell(const Vec3& tx, const Vec3& rx, const SeqKey* keys
     TracedPath rd;
     if (reflect_diffract(tx, rx, ef, rd, checks)) out.push_back(rd);
   }
+  if (detected_only)
+    std::erase_if(out, [&](const TracedPath& q) { return !(q.snr_db >= config.radio.detection_snr_db); });
 }
 
 std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const GridSpec& grid,
@@ -1063,10 +1204,23 @@ std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const Gr
                                                         const std::vector<std::uint8_t>& mask,
                                                         ThreadPool& pool, Progress* progress,
                                                         TraceCounters* counters) const {
+  if (mask.size() != grid.size()) throw Error("trace_grid: mask size does not match the grid");
+  std::vector<std::vector<TracedPath>> result(grid.size());
+  trace_grid_visit(tx, grid, rx_z, mask, pool,
+                   [&](std::size_t cell, std::span<TracedPath> paths) {
+                     result[cell].assign(paths.begin(), paths.end());  // one allocation of the exact size
+                   },
+                   progress, counters, false);
+  return result;
+}
+
+void Tracer::trace_grid_visit(const Vec3& tx, const GridSpec& grid, double rx_z,
+                              const std::vector<std::uint8_t>& mask, ThreadPool& pool,
+                              const CellVisitor& visit, Progress* progress, TraceCounters* counters,
+                              bool detected_only) const {
   const Impl& im = *impl_;
   if (mask.size() != grid.size()) throw Error("trace_grid: mask size does not match the grid");
   if (!tx.allFinite()) throw Error("trace_grid: transmitter position is not finite");
-  std::vector<std::vector<TracedPath>> result(grid.size());
 
   // 1. Shoot and bounce, in fixed chunks of rays (results independent of the thread count).
   std::vector<std::vector<Deposit>> chunks;
@@ -1110,12 +1264,12 @@ std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const Gr
     SeqKey* kb = keys.data() + offset[lin];
     SeqKey* ke = keys.data() + offset[lin + 1];
     std::sort(kb, ke);
-    // Paths gather in a per-thread buffer: one allocation of the exact size per cell.
+    // Paths gather in a per-thread buffer, reused from cell to cell.
     thread_local std::vector<TracedPath> cell_paths;
     cell_paths.clear();
     im.trace_cell(tx, Vec3(c.x(), c.y(), rx_z), kb, static_cast<std::size_t>(ke - kb), vis,
-                  refl_edges, cell_paths, checks[j]);
-    result[lin].assign(cell_paths.begin(), cell_paths.end());
+                  refl_edges, detected_only, cell_paths, checks[j]);
+    visit(lin, std::span<TracedPath>(cell_paths));
     if (progress != nullptr) progress->tick();
   }, 16);
   if (counters != nullptr) {
@@ -1123,7 +1277,6 @@ std::vector<std::vector<TracedPath>> Tracer::trace_grid(const Vec3& tx, const Gr
     counters->check_rays += std::accumulate(checks.begin(), checks.end(), std::uint64_t{0}) +
                             static_cast<std::uint64_t>(vis_edge_checks);
   }
-  return result;
 }
 
 std::vector<TracedPath> Tracer::trace(const Vec3& tx, const Vec3& rx) const {
@@ -1140,6 +1293,10 @@ std::vector<TracedPath> Tracer::trace(const Vec3& tx, const Vec3& rx) const {
 // ---- channel ---------------------------------------------------------------------------------
 
 Channel make_channel(std::vector<TracedPath> paths, const RadioConfig& radio) {
+  return make_channel_in_place(paths, radio);
+}
+
+Channel make_channel_in_place(std::span<TracedPath> paths, const RadioConfig& radio) {
   auto key_less = [](const TracedPath& a, const TracedPath& b) {
     if (a.snr_db != b.snr_db) return a.snr_db > b.snr_db;
     if (a.length_m != b.length_m) return a.length_m < b.length_m;
