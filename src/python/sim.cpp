@@ -14,7 +14,9 @@
 #include "wdt/core/error.hpp"
 #include "wdt/core/thread_pool.hpp"
 #include "wdt/rf/field_builder.hpp"
+#include "wdt/eval/runner.hpp"
 #include "wdt/sim/episode_image.hpp"
+#include "wdt/sim/local_map.hpp"
 #include "wdt/sim/observation.hpp"
 #include "wdt/sim/sensors.hpp"
 #include "wdt/sim/vec_env.hpp"
@@ -45,6 +47,7 @@ py::array obs_view(py::object self, const std::string& name, bool final = false)
     const auto group = static_cast<wdt::ObsGroup>(g);
     float* data = final ? e.final_observation(group) : e.observation(group);
     if (spec.size == 1) return view(data, {e.num_envs()}, self);
+    if (spec.channels > 0) return view(data, {e.num_envs(), spec.channels, spec.cells, spec.cells}, self);
     return view(data, {e.num_envs(), spec.size}, self);
   }
   throw wdt::Error("", "observation", "no group '" + name + "'");
@@ -261,6 +264,35 @@ WDT_PY_PART(sim) {
   py::dict groups;
   for (const wdt::ObsGroupSpec& g : wdt::kObsGroups) groups[py::str(std::string(g.name))] = g.size;
   m.attr("OBS_GROUPS") = groups;
+  py::dict shapes;
+  for (const wdt::ObsGroupSpec& g : wdt::kObsGroups)
+    shapes[py::str(std::string(g.name))] =
+        g.channels > 0 ? py::make_tuple(g.channels, g.cells, g.cells) : py::make_tuple(g.size);
+  m.attr("OBS_SHAPES") = shapes;
+  m.attr("REQUIRED_OBS_GROUPS") = wdt::kRequiredObsGroups;
+  m.attr("LOCAL_MAP_CELLS") = wdt::kLocalMapCells;
+  m.attr("LOCAL_MAP_CELL") = wdt::kLocalMapCell;
+  m.def("local_map", [](const py::array_t<float, py::array::c_style | py::array::forcecast>& map, double origin_x,
+                        double origin_y, double cell, double x, double y, double phi) {
+    if (map.ndim() != 3 || map.shape(0) != 2) throw Error("", "map", "expected float32 [2, H, W]");
+    if (!(cell > 0)) throw Error("", "cell", "must be > 0");
+    GridSpec spec;
+    spec.origin = wdt::Vec2(origin_x, origin_y);
+    spec.cell = cell;
+    spec.height = static_cast<int>(map.shape(1));
+    spec.width = static_cast<int>(map.shape(2));
+    const wdt::MapView mv = wdt::MapView::from_buffer(spec, map.data());
+    py::array_t<float> out({wdt::kLocalMapChannels, wdt::kLocalMapCells, wdt::kLocalMapCells});
+    wdt::write_local_map(&mv, Pose2{x, y, phi}, out.mutable_data());
+    return out;
+  }, py::arg("map"), py::arg("origin_x"), py::arg("origin_y"), py::arg("cell"), py::arg("x"), py::arg("y"),
+     py::arg("phi"),
+     "The policy's local_map crop (wdt/sim/local_map.hpp) of a projected map float32 [2, H, W] (channel 0 "
+     "obstacle probability, 1 explored; cell (ix, iy) at origin + cell * (ix, iy)) at the pose (x, y, phi) "
+     "of that map's frame: float32 [2, 32, 32], occupied / known free.");
+  m.def("world_seed", &wdt::world_seed, py::arg("map"), py::arg("target_id"), py::arg("seed"),
+        "The benchmark's world seed of (map name, target id, seed) (wdt/eval/runner.hpp): the Task seed wdt_bench "
+        "gives that episode; VecEnv.reset_env takes it.");
   py::dict layout;
   for (const wdt::ObsField& f : wdt::kObsFields)
     layout[py::str(std::string(f.name))] = py::make_tuple(std::string(wdt::obs_group(f.group).name),
@@ -296,6 +328,10 @@ WDT_PY_PART(sim) {
            "Restarts every env at episode counter 0 (same seed: same episodes).")
       .def("reset", py::overload_cast<std::uint64_t>(&VecEnv::reset), py::arg("seed"), py::call_guard<py::gil_scoped_release>(),
            "Restarts every env at episode counter 0 with another seed.")
+      .def("reset_env", &VecEnv::reset_env, py::arg("env"), py::arg("task_index"), py::arg("episode_seed"),
+           py::call_guard<py::gil_scoped_release>(),
+           "Restarts env i alone on tasks[task_index] with this episode seed (e.g. wdt.world_seed(...), the "
+           "benchmark's episode); the others keep running.")
       .def("step", [](VecEnv& e, const py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>& a) {
         if (a.size() != e.num_envs()) throw Error("", "actions", "expected " + std::to_string(e.num_envs()) + " actions, got " + std::to_string(a.size()));
         const std::int32_t* p = a.data();
@@ -320,6 +356,7 @@ WDT_PY_PART(sim) {
       .def_property_readonly("total_snr", [](py::object self) { return obs_view(self, "total_snr"); })
       .def_property_readonly("pose", [](py::object self) { return obs_view(self, "pose"); })
       .def_property_readonly("prev", [](py::object self) { return obs_view(self, "prev"); })
+      .def_property_readonly("local_map", [](py::object self) { return obs_view(self, "local_map"); })
       .def_property_readonly("map", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.map(), {e.num_envs(), 2, e.map_size(), e.map_size()}, self); })
       .def_property_readonly("reward", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.reward(), {e.num_envs(), static_cast<py::ssize_t>(kRewardColumns)}, self); })
       .def_property_readonly("done", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.done(), {e.num_envs()}, self); })
@@ -333,6 +370,12 @@ WDT_PY_PART(sim) {
         const Pose2& p = e.world(i).true_pose();
         return py::make_tuple(p.x, p.y, p.phi);
       }, py::arg("env"), "True pose (x, y, phi) of env i, world frame (privileged; for evaluation).")
+      .def("map_origin", [](const VecEnv& e, int i) {
+        if (i < 0 || i >= e.num_envs()) throw Error("", "env", "index out of range");
+        const wdt::OccupancyMap* om = e.world(i).occupancy_map();
+        if (om == nullptr) throw Error("", "map_origin", "mapping is off");
+        return py::make_tuple(om->spec().origin.x(), om->spec().origin.y(), om->spec().cell);
+      }, py::arg("env"), "(origin x m, origin y m, cell m) of env i's projected map, odometry frame (mapping on).")
       .def("estimated_pose", [](const VecEnv& e, int i) {
         if (i < 0 || i >= e.num_envs()) throw Error("", "env", "index out of range");
         const Pose2& p = e.world(i).estimated_pose();

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "wdt/core/error.hpp"
+#include "wdt/sim/local_map.hpp"
 
 namespace wdt {
 
@@ -65,6 +66,22 @@ void VecEnv::write_obs(int i, std::array<std::vector<float>, kObsGroupCount>& to
   for (std::size_t g = 0; g < to.size(); ++g)
     row[g] = to[g].data() + k * static_cast<std::size_t>(kObsGroups[g].size);
   write_observation(w.wireless(), w.estimated_pose_from_start(), w.last_action(), w.last_heading(), row);
+  const std::optional<MapView> map = projected_map_view(w.occupancy_map(), w.map_data());
+  write_local_map(map ? &*map : nullptr, w.estimated_pose(), row[static_cast<std::size_t>(ObsGroup::kLocalMap)]);
+}
+
+void VecEnv::reset_env(int i, int task_index, std::uint64_t episode_seed) {
+  require(i >= 0 && i < n_, "", "vec_env.reset_env", "env " + std::to_string(i) + " is outside 0.." +
+                                                          std::to_string(n_ - 1));
+  require(task_index >= 0 && static_cast<std::size_t>(task_index) < tasks_.size(), "", "vec_env.reset_env",
+          "task " + std::to_string(task_index) + " is outside 0.." + std::to_string(tasks_.size() - 1));
+  const auto k = static_cast<std::size_t>(i);
+  Task t = tasks_[static_cast<std::size_t>(task_index)];
+  t.seed = episode_seed;
+  task_index_[k] = task_index;
+  done_[k] = truncated_[k] = 0;
+  worlds_[k]->reset(t, geometry_[static_cast<std::size_t>(task_index)]);
+  write_obs(i, obs_);
 }
 
 void VecEnv::reset() {

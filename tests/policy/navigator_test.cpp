@@ -132,6 +132,7 @@ TEST(Oracle, NoisyNplStaysNearTheOptimum) {
 TEST(Learned, ConstantPolicyPicksItsBinAndResetsState) {
   const LearnedPolicy policy = load_learned_policy(kPolicyData / "const_heading.wdtm");
   EXPECT_EQ(policy.heading_bins, 24);
+  EXPECT_FALSE(policy.uses_map());  // a model of the pre-map contract still loads and runs
   LearnedNavigator nav("fixture", policy);
   World world(noise_free());
   const Task task{room().plan, room().fields[0], 0, 1};

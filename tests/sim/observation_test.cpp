@@ -4,11 +4,13 @@
 // count.
 #include <gtest/gtest.h>
 
+#include <numeric>
 #include <set>
 
 #include "sim/sim_test_util.hpp"
 #include "wdt/core/error.hpp"
 #include "wdt/planning/fewest_actions.hpp"
+#include "wdt/sim/local_map.hpp"
 #include "wdt/sim/observation.hpp"
 #include "wdt/sim/vec_env.hpp"
 
@@ -159,6 +161,42 @@ TEST(ActionStepsFlow, TurnsOffTheHeadingLatticeAreRefused) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("sim.forward_step"), std::string::npos) << e.what();
   }
+}
+
+
+// The policy's map crop (wdt/sim/local_map.hpp) on a hand-made map at a known pose: 40 x 40 cells
+// of 0.25 m from (0, 0), an obstacle at cell (20, 30), explored free at (24, 20). From (5, 5)
+// facing +y (ahead = +y, left = -x), crop cell (i, j) centres at ahead (15.5 - i) d, left
+// (15.5 - j) d: the obstacle (centre 5.125, 7.625) is crop cell (5, 16), the free cell
+// (6.125, 5.125) is (15, 20). Everything else is unknown (0, 0).
+TEST(LocalMap, CropReadsHandCheckedCellsAndTurnsWithTheHeading) {
+  GridSpec spec;
+  spec.origin = Vec2(0.0, 0.0);
+  spec.cell = 0.25;
+  spec.width = spec.height = 40;
+  std::vector<float> data(2 * spec.size(), 0.0f);
+  const auto at = [&](int ix, int iy) { return static_cast<std::size_t>(iy * 40 + ix); };
+  data[at(20, 30)] = 0.9f;
+  data[spec.size() + at(20, 30)] = 1.0f;
+  data[at(24, 20)] = 0.2f;
+  data[spec.size() + at(24, 20)] = 1.0f;
+  const MapView view = MapView::from_buffer(spec, data.data());
+  std::vector<float> crop(kLocalMapFeatures, -1.0f);
+  constexpr int s = kLocalMapCells;
+  const auto sum = [&](int offset) { return std::accumulate(crop.begin() + offset, crop.begin() + offset + s * s, 0.0f); };
+  write_local_map(&view, Pose2{5.0, 5.0, kPi / 2}, crop.data());
+  EXPECT_EQ(crop[obs::kLocalOccupied + 5 * s + 16], 1.0f);
+  EXPECT_EQ(crop[obs::kLocalFree + 5 * s + 16], 0.0f);
+  EXPECT_EQ(crop[obs::kLocalFree + 15 * s + 20], 1.0f);
+  EXPECT_EQ(sum(obs::kLocalOccupied), 1.0f);
+  EXPECT_EQ(sum(obs::kLocalFree), 1.0f);
+  // Facing -x (ahead = -x, left = -y): the obstacle is at ahead -0.125 (i 16), left -2.625 (j 26).
+  write_local_map(&view, Pose2{5.0, 5.0, kPi}, crop.data());
+  EXPECT_EQ(crop[obs::kLocalOccupied + 16 * s + 26], 1.0f);
+  EXPECT_EQ(sum(obs::kLocalOccupied), 1.0f);
+  // No map (mapping off): all unknown.
+  write_local_map(nullptr, Pose2{5.0, 5.0, 0.0}, crop.data());
+  EXPECT_EQ(sum(obs::kLocalOccupied) + sum(obs::kLocalFree), 0.0f);
 }
 
 }  // namespace

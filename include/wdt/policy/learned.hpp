@@ -1,8 +1,9 @@
 #pragma once
 /// A learned policy (PIRL, NPRL, ablations) running exported weights (`.wdtm`) in the Eigen
 /// runtime. The contract with the trainer (tools/train_py/README.md): the input groups of
-/// wdt/sim/observation.hpp (kObsGroups: wireless 15, mask 5, total_snr 1, pose 3, prev 2), written
-/// by the same write_observation as the vector environment's; output "logits" over K relative
+/// wdt/sim/observation.hpp (kObsGroups: wireless 15, mask 5, total_snr 1, pose 3, prev 2 and, for
+/// a model that has it, local_map [2, 32, 32]), written by the same write_observation and
+/// write_local_map as the vector environment's; output "logits" over K relative
 /// headings (metadata "heading_bins", bin k -> heading_of_bin(k, K) relative to the estimated
 /// heading); GRU state reset at episode start; the argmax is executed as a decision step (the
 /// local planner walks a subgoal along it).
@@ -24,25 +25,32 @@ struct PolicyInputs {
   std::array<float, obs_group(ObsGroup::kTotalSnr).size> total_snr{};
   std::array<float, obs_group(ObsGroup::kPose).size> pose{};
   std::array<float, obs_group(ObsGroup::kPrev).size> prev{};
+  std::array<float, obs_group(ObsGroup::kLocalMap).size> local_map{};
   /// Group pointers in ObsGroup order.
-  ObservationRow rows() { return {wireless.data(), mask.data(), total_snr.data(), pose.data(), prev.data()}; }
+  ObservationRow rows() {
+    return {wireless.data(), mask.data(), total_snr.data(), pose.data(), prev.data(), local_map.data()};
+  }
 };
 /// Reads the robot's senses and last commands, as VecEnv does for its observation rows.
 PolicyInputs policy_inputs(const RobotView& view);
 
 /// Checks that `model` (read from `file`) has exactly these input groups with these sizes and
-/// returns, per group in the given order, its index among the model's inputs. Throws Error naming
-/// the file and the group otherwise.
-std::vector<int> bind_input_groups(const Model& model, std::span<const ObsGroupSpec> groups, const std::string& file);
+/// returns, per group in the given order, its index among the model's inputs. Groups from
+/// position `required` on are optional: a model without them gets -1 there. Throws Error naming
+/// the file and the group otherwise (a missing required group, a wrong size, an unknown input).
+std::vector<int> bind_input_groups(const Model& model, std::span<const ObsGroupSpec> groups, const std::string& file,
+                                   std::size_t required = static_cast<std::size_t>(-1));
 
 /// A loaded policy: the model plus what the navigator needs from its metadata.
 struct LearnedPolicy {
   std::shared_ptr<const Model> model;
   int heading_bins = 24;
   int logits_output = -1;
-  std::array<int, kObsGroupCount> input_slot{};  ///< model input index of each ObsGroup
+  std::array<int, kObsGroupCount> input_slot{};  ///< model input index of each ObsGroup, -1 if unused
+  bool uses_map() const { return input_slot[static_cast<std::size_t>(ObsGroup::kLocalMap)] >= 0; }
 };
-/// Loads and checks a policy file: the observation groups with the right sizes, a "logits" output
+/// Loads and checks a policy file: the observation groups with the right sizes (local_map
+/// optional: the models trained before it run without), a "logits" output
 /// of heading_bins. Throws Error naming the file and the problem.
 LearnedPolicy load_learned_policy(const std::filesystem::path& file);
 
@@ -62,6 +70,7 @@ class LearnedNavigator final : public Navigator {
   ModelState state_;
   std::vector<std::vector<float>> outputs_;  ///< one buffer per model output
   std::vector<float*> output_ptrs_;
+  std::vector<const float*> input_ptrs_;  ///< one per model input, in the model's order
 };
 
 }  // namespace wdt

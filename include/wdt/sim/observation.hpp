@@ -17,14 +17,28 @@ struct WirelessObservation;
 /// Number of wireless features: 5 AoA, 5 AoD, 5 SNR (the paper's W(p), path order strongest first).
 inline constexpr int kWirelessFeatures = 3 * kMaxPaths;
 
+/// The robot's own map as the policy sees it (group local_map, written by write_local_map in
+/// wdt/sim/local_map.hpp): an egocentric crop of kLocalMapCells x kLocalMapCells cells of
+/// kLocalMapCell m (8 m x 8 m) around the pose *estimate*, rotated to the estimated heading,
+/// channels occupied / known-free, each 0 or 1 (unknown: both 0). Layout [C, H, W] row-major
+/// (PyTorch's NCHW without N): out[c * S * S + i * S + j], row i = 0 farthest ahead, column j = 0
+/// farthest to the left; the cell (i, j) centre lies at ((S/2 - 0.5 - i) d ahead,
+/// (S/2 - 0.5 - j) d left) of the estimate, so the robot sits at the corner of the four middle cells.
+inline constexpr int kLocalMapChannels = 2;
+inline constexpr int kLocalMapCells = 32;
+inline constexpr double kLocalMapCell = 0.25;
+inline constexpr int kLocalMapFeatures = kLocalMapChannels * kLocalMapCells * kLocalMapCells;
+
 /// Observation groups, in the order of the policy's inputs (one VecEnv array and one .wdtm input
 /// group each).
-enum class ObsGroup : int { kWireless = 0, kMask, kTotalSnr, kPose, kPrev };
-inline constexpr int kObsGroupCount = 5;
+enum class ObsGroup : int { kWireless = 0, kMask, kTotalSnr, kPose, kPrev, kLocalMap };
+inline constexpr int kObsGroupCount = 6;
 
 struct ObsGroupSpec {
   std::string_view name;  ///< VecEnv array, Python dict key and .wdtm input name
   int size;               ///< features per env
+  int channels = 0;       ///< map groups: [channels, cells, cells] (size = channels cells^2); 0 = a vector
+  int cells = 0;
 };
 inline constexpr std::array<ObsGroupSpec, kObsGroupCount> kObsGroups{{
     {"wireless", kWirelessFeatures},
@@ -32,7 +46,10 @@ inline constexpr std::array<ObsGroupSpec, kObsGroupCount> kObsGroups{{
     {"total_snr", 1},
     {"pose", 3},
     {"prev", 2},
+    {"local_map", kLocalMapFeatures, kLocalMapChannels, kLocalMapCells},
 }};
+/// The groups every learned policy reads; local_map is optional (models trained without a map).
+inline constexpr int kRequiredObsGroups = 5;
 constexpr const ObsGroupSpec& obs_group(ObsGroup g) { return kObsGroups[static_cast<std::size_t>(g)]; }
 
 /// Offsets inside the groups.
@@ -46,6 +63,8 @@ inline constexpr int kPosePhi = 2;              ///< pose: rad, heading relative
 inline constexpr int kPrevAction = 0;           ///< prev: last primitive action (kNoAction, 0 F, 1 L, 2 R)
 inline constexpr int kPrevHeading = 1;          ///< prev: last decision heading, rad (0 if none)
 inline constexpr int kNoAction = -1;            ///< prev[kPrevAction] before the first action
+inline constexpr int kLocalOccupied = 0;        ///< local_map: channel 0, occupied (explored, p > 0.5)
+inline constexpr int kLocalFree = kLocalMapCells * kLocalMapCells;  ///< local_map: channel 1, known free
 }  // namespace obs
 
 /// A named run of features inside a group (what the Python side turns into slices).
@@ -56,7 +75,7 @@ struct ObsField {
   int size;
   std::string_view unit;
 };
-inline constexpr std::array<ObsField, 10> kObsFields{{
+inline constexpr std::array<ObsField, 12> kObsFields{{
     {"aoa", ObsGroup::kWireless, obs::kAoa, kMaxPaths, "rad, relative to the robot's heading, CCW positive"},
     {"aod", ObsGroup::kWireless, obs::kAod, kMaxPaths, "rad, world azimuth leaving the Tx"},
     {"snr", ObsGroup::kWireless, obs::kSnr, kMaxPaths, "dB"},
@@ -67,13 +86,18 @@ inline constexpr std::array<ObsField, 10> kObsFields{{
     {"phi", ObsGroup::kPose, obs::kPosePhi, 1, "rad from the start heading, wrapped to (-pi, pi]"},
     {"last_action", ObsGroup::kPrev, obs::kPrevAction, 1, "-1 none, 0 F, 1 L, 2 R"},
     {"last_heading", ObsGroup::kPrev, obs::kPrevHeading, 1, "rad, the last decision heading (0 if none)"},
+    {"occupied", ObsGroup::kLocalMap, obs::kLocalOccupied, kLocalMapCells * kLocalMapCells,
+     "1 where the robot's map holds an obstacle (egocentric crop, [S, S])"},
+    {"free", ObsGroup::kLocalMap, obs::kLocalFree, kLocalMapCells * kLocalMapCells,
+     "1 where the robot's map holds known free space (egocentric crop, [S, S])"},
 }};
 
 /// One env's observation: a pointer to the start of each group's row, indexed by ObsGroup.
 using ObservationRow = std::array<float*, kObsGroupCount>;
 
-/// Writes one env's observation from what the robot senses and commanded: its wireless
-/// measurement, its pose estimate relative to the start and its last action and decision heading.
+/// Writes one env's vector groups (all but local_map, which write_local_map fills) from what the
+/// robot senses and commanded: its wireless measurement, its pose estimate relative to the start
+/// and its last action and decision heading.
 void write_observation(const WirelessObservation& wireless, const Pose2& estimate_from_start, int last_action,
                        double last_heading, const ObservationRow& out);
 

@@ -34,6 +34,10 @@ class VecEnv {
   void reset();
   /// Restarts every env at episode counter 0 with another seed (as if constructed with it).
   void reset(std::uint64_t seed);
+  /// Restarts env i alone on tasks[task_index] with this episode seed (Task::seed), e.g. the
+  /// benchmark's world_seed for a step-by-step comparison with wdt_bench; its episode counter
+  /// and the other envs are left as they are. Throws Error for an index out of range.
+  void reset_env(int i, int task_index, std::uint64_t episode_seed);
   /// One primitive action per env: actions[i] in {0 F, 1 L, 2 R}. Throws Error for another value.
   void step(const std::int32_t* actions);
   /// One decision step per env: headings[i] relative to the estimated heading, rad.
@@ -52,6 +56,7 @@ class VecEnv {
   float* total_snr() { return observation(ObsGroup::kTotalSnr); }  ///< [N] dB
   float* pose() { return observation(ObsGroup::kPose); }           ///< [N, 3]
   float* prev() { return observation(ObsGroup::kPrev); }           ///< [N, 2]
+  float* local_map() { return observation(ObsGroup::kLocalMap); }  ///< [N, 2, 32, 32] (zeros, mapping off)
   /// Group g as the episode that ended in the last step left it (before the auto-reset), rows
   /// where done() is set; other rows keep an older episode's (gymnasium's "final_obs").
   float* final_observation(ObsGroup g) { return final_obs_[static_cast<std::size_t>(g)].data(); }

@@ -33,7 +33,7 @@ def test_groups_fields_and_columns_match_the_arrays(room):
     # Every group: the VecEnv array of that name, [N, size] ([N] for one feature).
     for g, size in wdt.OBS_GROUPS.items():
         a = env.observation(g)
-        assert a.shape == ((3, size) if size > 1 else (3,)), g
+        assert a.shape == (3, *wdt.OBS_SHAPES[g]) if size > 1 else a.shape == (3,), g
         assert np.shares_memory(a, getattr(env, g))
     # The fields tile each group exactly once, and the trainer's copies are the bindings'.
     for g, size in wdt.OBS_GROUPS.items():

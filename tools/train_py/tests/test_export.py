@@ -10,7 +10,8 @@ import pytest
 import torch
 
 from wdt_train import wdtm
-from wdt_train.policy import OBS_GROUPS, GruActorCritic, export_policy, obs_to_torch
+from wdt_train.contract import OBS_SHAPES
+from wdt_train.policy import OBS_GROUPS, GruActorCritic, export_policy, obs_to_torch, policy_groups
 
 try:
     from wdt import _native as native
@@ -21,9 +22,9 @@ else:
     REASON = ""
 
 
-def _net(hidden=16):
+def _net(hidden=16, use_map=True):
     torch.manual_seed(11)
-    net = GruActorCritic(mlp=(32,), hidden=hidden)
+    net = GruActorCritic(mlp=(32,), hidden=hidden, groups=policy_groups(use_map))
     with torch.no_grad():  # weights large enough that every unit leaves its linear range
         for p in net.parameters():
             p.uniform_(-0.5, 0.5)
@@ -40,15 +41,32 @@ def _recorded_sequence(steps=12, batch=3, seed=4):
         seq.append({"wireless": w.astype(np.float32), "mask": mask,
                     "total_snr": rng.uniform(-100, 55, (batch, 1)).astype(np.float32),
                     "pose": np.concatenate([rng.uniform(-12, 12, (batch, 2)), rng.uniform(-np.pi, np.pi, (batch, 1))], 1).astype(np.float32),
-                    "prev": np.stack([rng.integers(-1, 3, batch), rng.uniform(-np.pi, np.pi, batch)], 1).astype(np.float32)})
+                    "prev": np.stack([rng.integers(-1, 3, batch), rng.uniform(-np.pi, np.pi, batch)], 1).astype(np.float32),
+                    "local_map": _maps(rng, batch)})
     return seq
+
+
+def _maps(rng, batch):
+    """Egocentric maps [batch, 2 * 32 * 32]: a wall band at a random row and column per agent,
+    free cells around, unknown beyond. Not symmetric, so a wrong flatten order (C, H, W vs
+    H, W, C, or rows vs columns) changes the CNN's output."""
+    out = np.zeros((batch, 2, 32, 32), np.float32)
+    for b in range(batch):
+        r, c = rng.integers(2, 30, 2)
+        out[b, 1, : r + 3, : c + 5] = 1.0
+        out[b, 0, r, :c] = 1.0
+        out[b, 0, :r, c] = 1.0
+        out[b, 1][out[b, 0] > 0] = 0.0
+    return out.reshape(batch, -1)
 
 
 def test_manifest_follows_the_contract(tmp_path):
     net = _net()
     path = export_policy(net, tmp_path / "p.wdtm", "pirl", {"lr": 3e-4})
     f = wdtm.read(path)
-    assert [(g["name"], g["shape"]) for g in f.manifest["inputs"]] == [(k, [v]) for k, v in OBS_GROUPS.items()]
+    assert [(g["name"], g["shape"]) for g in f.manifest["inputs"]] == [(k, list(OBS_SHAPES[k])) for k in OBS_GROUPS]
+    assert [o["op"] for o in f.manifest["ops"]][:5] == ["Conv2d", "ReLU", "Conv2d", "ReLU", "Flatten"]
+    assert "offset" not in f.manifest["inputs"][-1]  # local_map: 0 / 1, fed as is
     assert f.manifest["outputs"] == ["logits", "value"]
     assert f.manifest["states"][0]["size"] == 16
     assert f.metadata["heading_bins"] == 24 and f.metadata["policy"] == "pirl"
@@ -63,8 +81,9 @@ def test_manifest_follows_the_contract(tmp_path):
 
 
 @pytest.mark.skipif(native is None, reason=REASON)
-def test_cpp_runtime_matches_pytorch_on_a_recorded_sequence(tmp_path):
-    net = _net()
+@pytest.mark.parametrize("use_map", [True, False], ids=["map", "no_map"])
+def test_cpp_runtime_matches_pytorch_on_a_recorded_sequence(tmp_path, use_map):
+    net = _net(use_map=use_map)
     path = export_policy(net, tmp_path / "p.wdtm", "nprl", {})
     model = native.NnModel(str(path))
     seq = _recorded_sequence()
@@ -76,6 +95,7 @@ def test_cpp_runtime_matches_pytorch_on_a_recorded_sequence(tmp_path):
         for i in resets.get(t, []):
             state.reset(i)
             h[i] = 0.0
+        obs = {g: a for g, a in obs.items() if g in net.groups}
         out = model.step(obs, state)
         with torch.no_grad():
             logits, value, h = net(obs_to_torch(obs), h)

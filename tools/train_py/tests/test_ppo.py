@@ -49,7 +49,14 @@ def _obs(rng, n):
         "total_snr": rng.normal(30, 10, (n, 1)).astype(np.float32),
         "pose": rng.normal(0, 3, (n, 3)).astype(np.float32),
         "prev": rng.normal(0, 1, (n, 2)).astype(np.float32),
+        "local_map": _maps(rng, n),
     }
+
+
+def _maps(rng, n):
+    """Random egocentric maps: each cell unknown, occupied or free (the channels exclusive)."""
+    k = rng.integers(0, 3, (n, 32 * 32))
+    return np.concatenate([(k == 1), (k == 2)], 1).astype(np.float32)
 
 
 def _net(seed=3, hidden=8):
@@ -133,5 +140,5 @@ def test_ppo_update_raises_the_probability_of_advantaged_actions():
 
 
 def test_obs_groups_order_is_the_contract():
-    assert list(OBS_GROUPS) == ["wireless", "mask", "total_snr", "pose", "prev"]
-    assert list(OBS_GROUPS.values()) == [15, 5, 1, 3, 2]
+    assert list(OBS_GROUPS) == ["wireless", "mask", "total_snr", "pose", "prev", "local_map"]
+    assert list(OBS_GROUPS.values()) == [15, 5, 1, 3, 2, 2 * 32 * 32]

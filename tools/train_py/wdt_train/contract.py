@@ -15,6 +15,12 @@ except ImportError as exc:  # pragma: no cover - depends on the build
 
 #: Observation groups in the policy's input order: name -> features per env.
 OBS_GROUPS: dict[str, int] = dict(_native.OBS_GROUPS)
+#: Shape of each group's features: (n,) for a vector, (C, H, W) for a map (local_map).
+OBS_SHAPES: dict[str, tuple[int, ...]] = {g: tuple(s) for g, s in dict(_native.OBS_SHAPES).items()}
+#: The map group (the robot's own map, egocentric; include/wdt/sim/local_map.hpp).
+LOCAL_MAP = "local_map"
+#: Groups every learned policy reads (the rest, local_map, is optional: pre-map models lack it).
+REQUIRED_GROUPS: tuple[str, ...] = tuple(OBS_GROUPS)[: int(_native.REQUIRED_OBS_GROUPS)]
 #: Named fields: name -> (group, slice into the group's features).
 OBS_LAYOUT: dict[str, tuple[str, slice]] = dict(_native.OBS_LAYOUT)
 #: Reward-ingredient columns: name -> column of the [N, K] array.

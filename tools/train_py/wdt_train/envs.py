@@ -98,10 +98,19 @@ class TaskEnv:
         """Category name of task k as its map file states it."""
         return self._cats[k]
 
-    def obs(self) -> dict[str, np.ndarray]:
-        """Copies of every observation group (wdt.OBS_GROUPS), [N, size] each."""
+    def obs(self, groups=None) -> dict[str, np.ndarray]:
+        """Copies of the observation groups (default every group of wdt.OBS_GROUPS; a policy
+        passes its own), [N, size] each (local_map flat, [N, 2 * 32 * 32])."""
         return {g: np.array(self.env.observation(g), np.float32, copy=True).reshape(self.num_envs, n)
-                for g, n in OBS_GROUPS.items()}
+                for g, n in OBS_GROUPS.items() if groups is None or g in groups}
+
+    def reset_env(self, i: int, task: int, episode_seed: int) -> None:
+        """Restarts env i on task k with this episode seed (e.g. wdt.world_seed: wdt_bench's episode)."""
+        self.env.reset_env(int(i), int(task), int(episode_seed) & 0xFFFFFFFFFFFFFFFF)
+
+    def true_pose(self, i: int):
+        """(x, y, phi) of env i, world frame (privileged: for evaluation and tests only)."""
+        return self.env.true_pose(int(i))
 
     def step(self, headings: np.ndarray):
         e = self.env

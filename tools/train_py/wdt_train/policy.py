@@ -4,6 +4,16 @@ decision level over K = 24 relative headings, exported to `.wdtm` for the C++ `L
     obs groups (raw) -> (x - offset) * scale -> concat -> [Linear + act] * L -> GRUCell
         -> "logits" [24] (actor), "value" [1] (critic)
 
+With the map (the default, group local_map [2, 32, 32]: the robot's own map, egocentric), a small
+CNN encodes it first and its 256 features join the concat after the vector groups:
+
+    local_map [2, 32, 32] -> Conv2d(2, 16, 4, stride 4) ReLU      [16, 8, 8]: one 1 m patch each
+                          -> Conv2d(16, 16, 3, stride 2, pad 1) ReLU [16, 4, 4]
+                          -> Flatten [256]
+
+(about 100 k multiply-adds per map: the PPO update re-runs it over every stored step, and a
+3-layer stride-2 stack of 4x4 kernels cost 2.6x more for the same 256 features.)
+
 The normalisation (offset, scale per feature) is part of the module and of the exported file, so
 the C++ side feeds raw observations exactly as the environment gives them.
 """
@@ -18,7 +28,7 @@ import torch
 from torch import nn
 
 from wdt_train import contract, wdtm
-from wdt_train.contract import OBS_GROUPS, OBS_LAYOUT
+from wdt_train.contract import LOCAL_MAP, OBS_GROUPS, OBS_LAYOUT, OBS_SHAPES, REQUIRED_GROUPS
 
 #: Relative heading bins: bin k -> contract.heading_of_bin(k, K) relative to the estimated heading
 #: (CCW +), the C++ mapping.
@@ -40,8 +50,16 @@ def heading_of_bin(k: np.ndarray | int, bins: int = HEADING_BINS) -> np.ndarray:
 FIELD_SCALES: dict[str, float] = {
     "aoa": 1.0 / math.pi, "aod": 1.0 / math.pi, "snr": 1.0 / SNR_SCALE_DB, "valid": 1.0,
     "total_snr": 1.0 / SNR_SCALE_DB, "x": 1.0 / POSE_SCALE_M, "y": 1.0 / POSE_SCALE_M, "phi": 1.0 / math.pi,
-    "last_action": 0.5, "last_heading": 1.0 / math.pi,
+    "last_action": 0.5, "last_heading": 1.0 / math.pi, "occupied": 1.0, "free": 1.0,
 }
+
+#: The map CNN: (out channels, kernel, stride, padding) per Conv2d + ReLU (32 -> 8 -> 4 cells).
+MAP_CONVS = ((16, 4, 4, 0), (16, 3, 2, 1))
+
+
+def policy_groups(use_map: bool = True) -> dict[str, int]:
+    """The input groups of a policy: the required vector groups, plus local_map when use_map."""
+    return {g: n for g, n in OBS_GROUPS.items() if g in REQUIRED_GROUPS or (use_map and g == LOCAL_MAP)}
 
 
 def normalisation_for(groups) -> dict[str, tuple[np.ndarray, np.ndarray]]:
@@ -83,17 +101,29 @@ class GruActorCritic(nn.Module):
         super().__init__()
         if activation not in _ACTIVATIONS:
             raise ValueError(f"activation {activation!r}: expected one of {sorted(_ACTIVATIONS)}")
-        self.groups = dict(groups or OBS_GROUPS)
+        self.groups = dict(groups or policy_groups(True))
         self.activation = activation
         self.hidden_size = int(hidden)
         self.bins = int(bins)
         norm = dict(default_normalisation())
         norm.update(normalisation or {})
         for g, n in self.groups.items():
+            if g == LOCAL_MAP:
+                continue  # 0 / 1 already: fed as is (no normalisation in the file either)
             off, sc = norm.get(g, (np.zeros(n), np.ones(n)))
             self.register_buffer(f"offset_{g}", torch.as_tensor(np.asarray(off, np.float32)).reshape(n))
             self.register_buffer(f"scale_{g}", torch.as_tensor(np.asarray(sc, np.float32)).reshape(n))
-        n_in = sum(self.groups.values())
+        self.vector_groups = [g for g in self.groups if len(OBS_SHAPES[g]) == 1]
+        self.map_group = LOCAL_MAP if LOCAL_MAP in self.groups else None
+        n_in = sum(self.groups[g] for g in self.vector_groups)
+        convs: list[nn.Module] = []
+        if self.map_group:
+            c, hh, ww = OBS_SHAPES[self.map_group]
+            for co, k, st, pad in MAP_CONVS:
+                convs.append(nn.Conv2d(c, co, k, stride=st, padding=pad))
+                c, hh, ww = co, (hh + 2 * pad - k) // st + 1, (ww + 2 * pad - k) // st + 1
+            n_in += c * hh * ww
+        self.convs = nn.ModuleList(convs)
         layers = []
         for n in mlp:
             layers.append(nn.Linear(n_in, int(n)))
@@ -110,9 +140,20 @@ class GruActorCritic(nn.Module):
     def initial_state(self, batch: int, device: Any = None) -> torch.Tensor:
         return torch.zeros(batch, self.hidden_size, device=device)
 
+    def _norm(self, obs: Mapping[str, torch.Tensor], g: str) -> torch.Tensor:
+        return (obs[g] - getattr(self, f"offset_{g}")) * getattr(self, f"scale_{g}")
+
     def encode(self, obs: Mapping[str, torch.Tensor]) -> torch.Tensor:
-        """Normalised concat + MLP, for any leading shape [..., size]."""
-        xs = [(obs[g] - getattr(self, f"offset_{g}")) * getattr(self, f"scale_{g}") for g in self.groups]
+        """Normalised concat (vector groups, then the map CNN's features) + MLP, for any leading
+        shape [..., size] (the map group flat, [..., C*H*W])."""
+        xs = [self._norm(obs, g) for g in self.vector_groups]
+        if self.map_group:
+            m = obs[self.map_group]
+            lead = m.shape[:-1]
+            y = m.reshape(-1, *OBS_SHAPES[self.map_group])
+            for conv in self.convs:
+                y = torch.relu(conv(y))
+            xs.append(torch.flatten(y, 1).reshape(*lead, -1))
         x = torch.cat(xs, dim=-1)
         act = _ACTIVATIONS[self.activation]
         for layer in self.mlp:
@@ -138,11 +179,30 @@ class GruActorCritic(nn.Module):
         return self.actor(hs), self.critic(hs).squeeze(-1)
 
     def wdtm_graph(self, inputs=None, normalisation=None) -> wdtm.WdtmGraph:
-        """The manifest of the contract: inputs in OBS_GROUPS order, state "h", outputs
-        "logits" and "value"."""
+        """The manifest of the contract: inputs in OBS_GROUPS order (local_map as [C, H, W]),
+        the map CNN, state "h", outputs "logits" and "value"."""
         if inputs is not None or normalisation is not None:
             raise ValueError("GruActorCritic carries its own groups and normalisation")
-        return wdtm.actor_critic_graph(self, self.hidden_size, actor_out="logits", critic_out="value")
+        if not self.map_group:
+            return wdtm.actor_critic_graph(self, self.hidden_size, actor_out="logits", critic_out="value")
+        g = wdtm.WdtmGraph()
+        names = {n: g.input(n, OBS_SHAPES[n]) if n == self.map_group else
+                 g.input(n, size, getattr(self, f"offset_{n}"), getattr(self, f"scale_{n}"))
+                 for n, size in self.groups.items()}
+        y = names[self.map_group]
+        for i, conv in enumerate(self.convs):
+            y = g.relu(g.conv2d(y, conv, out=f"convs.{i}", prefix=f"convs.{i}"), out=f"convs.{i}.relu")
+        parts = [names[n] for n in self.vector_groups] + [g.flatten(y, out="map_features")]
+        x = g.concat(parts, out="obs")
+        for i, layer in enumerate(self.mlp):
+            x = g.activation(self.activation, g.linear(x, layer, out=f"mlp.{i}", prefix=f"mlp.{i}"), out=f"mlp.{i}.act")
+        h = g.state("h", self.hidden_size)
+        h_next = g.gru_cell(x, h, self.gru, out="h_next", prefix="gru")
+        g.update("h", h_next)
+        g.linear(h_next, self.actor, out="logits", prefix="actor")
+        g.linear(h_next, self.critic, out="value", prefix="critic")
+        g.output("logits", "value")
+        return g
 
 
 def export_policy(net: GruActorCritic, path: str | Path, policy: str, config: Mapping[str, Any],
@@ -154,10 +214,13 @@ def export_policy(net: GruActorCritic, path: str | Path, policy: str, config: Ma
     return wdtm.export(net.cpu(), path, metadata=meta)
 
 
-def obs_to_torch(obs: Mapping[str, np.ndarray], device: Any = None) -> dict[str, torch.Tensor]:
-    """Numpy observation groups [B, n] (or [B] for total_snr) -> float32 tensors [B, n]."""
+def obs_to_torch(obs: Mapping[str, np.ndarray], device: Any = None, groups=None) -> dict[str, torch.Tensor]:
+    """Numpy observation groups [B, n] (or [B] for total_snr, [B, C, H, W] for local_map) ->
+    float32 tensors [B, n]; only `groups` when given, else every group present."""
     out = {}
     for g, n in OBS_GROUPS.items():
+        if g not in obs or (groups is not None and g not in groups):
+            continue
         a = np.asarray(obs[g], dtype=np.float32)
         out[g] = torch.as_tensor(a.reshape(a.shape[0], n), device=device)
     return out

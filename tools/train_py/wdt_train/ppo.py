@@ -64,9 +64,10 @@ class Rollout:
     """Storage of one chunk: obs groups [T, N, n], actions, log-probs, values, rewards, dones,
     starts [T, N] (1 where the hidden state was zero before step t) and h0 [N, H]."""
 
-    def __init__(self, T: int, N: int, hidden: int):
+    def __init__(self, T: int, N: int, hidden: int, groups=None):
         self.T, self.N = T, N
-        self.obs = {g: np.zeros((T, N, n), np.float32) for g, n in OBS_GROUPS.items()}
+        self.groups = {g: n for g, n in OBS_GROUPS.items() if groups is None or g in groups}
+        self.obs = {g: np.zeros((T, N, n), np.float32) for g, n in self.groups.items()}
         self.actions = np.zeros((T, N), np.int64)
         self.logp = np.zeros((T, N), np.float32)
         self.values = np.zeros((T, N), np.float32)
@@ -78,7 +79,7 @@ class Rollout:
 
     def add(self, obs: Mapping[str, np.ndarray], start: np.ndarray, action, logp, value, reward, done) -> None:
         t = self.t
-        for g, n in OBS_GROUPS.items():
+        for g, n in self.groups.items():
             self.obs[g][t] = np.asarray(obs[g], np.float32).reshape(self.N, n)
         self.starts[t] = start
         self.actions[t] = action
