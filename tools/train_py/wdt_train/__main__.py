@@ -44,6 +44,15 @@ def main(argv=None) -> int:
     t.add_argument("--resume", action="store_true", help="continue from <out>.ckpt.pt")
     t.add_argument("--horizon", type=int, default=0, help="primitives per episode (0: simulator default 1000)")
     t.add_argument("--max-updates", type=int, default=0, help="stop after this many PPO updates (0: no cap)")
+    t.add_argument("--regime", choices=("curriculum", "multitask"), default="curriculum",
+                   help="curriculum: the paper's tasks in order (Fig. 4); multitask: episodes drawn across all "
+                        "--tasks, --updates in stages of --stage-updates (the shipped models)")
+    t.add_argument("--updates", type=int, default=600, help="multitask: PPO updates in all (default 600)")
+    t.add_argument("--stage-updates", type=int, default=25,
+                   help="multitask: updates per stage, the checkpoint / --resume granularity (default 25)")
+    t.add_argument("--max-minutes", type=float, default=0.0,
+                   help="wall-time cap of this run in minutes (0: none); the run stays resumable")
+    t.add_argument("--no-map", action="store_true", help="the pre-map contract: no local_map input, no CNN")
     d = PpoConfig()
     for k, v in asdict(d).items():
         t.add_argument(f"--{k.replace('_', '-')}", type=type(v), default=v, help=f"PPO {k} (default {v})")
@@ -103,7 +112,8 @@ def main(argv=None) -> int:
                           envs=a.envs, threads=a.threads, torch_threads=a.torch_threads, seed=a.seed, max_episodes_per_task=a.max_episodes_per_task,
                           mlp=list(a.mlp), hidden=a.hidden, activation=a.activation, device=a.device,
                           field_cache=a.field_cache, ppo=ppo, max_updates_total=a.max_updates,
-                          horizon=a.horizon)
+                          horizon=a.horizon, regime=a.regime, updates=a.updates, stage_updates=a.stage_updates,
+                          max_minutes=a.max_minutes, use_map=not a.no_map)
         train(cfg, resume=a.resume)
     elif a.cmd == "calibrate":
         from wdt_train import calibrate

@@ -1,15 +1,26 @@
-"""`python -m wdt_train train`: PPO over the curriculum (see README.md and curriculum.py).
+"""`python -m wdt_train train`: PPO over the C++ simulator (see README.md and curriculum.py).
 
-Per task: a VecEnv of N envs on that task alone (seed derived from --seed and the task's
-position), PPO iterations of --rollout decisions per env until the task is solved (> 6 of the last
-10 finished episodes succeeded, in completion order, env index breaking ties) or
---max-episodes-per-task episodes have finished. The network and optimiser carry over from task
-to task. After every task: a checkpoint (<out>.ckpt.pt, for --resume), the .wdtm export, a row of
-<out>.tasks.csv. Every update: a row of <out>.updates.csv.
+The run is a list of *stages*, each on a fresh VecEnv of N envs (seed derived from --seed and the
+stage's position); the network and optimiser carry over from stage to stage. Two regimes:
 
-Reproducibility: torch.manual_seed(seed); every task draws actions and minibatch orders from a
-torch.Generator seeded by (seed, task position) and its env seed likewise, so a run resumed at a
-task boundary continues exactly as an uninterrupted one (on the same device and thread count).
+- `curriculum` (the paper's, section V; Fig. 4): one stage per task A1, A2, ..., O10 in order,
+  PPO iterations of --rollout decisions per env until the task is solved (> 6 of the last 10
+  finished episodes succeeded, in completion order, env index breaking ties) or
+  --max-episodes-per-task episodes have finished.
+- `multitask` (the shipped models; a documented deviation): every stage draws its episodes across
+  all tasks of --tasks (VecEnv picks a task per episode, seeded) and runs --stage-updates PPO
+  updates; --updates in all.
+
+After every stage: a checkpoint (<out>.ckpt.pt, for --resume), the .wdtm export, a row of
+<out>.tasks.csv. Every update: a row of <out>.updates.csv. --max-minutes ends the run (resumable)
+after the update that crosses the wall-time cap; the unfinished stage is not checkpointed.
+
+The loop is two functions: collect_rollout (one chunk of decisions from the envs, the actor's
+hidden state carried) and apply_update (one PPO update on it).
+
+Reproducibility: torch.manual_seed(seed); every stage draws actions and minibatch orders from a
+torch.Generator seeded by (seed, stage position) and its env seed likewise, so a run resumed at a
+stage boundary continues exactly as an uninterrupted one (on the same device and thread count).
 """
 from __future__ import annotations
 
@@ -29,7 +40,7 @@ import torch
 from wdt_train import envs as envs_mod
 from wdt_train.contract import ING
 from wdt_train.curriculum import SuccessWindow, TaskRef, parse_tasks
-from wdt_train.policy import GruActorCritic, export_policy, heading_of_bin, obs_to_torch
+from wdt_train.policy import GruActorCritic, export_policy, heading_of_bin, obs_to_torch, policy_groups
 from wdt_train.ppo import Actor, PpoConfig, Rollout, ppo_update
 from wdt_train.rewards import POLICIES, RewardWeights, compose, load_weights
 
@@ -69,6 +80,33 @@ class TrainConfig:
     horizon: int = 0              # primitives per episode; 0 = the simulator's default (1000)
     stop_after_tasks: int = 0     # end the run (resumable) after this many tasks of this run; 0 = all
     progress_every_s: float = 5.0
+    use_map: bool = True          # the local_map group through the CNN (False: the pre-map contract)
+    regime: str = "curriculum"    # curriculum | multitask
+    updates: int = 600            # multitask: PPO updates in all
+    stage_updates: int = 25       # multitask: updates per stage (checkpoint / resume granularity)
+    max_minutes: float = 0.0      # wall-time cap of this run (0 = none); the run stays resumable
+
+REGIMES = ("curriculum", "multitask")
+
+
+@dataclass
+class Stage:
+    """One VecEnv's worth of training: its tasks, and when it ends (a curriculum task: solved or
+    max_episodes; a multitask stage: after `updates` updates)."""
+
+    name: str
+    tasks: list
+    max_episodes: int = 0         # 0 = no episode cap
+    updates: int = 0              # 0 = no update cap
+    solve: bool = True            # the success window ends the stage
+
+
+def make_stages(cfg: "TrainConfig", tasks: list) -> list[Stage]:
+    if cfg.regime == "curriculum":
+        return [Stage(t.name, [t], max_episodes=cfg.max_episodes_per_task) for t in tasks]
+    n = max(1, math.ceil(cfg.updates / max(1, cfg.stage_updates)))
+    return [Stage(f"mix{k + 1}", list(tasks), updates=min(cfg.stage_updates, cfg.updates - k * cfg.stage_updates),
+                  solve=False) for k in range(n)]
 
 
 def _device(name: str) -> torch.device:
@@ -108,10 +146,59 @@ def _fmt_time(s: float) -> str:
     return f"{s // 3600}:{s % 3600 // 60:02d}:{s % 60:02d}"
 
 
+@dataclass
+class StageCounts:
+    """What one stage has done so far."""
+
+    episodes: int = 0
+    successes: int = 0
+    decisions: int = 0
+    primitives: int = 0
+    updates: int = 0
+
+
+def collect_rollout(env, actor: Actor, obs: dict, net: GruActorCritic, cfg: TrainConfig, ppo_cfg: PpoConfig,
+                    weights: RewardWeights, gen: torch.Generator, device, counts: StageCounts, on_episode):
+    """One chunk of up to ppo_cfg.rollout decisions per env. on_episode(success) is called for every
+    finished episode and returns True to end the stage (the chunk then ends after that step).
+    Returns (rollout, next observations, stop)."""
+    ro = Rollout(ppo_cfg.rollout, cfg.envs, net.hidden_size, groups=net.groups)
+    ro.h0 = actor.h.detach().cpu().numpy().copy()
+    stop = False
+    for _ in range(ppo_cfg.rollout):
+        a, lp, v = actor.act(obs_to_torch(obs, device, net.groups), gen)
+        start = actor.start.copy()
+        ing, done, success = env.step(heading_of_bin(a))
+        r = compose(ing, cfg.policy, weights)
+        ro.add(obs, start, a, lp, v, r, done)
+        actor.episode_done(done)
+        counts.decisions += cfg.envs
+        counts.primitives += int(ing[:, ING["primitives"]].sum())
+        for i in np.flatnonzero(done):
+            counts.episodes += 1
+            counts.successes += int(success[i])
+            if on_episode(bool(success[i])):
+                stop = True
+                break
+        obs = env.obs(net.groups)
+        if stop:
+            break
+    return ro, obs, stop
+
+
+def apply_update(net: GruActorCritic, opt, ro: Rollout, actor: Actor, obs: dict, ppo_cfg: PpoConfig,
+                 gen: torch.Generator, device) -> dict:
+    """One PPO update on the chunk, bootstrapped from V of the observations after it."""
+    last_v = actor.value(obs_to_torch(obs, device, net.groups))
+    return ppo_update(net, opt, ro, last_v, ppo_cfg, gen, device)
+
+
 def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
-    """Runs the curriculum; returns a summary dict (also written to <out>.json)."""
+    """Runs the stages of the regime; returns a summary dict (also written to <out>.json)."""
     if cfg.policy not in POLICIES:
         raise ValueError(f"--policy {cfg.policy!r}: expected one of {POLICIES}")
+    if cfg.regime not in REGIMES:
+        raise ValueError(f"--regime {cfg.regime!r}: expected one of {REGIMES}")
     torch.set_num_threads(max(1, cfg.torch_threads))
     torch.manual_seed(cfg.seed)
     device = _device(cfg.device)
@@ -121,10 +208,12 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
     else:
         weights = RewardWeights()  # NPRL uses only the base terms (documented defaults)
     tasks = parse_tasks(cfg.tasks, Path(cfg.maps_dir))
+    stages = make_stages(cfg, tasks)
     p = paths_for(cfg.out)
     log = log or stderr_log
 
-    net = GruActorCritic(mlp=cfg.mlp, hidden=cfg.hidden, activation=cfg.activation).to(device)
+    net = GruActorCritic(mlp=cfg.mlp, hidden=cfg.hidden, activation=cfg.activation,
+                         groups=policy_groups(cfg.use_map)).to(device)
     opt = torch.optim.Adam(net.parameters(), lr=ppo_cfg.lr, eps=1e-5)
     start_pos, counters = 0, {"episodes": 0, "decisions": 0, "updates": 0, "seconds": 0.0}
     if resume:
@@ -132,13 +221,14 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
             raise FileNotFoundError(f"{p['ckpt']}: no checkpoint to resume from")
         ck = torch.load(p["ckpt"], map_location=device, weights_only=False)
         old = ck["config"]
-        for k in ("policy", "tasks", "seed", "envs", "hidden", "mlp", "horizon", "max_episodes_per_task"):
-            if old.get(k) != asdict(cfg).get(k):
+        for k in ("policy", "tasks", "seed", "envs", "hidden", "mlp", "horizon", "max_episodes_per_task", "use_map",
+                  "regime", "updates", "stage_updates"):
+            if old.get(k, TrainConfig.__dataclass_fields__[k].default) != asdict(cfg).get(k):
                 raise ValueError(f"{p['ckpt']}: config.{k}: checkpoint has {old.get(k)!r}, run asks {asdict(cfg).get(k)!r}")
         net.load_state_dict(ck["net"])
         opt.load_state_dict(ck["opt"])
         start_pos, counters = ck["next_task"], ck["counters"]
-        log(f"resuming {p['ckpt']} at task {start_pos + 1}/{len(tasks)}")
+        log(f"resuming {p['ckpt']} at stage {start_pos + 1}/{len(stages)}")
     task_log = _Csv(p["tasks"], TASK_FIELDS, append=resume)
     upd_log = _Csv(p["updates"], UPDATE_FIELDS, append=resume)
     meta_cfg = {**asdict(cfg), "reward_weights": weights.to_json()}
@@ -146,74 +236,73 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
     seconds_before = counters["seconds"]
     tasks_this_run = 0
     episodes_at_start = counters["episodes"]
+    capped = False
 
     try:
-        for pos in range(start_pos, len(tasks)):
-            task = tasks[pos]
+        for pos in range(start_pos, len(stages)):
+            stage = stages[pos]
             t0 = time.perf_counter()
-            env = envs_mod.TaskEnv([task], cfg.envs, seed=derive_seed(cfg.seed, pos, task.name, "env"),
+            env = envs_mod.TaskEnv(stage.tasks, cfg.envs, seed=derive_seed(cfg.seed, pos, stage.name, "env"),
                                    threads=cfg.threads, field_cache=cfg.field_cache,
                                    config=envs_mod.sim_config(cfg.horizon))
-            gen = torch.Generator().manual_seed(derive_seed(cfg.seed, pos, task.name, "torch"))
+            gen = torch.Generator().manual_seed(derive_seed(cfg.seed, pos, stage.name, "torch"))
             actor = Actor(net, cfg.envs, device)
             window = SuccessWindow(cfg.success_window, cfg.success_need)
-            ep = succ = dec = prim = upd = 0
+            c = StageCounts()
+
+            def on_episode(success: bool) -> bool:
+                window.add(success)
+                return (stage.solve and window.solved) or (stage.max_episodes and c.episodes >= stage.max_episodes)
+
             stop = False
-            obs = env.obs()
+            obs = env.obs(net.groups)
             last_print = time.perf_counter()
             while not stop:
-                ro = Rollout(ppo_cfg.rollout, cfg.envs, cfg.hidden)
-                ro.h0 = actor.h.detach().cpu().numpy().copy()
-                for _ in range(ppo_cfg.rollout):
-                    a, lp, v = actor.act(obs_to_torch(obs, device), gen)
-                    start = actor.start.copy()
-                    ing, done, success = env.step(heading_of_bin(a))
-                    r = compose(ing, cfg.policy, weights)
-                    ro.add(obs, start, a, lp, v, r, done)
-                    actor.episode_done(done)
-                    dec += cfg.envs
-                    prim += int(ing[:, ING["primitives"]].sum())
-                    for i in np.flatnonzero(done):
-                        ep += 1
-                        succ += int(success[i])
-                        window.add(bool(success[i]))
-                        if window.solved or ep >= cfg.max_episodes_per_task:
-                            stop = True
-                            break
-                    obs = env.obs()
-                    if stop:
-                        break
-                last_v = actor.value(obs_to_torch(obs, device))
-                stats = ppo_update(net, opt, ro, last_v, ppo_cfg, gen, device)
-                upd += 1
+                ro, obs, stop = collect_rollout(env, actor, obs, net, cfg, ppo_cfg, weights, gen, device, c, on_episode)
+                stats = apply_update(net, opt, ro, actor, obs, ppo_cfg, gen, device)
+                c.updates += 1
                 counters["updates"] += 1
                 now = time.perf_counter()
-                upd_log.row({"update": counters["updates"], "task": task.name, "task_episodes": ep,
-                             "total_episodes": counters["episodes"] + ep, "decisions": counters["decisions"] + dec,
+                upd_log.row({"update": counters["updates"], "task": stage.name, "task_episodes": c.episodes,
+                             "total_episodes": counters["episodes"] + c.episodes,
+                             "decisions": counters["decisions"] + c.decisions,
                              "mean_reward": float(ro.rewards[: ro.t].mean()), **stats, "last10_rate": window.rate,
                              "seconds": seconds_before + now - t_run})
+                if stage.updates and c.updates >= stage.updates:
+                    stop = True
                 if cfg.max_updates_total and counters["updates"] >= cfg.max_updates_total:
                     stop = True
+                if cfg.max_minutes and now - t_run >= 60.0 * cfg.max_minutes and not stop:
+                    capped = True
+                    break
                 if now - last_print >= cfg.progress_every_s:
                     last_print = now
-                    _progress(log, pos, len(tasks), task, ep, window, counters, ep, now - t_run, tasks_this_run,
-                              start_pos, now - t0, episodes_at_start=episodes_at_start)
+                    _progress(log, pos, len(stages), stage, c.episodes, window, counters, c.episodes, now - t_run,
+                              tasks_this_run, start_pos, now - t0, episodes_at_start=episodes_at_start,
+                              decisions=counters["decisions"] + c.decisions)
+            if capped:
+                log(f"wall-time cap of {cfg.max_minutes:g} min reached in stage {pos + 1}/{len(stages)} "
+                    f"{stage.name} (not checkpointed; --resume continues from stage {pos + 1})")
+                break
             secs = time.perf_counter() - t0
-            counters["episodes"] += ep
-            counters["decisions"] += dec
+            counters["episodes"] += c.episodes
+            counters["decisions"] += c.decisions
             counters["seconds"] = seconds_before + time.perf_counter() - t_run
             tasks_this_run += 1
-            task_log.row({"task_pos": pos + 1, "task": task.name, "map": task.map_name, "target": task.target_id,
-                          "category": env.category(0), "episodes": ep, "successes": succ, "solved": int(window.solved),
-                          "decisions": dec, "primitives": prim, "updates": upd, "seconds": secs,
+            one = stage.tasks[0] if len(stage.tasks) == 1 else None
+            task_log.row({"task_pos": pos + 1, "task": stage.name, "map": one.map_name if one else "mix",
+                          "target": one.target_id if one else 0, "category": env.category(0) if one else "mix",
+                          "episodes": c.episodes, "successes": c.successes, "solved": int(window.solved),
+                          "decisions": c.decisions, "primitives": c.primitives, "updates": c.updates, "seconds": secs,
                           "total_episodes": counters["episodes"], "last10_rate": window.rate})
-            _progress(log, pos, len(tasks), task, ep, window, counters, 0, time.perf_counter() - t_run,
-                      tasks_this_run, start_pos, secs, end=True,
-                      episodes_at_start=episodes_at_start)
+            _progress(log, pos, len(stages), stage, c.episodes, window, counters, 0, time.perf_counter() - t_run,
+                      tasks_this_run, start_pos, secs, end=True, episodes_at_start=episodes_at_start,
+                      decisions=counters["decisions"])
             torch.save({"net": net.state_dict(), "opt": opt.state_dict(), "next_task": pos + 1,
                         "counters": counters, "config": asdict(cfg)}, p["ckpt"])
             export_policy(net, p["model"], cfg.policy, meta_cfg,
-                          extra={"tasks_done": pos + 1, "tasks_total": len(tasks), "episodes": counters["episodes"]})
+                          extra={"tasks_done": pos + 1, "tasks_total": len(stages), "episodes": counters["episodes"],
+                                 "decisions": counters["decisions"], "train_seconds": counters["seconds"]})
             net.to(device)
             if cfg.max_updates_total and counters["updates"] >= cfg.max_updates_total:
                 break
@@ -222,7 +311,8 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
     finally:
         task_log.close()
         upd_log.close()
-    summary = {"config": meta_cfg, "counters": counters, "tasks": len(tasks), "model": str(p["model"])}
+    summary = {"config": meta_cfg, "counters": counters, "tasks": len(stages), "model": str(p["model"]),
+               "wall_time_capped": capped}
     p["config"].write_text(json.dumps(summary, indent=2) + "\n")
     return summary
 
@@ -239,9 +329,9 @@ def evaluate(net: GruActorCritic, task: TaskRef, episodes: int, seed: int, envs:
     actor = Actor(net, envs, device)
     succ, prims, n = 0, [], 0
     steps = np.zeros(envs)
-    obs = env.obs()
+    obs = env.obs(net.groups)
     while n < episodes:
-        a, _, _ = actor.act(obs_to_torch(obs, device), gen, greedy=greedy)
+        a, _, _ = actor.act(obs_to_torch(obs, device, net.groups), gen, greedy=greedy)
         ing, done, success = env.step(heading_of_bin(a))
         steps += ing[:, ING["primitives"]]
         actor.episode_done(done)
@@ -251,12 +341,12 @@ def evaluate(net: GruActorCritic, task: TaskRef, episodes: int, seed: int, envs:
                 succ += int(success[i])
                 prims.append(steps[i])
             steps[i] = 0
-        obs = env.obs()
+        obs = env.obs(net.groups)
     return {"episodes": n, "success_rate": succ / n, "mean_primitives": float(np.mean(prims))}
 
 
-def _progress(log, pos, n_tasks, task: TaskRef, ep, window, counters, ep_running, elapsed, tasks_run, start_pos,
-              task_secs, end=False, episodes_at_start=0):
+def _progress(log, pos, n_tasks, task, ep, window, counters, ep_running, elapsed, tasks_run, start_pos,
+              task_secs, end=False, episodes_at_start=0, decisions=0):
     """One progress line: the task, its episodes and window, tasks done, episodes, rate, ETA
     (elapsed per task of this run times the tasks left)."""
     total_ep = counters["episodes"] + ep_running
@@ -267,7 +357,7 @@ def _progress(log, pos, n_tasks, task: TaskRef, ep, window, counters, ep_running
     tag = "done" if end else "run "
     log(f"[{tag} task {pos + 1}/{n_tasks} {task.name}] episodes {ep} (last10 {window.rate:.1f}, "
         f"{'solved' if window.solved else 'open'}) {task_secs:.1f}s | tasks done {done_tasks}/{n_tasks} | "
-        f"episodes {total_ep} | {rate:.1f} ep/s | elapsed {_fmt_time(elapsed)} ETA {_fmt_time(eta)}")
+        f"episodes {total_ep} | {rate:.1f} ep/s | decisions {decisions} | elapsed {_fmt_time(elapsed)} ETA {_fmt_time(eta)}")
 
 
 def stderr_log(msg: str) -> None:
