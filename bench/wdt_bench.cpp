@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
   app.add_option("--targets", targets, "targets: all, 1..3, 1,4,7")->capture_default_str();
   bounded.add(app, "--seeds", cfg.seeds, 1, static_cast<int>(wdt::kMaxSeeds), "repeats per task");
   app.add_option("--methods", methods,
-                 "comma-separated navigators or .wdtm paths (default: "
+                 "comma-separated navigators, .wdtm paths, or NAME=PATTERN for one method with several models "
+                 "(training seeds), e.g. pirl=models/pirl/seed*.wdtm (default: "
                  "oracle,wan,vslam,pirl,nprl,pirl_no_snr,pirl_no_ls)");
   bounded.add(app, "--threads", threads, 0, static_cast<int>(wdt::kMaxThreads),
               "worker threads (0 = all cores)");

@@ -1,6 +1,7 @@
 #include "wdt/eval/metrics.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -23,12 +24,17 @@ GroupMetrics group_metrics(const std::vector<const EpisodeRecord*>& episodes) {
     return g;
   }
   std::map<int, std::pair<double, int>> per_seed;  // seed -> (sum NPL, count)
+  std::map<int, std::array<double, 3>> per_model;  // model -> (successes, sum NPL, count)
   double npl_succ = 0, spl = 0;
   for (const EpisodeRecord* r : episodes) {
     const double npl = episode_npl(*r);
     auto& s = per_seed[r->key.seed];
     s.first += npl;
     s.second += 1;
+    auto& pm = per_model[r->key.model];
+    pm[0] += r->success ? 1.0 : 0.0;
+    pm[1] += npl;
+    pm[2] += 1.0;
     if (r->success) {
       ++g.successes;
       npl_succ += npl;
@@ -48,6 +54,20 @@ GroupMetrics group_metrics(const std::vector<const EpisodeRecord*>& episodes) {
   const double n = static_cast<double>(per_seed.size());
   g.npl_mean = sum / n;
   g.npl_std = std::sqrt(std::max(0.0, sum2 / n - g.npl_mean * g.npl_mean));
+  // Across training seeds: each model's success rate and mean NPL over the group's episodes.
+  g.models = static_cast<int>(per_model.size());
+  const auto std_over_models = [&](auto value) {
+    double s1 = 0, s2 = 0;
+    for (const auto& [model, v] : per_model) {
+      const double x = value(v);
+      s1 += x;
+      s2 += x * x;
+    }
+    const double k = static_cast<double>(per_model.size()), mean = s1 / k;
+    return std::sqrt(std::max(0.0, s2 / k - mean * mean));
+  };
+  g.success_std_models = std_over_models([](const std::array<double, 3>& v) { return v[0] / v[2]; });
+  g.npl_std_models = std_over_models([](const std::array<double, 3>& v) { return v[1] / v[2]; });
   return g;
 }
 

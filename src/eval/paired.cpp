@@ -82,27 +82,38 @@ std::vector<std::pair<std::string, std::string>> default_pairs(const std::vector
 std::vector<PairedDifference> paired_differences(
     const std::vector<EpisodeRecord>& records,
     const std::vector<std::pair<std::string, std::string>>& pairs) {
+  // Pairs share (map, target, seed), hence the world's noise. A method with several models (training
+  // seeds) contributes one difference per model, against the reference's mean over its models.
   using Task = std::tuple<std::string, int, int>;  // map, target, seed
-  std::map<std::string, std::map<Task, const EpisodeRecord*>> by_method;
+  std::map<std::string, std::map<Task, std::vector<const EpisodeRecord*>>> by_method;
   for (const EpisodeRecord& r : records)
-    by_method[r.key.method][{r.key.map, r.key.target_id, r.key.seed}] = &r;
+    by_method[r.key.method][{r.key.map, r.key.target_id, r.key.seed}].push_back(&r);
+  const auto mean_of = [](const std::vector<const EpisodeRecord*>& rs, auto metric) {
+    double s = 0.0;
+    for (const EpisodeRecord* r : rs) s += metric(*r);
+    return s / static_cast<double>(rs.size());
+  };
+  const auto success = [](const EpisodeRecord& r) { return r.success ? 1.0 : 0.0; };
   std::vector<PairedDifference> out;
   for (const auto& [method, reference] : pairs) {
     // Differences per category (index 0..2) and over all (index 3), in (map, target, seed) order.
     std::array<std::array<std::vector<double>, kPairedMetricCount>, 4> diffs;
     const auto mi = by_method.find(method), ri = by_method.find(reference);
     if (mi != by_method.end() && ri != by_method.end()) {
-      for (const auto& [task, a] : mi->second) {
+      for (const auto& [task, as] : mi->second) {
         const auto it = ri->second.find(task);
         if (it == ri->second.end()) continue;
-        const EpisodeRecord& b = *it->second;
-        const std::array<double, kPairedMetricCount> d = {(a->success ? 1.0 : 0.0) - (b.success ? 1.0 : 0.0),
-                                                          episode_npl(*a) - episode_npl(b),
-                                                          episode_spl(*a) - episode_spl(b)};
-        for (const int g : {std::clamp(a->category, 0, 2), 3})
-          for (int k = 0; k < kPairedMetricCount; ++k)
-            diffs[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)].push_back(
-                d[static_cast<std::size_t>(k)]);
+        const auto& bs = it->second;
+        const double bs_success = mean_of(bs, success), bs_npl = mean_of(bs, episode_npl),
+                     bs_spl = mean_of(bs, episode_spl);
+        for (const EpisodeRecord* a : as) {
+          const std::array<double, kPairedMetricCount> d = {success(*a) - bs_success, episode_npl(*a) - bs_npl,
+                                                            episode_spl(*a) - bs_spl};
+          for (const int g : {std::clamp(a->category, 0, 2), 3})
+            for (int k = 0; k < kPairedMetricCount; ++k)
+              diffs[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)].push_back(
+                  d[static_cast<std::size_t>(k)]);
+        }
       }
     }
     for (int g = 0; g < 4; ++g) {

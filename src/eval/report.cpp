@@ -58,6 +58,7 @@ std::string preamble(const ReportInput& in, const std::string& title) {
 std::string table1_markdown(const ReportInput& in, const std::vector<MethodMetrics>& m) {
   std::ostringstream o;
   o << preamble(in, "Table I: success rates");
+  o << "A method with several models (training seeds) shows the pooled rate +- the std across its models.\n\n";
   o << header_row(in, "Map", 1);
   auto row = [&](const std::string& map_label, const std::string& cat_label, auto get) {
     o << "| " << map_label << " | " << cat_label;
@@ -69,6 +70,7 @@ std::string table1_markdown(const ReportInput& in, const std::vector<MethodMetri
       }
       const GroupMetrics* g = get(*mm);
       o << " | " << (g && g->episodes > 0 ? f2(g->success_rate) : "-");
+      if (g && g->episodes > 0 && g->models > 1) o << " +- " << f2(g->success_std_models);
     }
     o << " |\n";
   };
@@ -88,7 +90,8 @@ std::string table2_markdown(const ReportInput& in, const std::vector<MethodMetri
   std::ostringstream o;
   o << preamble(in, "Table II: NPL (mean +- std over seeds) per category, all maps");
   o << "NPL = primitive actions taken / fewest primitive actions possible (docs/metrics.md); a failed\n"
-       "episode counts the actions it took until the horizon. NPL(succ.) averages successful episodes only.\n\n";
+       "episode counts the actions it took until the horizon. NPL(succ.) averages successful episodes only.\n"
+       "A method with several models (training seeds): mean +- std over evaluation seeds / std over training seeds.\n\n";
   o << "| Method | LOS | 1-NLOS | 2+-NLOS | NPL(succ.) LOS | NPL(succ.) 1-NLOS | NPL(succ.) 2+-NLOS |\n";
   o << "|---|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& name : in.methods) {
@@ -98,7 +101,10 @@ std::string table2_markdown(const ReportInput& in, const std::vector<MethodMetri
       o << " | missing | missing | missing | | | |\n";
       continue;
     }
-    for (const auto& g : mm->by_category) o << " | " << (g.episodes ? f2(g.npl_mean) + " +- " + f2(g.npl_std) : "-");
+    for (const auto& g : mm->by_category)
+      o << " | "
+        << (g.episodes ? f2(g.npl_mean) + " +- " + f2(g.npl_std) + (g.models > 1 ? " / " + f2(g.npl_std_models) : "")
+                       : "-");
     for (const auto& g : mm->by_category) o << " | " << (g.episodes ? f2(g.npl_success) : "-");
     o << " |\n";
   }
@@ -176,7 +182,7 @@ std::string episodes_csv(const std::vector<EpisodeRecord>& records) {
   std::ostringstream o;
   o << "method,map,target,seed,category,success,actions,fewest_actions,npl,spl,collisions,final_distance_m";
   for (const std::string& c : anatomy_columns()) o << "," << c;
-  o << "\n";
+  o << ",model\n";  // last, so readers of the earlier columns are unaffected
   const std::size_t counts = anatomy_columns().size() - 3;  // the three shares come last
   for (const auto& r : records) {
     char buf[256];
@@ -190,7 +196,7 @@ std::string episodes_csv(const std::vector<EpisodeRecord>& records) {
       else std::snprintf(buf, sizeof buf, ",%.4f", v[i]);
       o << buf;
     }
-    o << "\n";
+    o << "," << r.key.model << "\n";
   }
   return o.str();
 }
@@ -201,7 +207,8 @@ nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 nlohmann::json group_json(const GroupMetrics& g) {
   return {{"episodes", g.episodes}, {"successes", g.successes}, {"success_rate", num(g.success_rate)},
           {"npl_mean", num(g.npl_mean)}, {"npl_std", num(g.npl_std)}, {"npl_success", num(g.npl_success)},
-          {"spl", num(g.spl)}};
+          {"spl", num(g.spl)}, {"models", g.models}, {"success_std_models", num(g.success_std_models)},
+          {"npl_std_models", num(g.npl_std_models)}};
 }
 
 // Mean of every anatomy column over a method's episodes (per category and over all).

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <mutex>
+#include <string_view>
 
 #include "wdt/core/error.hpp"
 #include "wdt/core/file_io.hpp"
@@ -28,9 +29,64 @@ std::vector<std::string> default_methods() {
   return {"oracle", "wan", "vslam", "pirl", "nprl", "pirl_no_snr", "pirl_no_ls"};
 }
 
+namespace {
+
+// '*' matches any run of characters (none included); everything else matches itself.
+bool wildcard_match(std::string_view pattern, std::string_view text) {
+  if (pattern.empty()) return text.empty();
+  if (pattern.front() == '*')
+    return wildcard_match(pattern.substr(1), text) || (!text.empty() && wildcard_match(pattern, text.substr(1)));
+  return !text.empty() && pattern.front() == text.front() && wildcard_match(pattern.substr(1), text.substr(1));
+}
+
+// NAME=PATTERN: one learned method with every matching model file (sorted), e.g. training seeds.
+MethodSpec resolve_model_set(const std::string& spec, MethodRequest request) {
+  namespace fs = std::filesystem;
+  const std::size_t eq = spec.find('=');
+  MethodSpec m;
+  m.name = spec.substr(0, eq);
+  const fs::path pattern(spec.substr(eq + 1));
+  const auto unavailable = [&](const Error& why) {
+    if (request == MethodRequest::kNamed) throw why;
+    m.missing_reason = why.what();
+    return m;
+  };
+  if (m.name.empty() || m.name.find('/') != std::string::npos)
+    throw Error(spec, "--methods", "NAME=PATTERN needs a method name before '='");
+  const fs::path dir = pattern.has_parent_path() ? pattern.parent_path() : fs::path(".");
+  const std::string file_pattern = pattern.filename().string();
+  if (!file_pattern.ends_with(".wdtm")) throw Error(spec, "--methods", "the pattern must end in .wdtm");
+  std::vector<fs::path> files;
+  std::error_code ec;
+  if (fs::is_directory(dir, ec))
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+      if (entry.is_regular_file() && wildcard_match(file_pattern, entry.path().filename().string()))
+        files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) return unavailable(Error(pattern.string(), "--methods", "no model file matches"));
+  for (const fs::path& f : files) {
+    try {
+      auto policy = std::make_shared<const LearnedPolicy>(load_learned_policy(f));
+      const std::string name = m.name;
+      m.models.push_back([name, policy](const GroundTruth&) { return std::make_unique<LearnedNavigator>(name, *policy); });
+      m.model_files.push_back(f.string());
+    } catch (const Error& e) {
+      m.models.clear();
+      m.model_files.clear();
+      return unavailable(e);
+    }
+  }
+  m.factory = m.models.front();
+  m.needs_map = LearnedNavigator::kNeedsMap;
+  return m;
+}
+
+}  // namespace
+
 MethodSpec resolve_method(const std::string& name_or_path, const std::filesystem::path& models_dir,
                           MethodRequest request) {
   namespace fs = std::filesystem;
+  if (name_or_path.find('=') != std::string::npos) return resolve_model_set(name_or_path, request);
   const bool named = request == MethodRequest::kNamed;
   // A named method that cannot run is the user's error; a default one is reported as missing.
   const auto unavailable = [&](MethodSpec m, const Error& why) {
@@ -200,11 +256,22 @@ BenchResult run_benchmark(const BenchConfig& config) {
   for (const auto& t : tasks) result.tasks.push_back(t.info);
 
   // 4. Methods.
-  std::vector<const MethodSpec*> runnable;
+  // One runnable entry per (method, model): a method with several models (training seeds) runs
+  // each of them on every (task, seed).
+  struct Runnable {
+    const MethodSpec* method;
+    int model;
+    const NavigatorFactory* factory;
+  };
+  std::vector<Runnable> runnable;
   for (const MethodSpec& m : config.methods) {
     result.methods.push_back(m.name);
-    if (m.factory) runnable.push_back(&m);
-    else result.missing[m.name] = m.missing_reason;
+    if (!m.factory) {
+      result.missing[m.name] = m.missing_reason;
+      continue;
+    }
+    if (m.models.empty()) runnable.push_back({&m, 0, &m.factory});
+    for (std::size_t k = 0; k < m.models.size(); ++k) runnable.push_back({&m, static_cast<int>(k), &m.models[k]});
   }
   result.prepare_seconds = seconds_since(t0);
 
@@ -221,7 +288,8 @@ BenchResult run_benchmark(const BenchConfig& config) {
 
   pool.parallel_for(total, [&](std::size_t e) {
     if (config.stop != nullptr && config.stop->load()) return;
-    const MethodSpec& method = *runnable[e / per_method];
+    const Runnable& entry = runnable[e / per_method];
+    const MethodSpec& method = *entry.method;
     const TaskData& t = tasks[(e % per_method) / static_cast<std::size_t>(config.seeds)];
     const int seed = config.first_seed + static_cast<int>(e % static_cast<std::size_t>(config.seeds));
     const auto te = std::chrono::steady_clock::now();
@@ -233,11 +301,11 @@ BenchResult run_benchmark(const BenchConfig& config) {
     // Paired noise: the world's streams do not depend on the method (see runner.hpp).
     Task task{t.info.plan, t.info.field, t.info.target_index, world_seed(t.info.map, t.info.target_id, seed)};
     world.reset(task, t.geometry);
-    std::unique_ptr<Navigator> nav = method.factory(GroundTruth(world, task, t.geometry, t.fewest_plan));
+    std::unique_ptr<Navigator> nav = (*entry.factory)(GroundTruth(world, task, t.geometry, t.fewest_plan));
     RobotView view(world);
     nav->reset(TaskContext{navigator_seed(method.name, t.info.map, t.info.target_id, seed)}, view);
     EpisodeRecord& r = records[e];
-    r.key = {method.name, t.info.map, t.info.target_id, seed};
+    r.key = {method.name, t.info.map, t.info.target_id, seed, entry.model};
     r.category = t.info.category;
     r.fewest_actions = t.info.fewest_actions;
     // Anatomy: every primitive action is counted as the world applies it, under the mode of the
@@ -378,6 +446,7 @@ std::uint64_t records_digest(const std::vector<EpisodeRecord>& records) {
   for (const EpisodeRecord& r : records) {
     std::string s = r.key.method + "|" + r.key.map + "|" + std::to_string(r.key.target_id) + "|" + std::to_string(r.key.seed) +
                     "|" + std::to_string(r.success) + "|" + std::to_string(r.actions) + "|" + std::to_string(r.collisions);
+    if (r.key.model != 0) s += "|model" + std::to_string(r.key.model);  // one-model digests unchanged
     double fd = r.final_distance;
     std::uint64_t bits = 0;
     std::memcpy(&bits, &fd, sizeof bits);

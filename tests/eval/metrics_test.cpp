@@ -30,6 +30,27 @@ std::vector<EpisodeRecord> hand_made() {
           ep("a", 4, 1, 1, true, 50, 40)};
 }
 
+// Two models (training seeds) of one method on the same two (task, seed) episodes: model 0
+// succeeds twice with NPL 1.0 and 2.0, model 1 once (NPL 1.0) and fails once (1000/10 = 100).
+// Per model: success 1.0 / 0.5 -> std 0.25; mean NPL 1.5 / 50.5 -> std 24.5.
+TEST(Metrics, SeveralModelsGiveTheStdAcrossTrainingSeeds) {
+  std::vector<EpisodeRecord> rs = {ep("a", 1, 0, 0, true, 10, 10), ep("a", 1, 1, 0, true, 20, 10),
+                                   ep("a", 1, 0, 0, true, 10, 10), ep("a", 1, 1, 0, false, 1000, 10)};
+  rs[2].key.model = rs[3].key.model = 1;
+  const GroupMetrics g = compute_metrics(rs).front().overall;
+  EXPECT_EQ(g.models, 2);
+  EXPECT_DOUBLE_EQ(g.success_rate, 0.75);
+  EXPECT_DOUBLE_EQ(g.success_std_models, 0.25);
+  EXPECT_DOUBLE_EQ(g.npl_std_models, 24.5);
+  // Over evaluation seeds, pooled across the models: seed 0 mean 1.0, seed 1 mean 51.0 -> std 25.
+  EXPECT_DOUBLE_EQ(g.npl_mean, 26.0);
+  EXPECT_DOUBLE_EQ(g.npl_std, 25.0);
+  // One model: no spread across training seeds.
+  const GroupMetrics one = compute_metrics({rs[0], rs[1]}).front().overall;
+  EXPECT_EQ(one.models, 1);
+  EXPECT_EQ(one.success_std_models, 0.0);
+}
+
 TEST(Metrics, EpisodeTerms) {
   EXPECT_DOUBLE_EQ(episode_npl(ep("a", 1, 0, 0, true, 12, 10)), 1.2);
   EXPECT_DOUBLE_EQ(episode_spl(ep("a", 1, 0, 0, true, 12, 10)), 10.0 / 12.0);

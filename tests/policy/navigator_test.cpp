@@ -226,6 +226,30 @@ TEST(Learned, InputsEqualTheVectorEnvironmentsRows) {
   EXPECT_EQ(in_prev_heading(env), static_cast<float>(0.7f));
 }
 
+// NAME=PATTERN: one method with every matching model file (training seeds), sorted by name.
+TEST(Learned, ModelSetPatternResolvesEveryMatchingFile) {
+  const fs::path dir = fs::path(WDT_BINARY_DIR) / "model_set";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* f : {"seed2.wdtm", "seed1.wdtm", "other.wdtm"})
+    fs::copy_file(kPolicyData / "const_heading.wdtm", dir / f);
+  const MethodSpec m = resolve_method("pirl=" + (dir / "seed*.wdtm").string(), kPolicyData, MethodRequest::kNamed);
+  EXPECT_EQ(m.name, "pirl");
+  ASSERT_EQ(m.model_files.size(), 2u);
+  EXPECT_EQ(fs::path(m.model_files[0]).filename(), "seed1.wdtm");
+  EXPECT_EQ(fs::path(m.model_files[1]).filename(), "seed2.wdtm");
+  EXPECT_EQ(m.models.size(), 2u);
+  EXPECT_TRUE(m.factory && m.needs_map);
+  try {
+    resolve_method("pirl=" + (dir / "none*.wdtm").string(), kPolicyData, MethodRequest::kNamed);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no model file matches"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(resolve_method("pirl=" + (dir / "none*.wdtm").string(), kPolicyData).missing_reason.empty());
+  fs::remove_all(dir);
+}
+
 TEST(Learned, BadPolicyFilesAreRejectedWithTheirReason) {
   try {
     load_learned_policy(kPolicyData / "always_los.wdtm");

@@ -23,6 +23,11 @@ struct GroupMetrics {
   double npl_std = 0;        ///< population std over seeds of the per-seed mean NPL
   double npl_success = 0;    ///< mean NPL over successful episodes only (NaN if none)
   double spl = 0;            ///< mean of S * l / max(p, l)
+  /// Training seeds: a method with several models (EpisodeKey::model) also gets the population
+  /// std over its models of each model's success rate and mean NPL (0 with one model).
+  int models = 1;
+  double success_std_models = 0;
+  double npl_std_models = 0;
 };
 
 /// Metrics of one method.

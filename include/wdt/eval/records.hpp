@@ -21,6 +21,7 @@ struct EpisodeKey {
   std::string map;      ///< map name, "P"
   int target_id = 0;    ///< 1..10
   int seed = 0;         ///< repeat index
+  int model = 0;        ///< which of the method's model files (its training seeds), 0-based; 0 if one
   bool operator==(const EpisodeKey&) const = default;
 };
 

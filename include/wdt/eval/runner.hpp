@@ -29,7 +29,12 @@ using NavigatorFactory = std::function<std::unique_ptr<Navigator>(const GroundTr
 /// A method the runner can evaluate: a name, whether it exists, and its factory.
 struct MethodSpec {
   std::string name;
-  NavigatorFactory factory;    ///< empty when missing
+  NavigatorFactory factory;    ///< empty when missing (the first model's, when it has several)
+  /// Every model of the method, e.g. one per training seed (NAME=GLOB in --methods); the runner
+  /// runs each on every (task, seed) and records its index as EpisodeKey::model. Empty: just
+  /// `factory`.
+  std::vector<NavigatorFactory> models;
+  std::vector<std::string> model_files;  ///< the files behind `models`, in that order
   bool needs_map = false;      ///< the navigator's kNeedsMap: the world builds the OctoMap map
   std::string missing_reason;  ///< why it cannot run (e.g. "models/pirl.wdtm not found")
 };
@@ -40,7 +45,9 @@ enum class MethodRequest { kDefault, kNamed };
 
 /// Resolves a method: oracle, wan, vslam, a learned policy <name> read from models_dir/<name>.wdtm
 /// ("pirl", "nprl", "pirl_no_snr", "pirl_no_ls", or any other file name), or a path ending in
-/// .wdtm (a learned policy named by the file's stem). kDefault: a missing or invalid model gives a
+/// .wdtm (a learned policy named by the file's stem), or NAME=PATTERN: the learned policies of every
+/// file matching PATTERN (a path whose file name may hold '*' wildcards, e.g.
+/// models/pirl/seed*.wdtm; sorted by name), one method NAME with several models. kDefault: a missing or invalid model gives a
 /// spec with missing_reason set. kNamed: it throws Error naming the file (or the unknown name)
 /// and the problem.
 MethodSpec resolve_method(const std::string& name_or_path, const std::filesystem::path& models_dir,
