@@ -79,3 +79,30 @@ def test_resume_at_a_task_boundary_equals_an_uninterrupted_run(tmp_path, cache):
     wb = torch.load(paths_for(b.out)["ckpt"], weights_only=False)["net"]
     for k in wa:
         assert torch.equal(wa[k], wb[k]), k
+
+
+def test_multitask_resume_at_a_stage_boundary_equals_an_uninterrupted_run(tmp_path, cache):
+    """The shipped models' regime: episodes drawn across tasks, checkpointed every stage."""
+    from wdt_train.train import paths_for, train
+
+    kw = dict(tasks="A1,A2", regime="multitask", updates=4, stage_updates=2, max_updates_total=0)
+    a = _cfg(tmp_path / "a", cache, **kw)
+    train(a, log=lambda m: None)
+    b = _cfg(tmp_path / "b", cache, stop_after_tasks=1, **kw)
+    train(b, log=lambda m: None)
+    assert len(list(csv.DictReader(open(paths_for(b.out)["tasks"])))) == 1
+    b.stop_after_tasks = 0
+    train(b, resume=True, log=lambda m: None)
+    ra = list(csv.DictReader(open(paths_for(a.out)["updates"])))
+    rb = list(csv.DictReader(open(paths_for(b.out)["updates"])))
+    keys = ("update", "task", "decisions", "mean_reward", "policy_loss", "value_loss", "entropy")
+    assert len(ra) == 4 and [[r[k] for k in keys] for r in ra] == [[r[k] for k in keys] for r in rb]
+    wa = torch.load(paths_for(a.out)["ckpt"], weights_only=False)["net"]
+    wb = torch.load(paths_for(b.out)["ckpt"], weights_only=False)["net"]
+    assert any(k.startswith("convs.") for k in wa)  # the map CNN is part of what resumes
+    for k in wa:
+        assert torch.equal(wa[k], wb[k]), k
+    # A resume that asks for another regime is refused, naming the field.
+    b.regime = "curriculum"
+    with pytest.raises(ValueError, match="config.regime"):
+        train(b, resume=True, log=lambda m: None)

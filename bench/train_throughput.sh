@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Training decisions/s end to end (env + policy + PPO update, the trainer's own collect_rollout and
+# apply_update) against the simulator alone on the same envs, measured in one run: the ratio is
+# the figure (1.0 = the simulator is the only cost). Then the same without the simulator's mapping
+# (the pre-map twin) to show what bounds the simulator.
+#   bench/train_throughput.sh [build folder, default build/release] [extra bench_train args]
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD="${1:-$ROOT/build/release}"; shift || true
+PY="${PYTHON:-$ROOT/.venv/bin/python}"
+cd "$ROOT"
+export PYTHONPATH="$BUILD/python:$ROOT/tools/train_py${PYTHONPATH:+:$PYTHONPATH}"
+echo "== mapping on, map-aware policy (the shipped contract)"
+"$PY" -m wdt_train.bench_train "$@"
+echo "== mapping off, no map input (the pre-map twin)"
+"$PY" -m wdt_train.bench_train --mapping-off --no-map "$@"

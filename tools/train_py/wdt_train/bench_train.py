@@ -1,0 +1,103 @@
+"""Training throughput, end to end: decisions per second of the trainer's own loop (env + policy +
+PPO update: train.collect_rollout and train.apply_update) against the simulator alone stepping the
+same envs with random headings, measured in the same run (the ratio is the figure: 1.0 would mean
+Python and PyTorch cost nothing next to the simulator).
+
+    PYTHONPATH=build/<preset>/python:tools/train_py python -m wdt_train.bench_train \\
+        [--tasks A1,C3,I5] [--envs 16] [--seconds 20] [--no-map] [--mapping-off]
+
+Prints one line per case and the ratio; --json FILE writes them too.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from wdt_train import envs as envs_mod
+from wdt_train.curriculum import SuccessWindow, parse_tasks
+from wdt_train.policy import HEADING_BINS, GruActorCritic, heading_of_bin, policy_groups
+from wdt_train.ppo import Actor, PpoConfig
+from wdt_train.rewards import load_weights
+from wdt_train.train import StageCounts, TrainConfig, apply_update, collect_rollout
+
+
+def _sim_only(env, n: int, seconds: float, seed: int) -> float:
+    """Decisions/s of VecEnv.step_heading alone (random bins, observations not even read)."""
+    rng = np.random.default_rng(seed)
+    headings = heading_of_bin(rng.integers(0, HEADING_BINS, (256, n)), HEADING_BINS)
+    k, t0 = 0, time.perf_counter()
+    while time.perf_counter() - t0 < seconds:
+        env.step(headings[k % 256])
+        k += 1
+    return k * n / (time.perf_counter() - t0)
+
+
+def _training_loop(env, cfg: TrainConfig, seconds: float) -> tuple[float, dict]:
+    """Decisions/s of the trainer's loop, and the share of its time in the update."""
+    torch.manual_seed(cfg.seed)
+    net = GruActorCritic(groups=policy_groups(cfg.use_map))
+    ppo_cfg = PpoConfig(**cfg.ppo)
+    opt = torch.optim.Adam(net.parameters(), lr=ppo_cfg.lr, eps=1e-5)
+    weights = load_weights(cfg.weights)
+    gen = torch.Generator().manual_seed(cfg.seed)
+    device = torch.device("cpu")
+    actor = Actor(net, cfg.envs, device)
+    window = SuccessWindow()
+    counts = StageCounts()
+    obs = env.obs(net.groups)
+    t_update, t0 = 0.0, time.perf_counter()
+    while time.perf_counter() - t0 < seconds:
+        ro, obs, _ = collect_rollout(env, actor, obs, net, cfg, ppo_cfg, weights, gen, device, counts,
+                                     lambda s: window.add(s) or False)
+        tu = time.perf_counter()
+        apply_update(net, opt, ro, actor, obs, ppo_cfg, gen, device)
+        t_update += time.perf_counter() - tu
+    total = time.perf_counter() - t0
+    return counts.decisions / total, {"update_share": t_update / total}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--tasks", default="A1,C3,I5", help="tasks the envs draw from (default A1,C3,I5)")
+    ap.add_argument("--maps-dir", default="maps")
+    ap.add_argument("--field-cache", default=".cache/wdt/fields")
+    ap.add_argument("--weights", default="models/reward_weights.json")
+    ap.add_argument("--envs", type=int, default=16)
+    ap.add_argument("--threads", type=int, default=1, help="VecEnv threads")
+    ap.add_argument("--torch-threads", type=int, default=1)
+    ap.add_argument("--seconds", type=float, default=20.0, help="measuring time per case")
+    ap.add_argument("--no-map", action="store_true", help="the policy without the local_map CNN")
+    ap.add_argument("--mapping-off", action="store_true", help="simulator without mapping (the pre-map twin)")
+    ap.add_argument("--json", default=None, help="also write the figures here")
+    a = ap.parse_args(argv)
+    torch.set_num_threads(a.torch_threads)
+    tasks = parse_tasks(a.tasks, Path(a.maps_dir))
+    sim = envs_mod.sim_config()
+    sim.mapping = not a.mapping_off
+    cfg = TrainConfig(policy="pirl", envs=a.envs, threads=a.threads, torch_threads=a.torch_threads,
+                      weights=a.weights, use_map=not a.no_map)
+
+    def fresh_env():
+        return envs_mod.TaskEnv(tasks, a.envs, seed=1, threads=a.threads, field_cache=a.field_cache, config=sim)
+
+    sim_rate = _sim_only(fresh_env(), a.envs, a.seconds, 1)
+    train_rate, extra = _training_loop(fresh_env(), cfg, a.seconds)
+    out = {"tasks": a.tasks, "envs": a.envs, "env_threads": a.threads, "torch_threads": a.torch_threads,
+           "mapping": not a.mapping_off, "policy_map": not a.no_map, "simulator_decisions_per_s": sim_rate,
+           "training_decisions_per_s": train_rate, "ratio_training_to_simulator": train_rate / sim_rate, **extra}
+    print(f"simulator alone (step_heading, random bins): {sim_rate:9.0f} decisions/s")
+    print(f"training loop (env + policy + PPO update):   {train_rate:9.0f} decisions/s "
+          f"({100 * extra['update_share']:.0f}% of it in the PPO update)")
+    print(f"ratio training / simulator: {train_rate / sim_rate:.2f}")
+    if a.json:
+        Path(a.json).write_text(json.dumps(out, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
