@@ -31,7 +31,7 @@ import numpy as np
 import torch
 
 from wdt_train.contract import NO_ACTION, OBS_GROUPS, OBS_LAYOUT, field
-from wdt_train.policy import HEADING_BINS, GruActorCritic, heading_of_bin
+from wdt_train.policy import HEADING_BINS, GruActorCritic, heading_of_bin, policy_groups
 
 STATE_NAMES = ("LOS", "1-NLOS", "2+-NLOS")
 STATE_KEYS = ("los", "nlos1", "nlos2")
@@ -73,8 +73,9 @@ def load_policy(path: str | Path) -> tuple[GruActorCritic, dict]:
     else:
         ck = torch.load(path, map_location="cpu", weights_only=False)
         cfg, state = dict(ck.get("config", {})), ck["net"]
+    # Models trained before the map input (no "use_map" in their config) have no local_map group.
     net = GruActorCritic(mlp=cfg.get("mlp", [64]), hidden=cfg.get("hidden", 64),
-                         activation=cfg.get("activation", "tanh"))
+                         activation=cfg.get("activation", "tanh"), groups=policy_groups(cfg.get("use_map", False)))
     net.load_state_dict(state)
     net.eval()
     return net, cfg
@@ -82,7 +83,8 @@ def load_policy(path: str | Path) -> tuple[GruActorCritic, dict]:
 
 def first_decision_obs(features: np.ndarray, mask: np.ndarray, total: np.ndarray) -> dict[str, torch.Tensor]:
     """Observation groups [B, n] of an episode's first decision: the given wireless draws, pose
-    (0, 0, 0) relative to the start, prev (-1 no primitive yet, heading 0)."""
+    (0, 0, 0) relative to the start, prev (-1 no primitive yet, heading 0), and for a map-aware
+    policy an empty local_map (nothing known: the probe isolates the wireless input)."""
     b = features.shape[0]
     obs = {g: np.zeros((b, n), np.float32) for g, n in OBS_GROUPS.items()}
     obs["wireless"][:] = np.asarray(features, np.float32).reshape(b, OBS_GROUPS["wireless"])
