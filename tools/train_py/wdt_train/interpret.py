@@ -73,9 +73,10 @@ def load_policy(path: str | Path) -> tuple[GruActorCritic, dict]:
     else:
         ck = torch.load(path, map_location="cpu", weights_only=False)
         cfg, state = dict(ck.get("config", {})), ck["net"]
-    # Models trained before the map input (no "use_map" in their config) have no local_map group.
+    # The weights tell whether the model reads the map (its CNN); pre-map models have none.
+    use_map = any(k.startswith("convs.") for k in state)
     net = GruActorCritic(mlp=cfg.get("mlp", [64]), hidden=cfg.get("hidden", 64),
-                         activation=cfg.get("activation", "tanh"), groups=policy_groups(cfg.get("use_map", False)))
+                         activation=cfg.get("activation", "tanh"), groups=policy_groups(use_map))
     net.load_state_dict(state)
     net.eval()
     return net, cfg
