@@ -47,8 +47,8 @@ def default_reward(ingredients: np.ndarray) -> np.ndarray:
 
 
 def _group_box(group: str, size: int) -> spaces.Box:
-    """Bounds per field of the contract: wrapped angles in [-pi, pi], the mask 0/1, the last action
-    -1..2, the rest open (SNR in dB, positions in m, the last heading as commanded)."""
+    """Bounds per field of the contract: wrapped angles in [-pi, pi], the mask and the map 0/1, the
+    last action -1..2, the rest open (SNR in dB, positions in m, the last heading as commanded)."""
     low = np.full(size, -np.inf, np.float32)
     high = np.full(size, np.inf, np.float32)
     for name, (g, sl) in _native.OBS_LAYOUT.items():
@@ -56,7 +56,7 @@ def _group_box(group: str, size: int) -> spaces.Box:
             continue
         if name in ("aoa", "aod", "phi"):
             low[sl], high[sl] = -np.float32(math.pi), np.float32(math.pi)
-        elif name == "valid":
+        elif name in ("valid", "occupied", "free"):
             low[sl], high[sl] = 0.0, 1.0
         elif name == "last_action":
             low[sl], high[sl] = float(_native.NO_ACTION), 2.0
