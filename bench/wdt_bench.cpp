@@ -117,7 +117,8 @@ void add_options(CLI::App& app, BenchOptions& o) {
   app.add_option("--targets", o.targets, "targets: all, 1..3, 1,4,7")->capture_default_str();
   o.bounded.add(app, "--seeds", o.cfg.seeds, 1, static_cast<int>(wdt::kMaxSeeds), "repeats per task");
   app.add_option("--methods", o.methods,
-                 "comma-separated navigators or .wdtm paths (default: "
+                 "comma-separated navigators, .wdtm paths, or NAME=PATTERN for one method with several models "
+                 "(training seeds), e.g. pirl=models/pirl/seed*.wdtm (default: "
                  "oracle,wan,vslam,pirl,nprl,pirl_no_snr,pirl_no_ls)");
   o.bounded.add(app, "--threads", o.threads, 0, static_cast<int>(wdt::kMaxThreads),
                 "worker threads (0 = all cores)");

@@ -12,12 +12,12 @@ namespace wdt {
 namespace {
 
 constexpr char kMagic[8] = {'W', 'D', 'T', 'S', 'H', 'R', 'D', '\n'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: the key carries the model index
 
 // Every field of EpisodeRecord is written below; a new field must be added there (and kVersion
 // bumped), or merged reports would silently lose it. The size is that of x86-64 / libstdc++ (the
-// key's two strings, the counts, two doubles, the anatomy, two paths, with their padding).
-static_assert(sizeof(void*) != 8 || sizeof(EpisodeRecord) == 232,
+// key's two strings and three ints, the counts, two doubles, the anatomy, two paths, with their padding).
+static_assert(sizeof(void*) != 8 || sizeof(EpisodeRecord) == 240,
               "EpisodeRecord changed: write the new field in shards.cpp and bump kVersion");
 static_assert(sizeof(EpisodeAnatomy) == (7 + kNavModeCount + 3) * sizeof(int),
               "EpisodeAnatomy changed: write the new field in shards.cpp and bump kVersion");
@@ -139,6 +139,7 @@ void write_shard_records(const std::filesystem::path& file, const ShardRecords& 
     w.str(r.key.map);
     w.pod(r.key.target_id);
     w.pod(r.key.seed);
+    w.pod(r.key.model);
     w.pod(r.category);
     w.pod(static_cast<std::uint8_t>(r.success));
     w.pod(r.actions);
@@ -191,6 +192,7 @@ ShardRecords read_shard_records(const std::filesystem::path& file) {
     e.key.map = r.str();
     e.key.target_id = r.pod<int>();
     e.key.seed = r.pod<int>();
+    e.key.model = r.pod<int>();
     e.category = r.pod<int>();
     e.success = r.pod<std::uint8_t>() != 0;
     e.actions = r.pod<int>();

@@ -49,6 +49,15 @@ def main(argv=None) -> int:
     t.add_argument("--ray", default=None, metavar="ADDRESS",
                    help="train with rollout workers as Ray actors on the cluster at ADDRESS (docs/scale.md)")
     t.add_argument("--workers", type=int, default=1, help="with --ray: rollout workers, --envs envs each")
+    t.add_argument("--regime", choices=("curriculum", "multitask"), default="curriculum",
+                   help="curriculum: the paper's tasks in order (Fig. 4); multitask: episodes drawn across all "
+                        "--tasks, --updates in stages of --stage-updates (the shipped models)")
+    t.add_argument("--updates", type=int, default=600, help="multitask: PPO updates in all (default 600)")
+    t.add_argument("--stage-updates", type=int, default=25,
+                   help="multitask: updates per stage, the checkpoint / --resume granularity (default 25)")
+    t.add_argument("--max-minutes", type=float, default=0.0,
+                   help="wall-time cap of this run in minutes (0: none); the run stays resumable")
+    t.add_argument("--no-map", action="store_true", help="the pre-map contract: no local_map input, no CNN")
     d = PpoConfig()
     for k, v in asdict(d).items():
         t.add_argument(f"--{k.replace('_', '-')}", type=type(v), default=v, help=f"PPO {k} (default {v})")
@@ -115,7 +124,8 @@ def main(argv=None) -> int:
                           envs=a.envs, threads=a.threads, torch_threads=a.torch_threads, seed=a.seed, max_episodes_per_task=a.max_episodes_per_task,
                           mlp=list(a.mlp), hidden=a.hidden, activation=a.activation, device=a.device,
                           field_cache=a.field_cache, ppo=ppo, max_updates_total=a.max_updates,
-                          horizon=a.horizon)
+                          horizon=a.horizon, regime=a.regime, updates=a.updates, stage_updates=a.stage_updates,
+                          max_minutes=a.max_minutes, use_map=not a.no_map)
         if a.ray:
             if a.resume:
                 raise ValueError("--resume: not with --ray")

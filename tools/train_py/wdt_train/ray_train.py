@@ -26,12 +26,12 @@ import torch
 
 from wdt_train import envs as envs_mod
 from wdt_train.curriculum import SuccessWindow, parse_tasks
-from wdt_train.policy import GruActorCritic, export_policy, obs_to_torch
+from wdt_train.policy import GruActorCritic, export_policy, obs_to_torch, policy_groups
 from wdt_train.ray_eval import connect
 from wdt_train.ppo import Actor, PpoConfig, Rollout, ppo_update
 from wdt_train.rewards import POLICIES, RewardWeights, load_weights
-from wdt_train.train import (TASK_FIELDS, UPDATE_FIELDS, TrainConfig, _Csv, collect_rollout, derive_seed, paths_for,
-                             stderr_log)
+from wdt_train.train import (TASK_FIELDS, UPDATE_FIELDS, StageCounts, TrainConfig, _Csv, collect_rollout, derive_seed,
+                             paths_for, stderr_log)
 
 
 def _weights_for(cfg: TrainConfig) -> RewardWeights:
@@ -55,7 +55,8 @@ class RolloutWorker:
         self.cfg, self.k = cfg, k
         self.device = torch.device("cpu")
         self.weights = _weights_for(cfg)
-        self.net = GruActorCritic(mlp=cfg.mlp, hidden=cfg.hidden, activation=cfg.activation)
+        self.net = GruActorCritic(mlp=cfg.mlp, hidden=cfg.hidden, activation=cfg.activation,
+                                  groups=policy_groups(cfg.use_map))
         self.env = self.actor = self.gen = self.obs = None
 
     def start_task(self, task, pos: int) -> str:
@@ -67,7 +68,7 @@ class RolloutWorker:
                                     config=envs_mod.sim_config(cfg.horizon))
         self.gen = torch.Generator().manual_seed(torch_seed)
         self.actor = Actor(self.net, cfg.envs, self.device)
-        self.obs = self.env.obs()
+        self.obs = self.env.obs(self.net.groups)
         return self.env.category(0)
 
     def rollout(self, state_dict, window_last: list[bool], episodes: int, gen_state=None):
@@ -88,19 +89,21 @@ class RolloutWorker:
             window.add(success)
             return window.solved or episodes + len(successes) >= cfg.max_episodes_per_task
 
-        ro, self.obs, dec, prim, stopped = collect_rollout(self.env, self.actor, self.obs, self.gen, ppo_cfg.rollout,
-                                                           cfg, self.weights, self.device, on_episode)
-        last_v = self.actor.value(obs_to_torch(self.obs, self.device))
+        counts = StageCounts()
+        ro, self.obs, _ = collect_rollout(self.env, self.actor, self.obs, self.net, cfg, ppo_cfg, self.weights, self.gen,
+                                          self.device, counts, on_episode)
+        dec, prim = counts.decisions, counts.primitives
+        last_v = self.actor.value(obs_to_torch(self.obs, self.device, self.net.groups))
         ends = [(t, int(i)) for t in range(ro.t) for i in np.flatnonzero(ro.dones[t])][: len(successes)]
         return {"ro": ro, "last_v": last_v, "ends": ends, "successes": successes, "decisions": dec,
                 "primitives": prim, "gen_state": self.gen.get_state() if self.k == 0 else None}
 
 
-def merge_rollouts(parts: list[dict], T: int, hidden: int) -> tuple[Rollout, np.ndarray]:
+def merge_rollouts(parts: list[dict], T: int, hidden: int, groups=None) -> tuple[Rollout, np.ndarray]:
     """The workers' rollouts cut to T steps, side by side along the env axis, and the bootstrap
     values after step T (a cut rollout bootstraps from its stored value at T)."""
     n = [p["ro"].N for p in parts]
-    ro = Rollout(T, sum(n), hidden)
+    ro = Rollout(T, sum(n), hidden, groups=groups)
     ro.t = T
     cols = np.cumsum([0] + n)
     last = []
@@ -125,6 +128,8 @@ def train_ray(cfg: TrainConfig, address: str, workers: int, log=None) -> dict:
         raise ValueError(f"--policy {cfg.policy!r}: expected one of {POLICIES}")
     if workers < 1:
         raise ValueError(f"--workers {workers}: must be at least 1")
+    if cfg.regime != "curriculum":
+        raise ValueError(f"--regime {cfg.regime}: --ray runs the curriculum regime only")
     log = log or stderr_log
     torch.set_num_threads(max(1, cfg.torch_threads))
     torch.manual_seed(cfg.seed)
@@ -133,7 +138,8 @@ def train_ray(cfg: TrainConfig, address: str, workers: int, log=None) -> dict:
     weights = _weights_for(cfg)
     tasks = parse_tasks(cfg.tasks, Path(cfg.maps_dir))
     p = paths_for(cfg.out)
-    net = GruActorCritic(mlp=cfg.mlp, hidden=cfg.hidden, activation=cfg.activation).to(device)
+    net = GruActorCritic(mlp=cfg.mlp, hidden=cfg.hidden, activation=cfg.activation,
+                         groups=policy_groups(cfg.use_map)).to(device)
     opt = torch.optim.Adam(net.parameters(), lr=ppo_cfg.lr, eps=1e-5)
     counters = {"episodes": 0, "decisions": 0, "updates": 0, "seconds": 0.0}
     meta_cfg = {**asdict(cfg), "reward_weights": weights.to_json(), "ray_workers": workers}
@@ -171,7 +177,7 @@ def train_ray(cfg: TrainConfig, address: str, workers: int, log=None) -> dict:
                         break
                 dec += sum(part["decisions"] for part in parts)
                 prim += sum(part["primitives"] for part in parts)
-                ro, last_v = merge_rollouts(parts, T, cfg.hidden)
+                ro, last_v = merge_rollouts(parts, T, cfg.hidden, net.groups)
                 gen.set_state(parts[0]["gen_state"])
                 stats = ppo_update(net, opt, ro, last_v, ppo_cfg, gen, device)
                 gen_state = gen.get_state()
