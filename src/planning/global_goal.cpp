@@ -62,7 +62,9 @@ std::vector<GlobalGoal> score_global_goals(const std::vector<FrontierCluster>& c
     if (!std::isfinite(g.path_length)) continue;
     g.target = s.center(at);
     g.new_area = visible_unknown_area(map, g.target, options.view_range, options.view_rays, options.obstacle_threshold);
-    g.score = g.new_area / (g.path_length + options.cost_overhead);
+    const Vec2 to = g.target - pose.position();
+    const double turn = to.squaredNorm() > 0.0 ? std::abs(angle_diff(std::atan2(to.y(), to.x()), pose.phi)) : 0.0;
+    g.score = g.new_area / (g.path_length + options.cost_overhead + options.turn_cost * turn);
   }
   return out;
 }

@@ -54,6 +54,7 @@ void World::reset(const Task& task, std::shared_ptr<const TaskGeometry> geometry
   success_ = collided_ = false;
   last_action_ = -1;
   last_heading_ = 0.0;
+  localizer_ = nullptr;
   executor_.reset();
   true_traj_.clear();
   est_traj_.clear();
@@ -89,6 +90,7 @@ void World::observe_map() {
   const FloorPlan& plan = *task_.plan;
   if (!plan.scene.valid()) return;
   cast_depth_scan(plan.scene, true_pose_, plan.grid.options().floor_z, config_.depth, scan_);
+  if (localizer_) est_pose_ = localizer_(est_pose_, scan_);
   map_->insert_scan(est_pose_, scan_, config_.depth.height);
   map_->project_incremental(map_out_);
 }
@@ -189,11 +191,11 @@ StepResult World::primitive(Action action) {
   ++steps_;
   last_action_ = static_cast<int>(action);
   success_ = euclid_to_target(true_pose_.position()) <= config_.success_radius;
+  if (map_) observe_map();  // may correct the estimate (localizer)
   if (record_) {
     true_traj_.push_back(true_pose_);
     est_traj_.push_back(est_pose_);
   }
-  if (map_) observe_map();
   if (observer_) observer_(*this);
   StepResult r;
   r.success = success_;

@@ -16,6 +16,10 @@ struct GlobalGoalOptions {
   int view_rays = 72;               ///< rays of the visibility fan (5 deg apart)
   double cost_overhead = 1.0;       ///< m added to every path length (a goal next to the robot
                                     ///< is not free: it still needs turns and a new plan)
+  /// m added per rad between the robot's heading and the bearing to the goal (0: off). Turning
+  /// costs actions as walking does: forward / turn = 0.25 m / 10 deg = 1.43 m per rad counts a
+  /// turn like a step, so a goal behind the robot pays for the 18 turns that face it.
+  double turn_cost = 0.0;
   int min_size = 3;                 ///< clusters smaller than this are noise unless none is larger
   double obstacle_threshold = 0.5;
   double inflation_radius = 0.15;   ///< m, as LocalPlannerOptions
@@ -26,7 +30,8 @@ struct GlobalGoal {
   Vec2 target{0.0, 0.0};     ///< the cluster cell nearest the robot by path (its centre)
   double path_length = 0.0;  ///< m, Dijkstra distance from the robot to target
   double new_area = 0.0;     ///< m^2 of unexplored cells visible from target within view_range
-  double score = 0.0;        ///< new_area / (path_length + cost_overhead); the maximum wins
+  double score = 0.0;        ///< new_area / (path_length + cost_overhead + turn_cost * |turn|); the
+                             ///< maximum wins
 };
 
 /// Unexplored area (m^2) visible from p on the map within `range`: cells crossed by `rays` rays

@@ -39,6 +39,11 @@ class RobotView {
   /// The robot's own 2 x M x M map (mapping on), odometry frame; null when mapping is off.
   const float* map() const { return world_->map_data(); }
   const OccupancyMap* occupancy_map() const { return world_->occupancy_map(); }
+  /// The last depth fan (mapping on).
+  const DepthScan& depth_scan() const { return world_->depth_scan(); }
+  /// The robot localizes itself (World::set_localizer): from the next primitive action on, the
+  /// localizer corrects the estimate before each depth fan enters the map.
+  void set_localizer(World::Localizer localizer) { world_->set_localizer(std::move(localizer)); }
   /// Renders the camera and runs the detector (costly: only navigators that use vision call it).
   std::optional<TargetDetection> look();
   int camera_frames() const { return frames_; }

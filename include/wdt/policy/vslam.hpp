@@ -1,40 +1,86 @@
 #pragma once
-/// V-SLAM, the vision baseline: frontier exploration on the OctoMap map; the camera looks every few
-/// steps; once the detector sees the target, its position is estimated from the bearing and range
-/// (odometry frame) and the local planner goes there, refining the estimate on every new sighting.
-/// It uses no wireless input.
+/// V-SLAM, the vision baseline (docs/planning.md "V-SLAM"): it looks around on the spot, explores
+/// its own OctoMap map by frontiers, and looks with the camera every few actions. Once the
+/// detector sees the target, the target's position (odometry frame) comes from the bearing and
+/// range, refreshed on every re-sighting, and the robot goes there directly: straight at it while
+/// the map holds no obstacle on the line, around obstacles with the local planner otherwise. It
+/// uses no wireless input.
 #include <optional>
+#include <vector>
 
+#include "wdt/mapping/scan_matcher.hpp"
+#include "wdt/planning/global_goal.hpp"
 #include "wdt/policy/explorer.hpp"
 
 namespace wdt {
 
 struct VslamOptions {
-  int look_every = 8;      ///< primitive actions between camera frames while exploring (also
-                           ///< after every 30 deg of turning since the last frame)
-  int look_every_goto = 8; ///< while going to a sighted target (every 2 within 1.5 m of it)
+  int look_every = 8;            ///< primitive actions between camera frames while exploring (also
+                                 ///< after every 30 deg of turning since the last frame)
+  int look_every_approach = 4;   ///< while going to a sighted target ...
+  int look_every_near = 2;       ///< ... and within near_range of it
+  double near_range = 1.5;       ///< m
+  int look_around_turns = 36;    ///< a look-around: one full turn of 10 deg steps ...
+  int look_around_every = 3;     ///< ... with a frame every 3 turns (30 deg; the camera sees 79 deg)
+  double line_margin = 0.3;      ///< m before the target where the straight line need not be free
+  int global_period = 25;        ///< actions between global-goal choices (Active Neural SLAM's)
+  double dead_goal_radius = 0.5; ///< m: frontier cells this near a goal that failed are not chosen again
+  /// The global goal's cost counts turning toward the goal like walking (1.43 m per rad: one
+  /// 10 deg turn = one 0.25 m step), so a goal behind the robot pays for turning around.
+  GlobalGoalOptions global = [] {
+    GlobalGoalOptions g;
+    g.turn_cost = 0.25 / deg2rad(10.0);
+    return g;
+  }();
+  double lookahead = 2.5;        ///< m, the walkers' line-of-sight waypoint (fewer zig-zag turns)
+  bool localize = true;          ///< correct the odometry by scan matching (ScanMatcher)
+  ScanMatcherOptions matcher;
 };
 
 class VslamNavigator final : public Navigator {
  public:
-  explicit VslamNavigator(VslamOptions options = {}) : options_(options) {}
+  explicit VslamNavigator(VslamOptions options = {});
   const std::string& name() const override { return name_; }
   static constexpr bool kNeedsMap = true;  ///< the world builds the OctoMap map every step
   void reset(const TaskContext& context, RobotView& view) override;
   NavCommand act(RobotView& view) override;
+  NavMode mode() const override { return mode_; }
+  int replans() const override { return searches_; }
+  /// The current global goal (odometry frame), if any.
+  const std::optional<Vec2>& global_goal() const { return goal_; }
   /// The estimated target position (odometry frame), once seen.
   const std::optional<Vec2>& target_estimate() const { return target_; }
+  /// Estimates the scan matcher moved this episode.
+  int corrections() const { return matcher_.corrections(); }
 
  private:
-  void sighting(RobotView& view);  ///< one camera frame; updates the target estimate if seen
+  /// One camera frame; a detection replaces the target estimate.
+  void sighting(RobotView& view);
+  /// One action toward the target estimate.
+  std::optional<Action> approach(RobotView& view);
+  /// The straight line from the pose to the estimate (up to line_margin before it) crosses no
+  /// obstacle cell of the map or of the walker's collision overlay.
+  bool line_clear(RobotView& view, const Vec2& from, const Vec2& to);
   std::string name_ = "vslam";
   VslamOptions options_;
-  FrontierExplorer explorer_;
+  /// One exploration action toward the global goal, re-chosen every global_period actions, when
+  /// reached or when the walker gives up on it.
+  Action explore(RobotView& view);
+  bool choose_goal(RobotView& view);
+  ScanMatcher matcher_;
+  GoalWalker explore_walker_;
+  std::optional<Vec2> goal_;     ///< the global goal (odometry frame)
+  int goal_age_ = 0;             ///< actions since it was chosen
+  int searches_ = 0;
+  std::vector<Vec2> dead_goals_; ///< goals reached or given up on without the frontier going away
+  Rng rng_;
   GoalWalker goto_;
+  NavMode mode_ = NavMode::kLookAround;
   std::optional<Vec2> target_;
   int since_look_ = 0;
   double last_look_phi_ = 0.0;  ///< estimated heading at the last frame, rad
-  int spin_left_ = 0;
+  int spin_left_ = 0;           ///< turns left in the current look-around
+  int last_turn_ = 0;           ///< +1 the last direct-approach action was kLeft, -1 kRight, 0 else
 };
 
 }  // namespace wdt

@@ -102,6 +102,11 @@ class World {
   void set_map_buffer(float* buffer);
   /// The last depth fan (mapping on).
   const DepthScan& depth_scan() const { return scan_; }
+  /// Localization (the robot's own, e.g. scan matching): called with the odometry estimate and
+  /// the new depth fan after every primitive action (mapping on), before the fan enters the map;
+  /// its result replaces the estimate. None by default (dead reckoning); reset() removes it.
+  using Localizer = std::function<Pose2(const Pose2& estimate, const DepthScan& scan)>;
+  void set_localizer(Localizer localizer) { localizer_ = std::move(localizer); }
 
   // --- camera (on request) ------------------------------------------------------------------
   /// Renders the camera at the true pose (with the target marker) into image.
@@ -132,6 +137,7 @@ class World {
   DepthScan scan_;
   DecisionExecutor executor_;
   std::function<void(const World&)> observer_;
+  Localizer localizer_;
 };
 
 }  // namespace wdt
