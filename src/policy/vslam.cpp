@@ -1,8 +1,6 @@
 #include "wdt/policy/vslam.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace wdt {
 
@@ -25,19 +23,12 @@ void VslamNavigator::reset(const TaskContext& context, RobotView& view) {
   goal_age_ = 0;
   searches_ = 0;
   dead_goals_.clear();
+  viewed_.assign(view.occupancy_map() != nullptr ? view.occupancy_map()->spec().size() : 0, 0);
   goto_.reset();
   target_.reset();
   since_look_ = 0;
   last_look_phi_ = 0.0;
   last_turn_ = 0;
-  if (std::getenv("WDT_NOLOC")) options_.localize = false;
-  if (const char* e = std::getenv("WDT_TURNCOST")) options_.global.turn_cost = std::atof(e);
-  if (const char* e = std::getenv("WDT_PERIOD")) options_.global_period = std::atoi(e);
-  if (const char* e = std::getenv("WDT_LOOK")) { LocalPlannerOptions o = navigator_planner_options(); o.lookahead = std::atof(e); explore_walker_ = GoalWalker(o); goto_ = GoalWalker(o); }
-  if (const char* e = std::getenv("WDT_SIGMA")) { options_.matcher.sigma = std::atof(e); matcher_ = ScanMatcher(options_.matcher); }
-  if (const char* e = std::getenv("WDT_CELL")) { options_.matcher.cell = std::atof(e); matcher_ = ScanMatcher(options_.matcher); }
-  if (const char* e = std::getenv("WDT_GAIN")) { options_.matcher.min_gain = std::atof(e); matcher_ = ScanMatcher(options_.matcher); }
-  if (const char* e = std::getenv("WDT_MEAN")) { options_.matcher.min_mean = std::atof(e); matcher_ = ScanMatcher(options_.matcher); }
   if (options_.localize && view.occupancy_map() != nullptr) {
     // The first fan (taken at the known start) anchors the field; every later one is matched.
     matcher_.reset(view.occupancy_map()->spec());
@@ -49,10 +40,58 @@ void VslamNavigator::reset(const TaskContext& context, RobotView& view) {
   mode_ = NavMode::kLookAround;
 }
 
+void VslamNavigator::mark_viewed(RobotView& view) {
+  const CameraImage& img = view.last_image();
+  if (viewed_.empty() || img.width <= 0) return;
+  const MapView map = robot_map_view(view);
+  const GridSpec& s = map.spec;
+  const Pose2& p = view.estimated_pose();
+  const double f = 0.5 * img.width / std::tan(0.5 * view.config().camera.hfov);
+  const int row = img.height / 2;  // the horizontal row: its range is how far the view reaches
+  const double step = 0.5 * s.cell;
+  for (int k = 0; k < options_.view_rays; ++k) {
+    const int u = (2 * k + 1) * img.width / (2 * options_.view_rays);
+    const double bearing = std::atan((0.5 * img.width - (u + 0.5)) / f);
+    const double r = std::min<double>(options_.view_range, img.range[static_cast<std::size_t>(row * img.width + u)]);
+    const Vec2 d(std::cos(p.phi + bearing), std::sin(p.phi + bearing));
+    for (double t = 0.0; t <= r; t += step) {
+      const GridIndex g = s.cell_of(p.position() + t * d);
+      if (!s.contains(g)) break;
+      viewed_[s.linear(g)] = 1;
+    }
+  }
+}
+
+double VslamNavigator::unseen_in_view(RobotView& view) const {
+  if (viewed_.empty()) return 0.0;
+  const MapView map = robot_map_view(view);
+  const GridSpec& s = map.spec;
+  const Pose2& p = view.estimated_pose();
+  const double hfov = view.config().camera.hfov;
+  const double step = 0.5 * s.cell;
+  int unseen = 0;
+  std::size_t last = static_cast<std::size_t>(-1);
+  for (int k = 0; k < options_.view_rays; ++k) {
+    const double bearing = 0.5 * hfov - (k + 0.5) * hfov / options_.view_rays;
+    const Vec2 d(std::cos(p.phi + bearing), std::sin(p.phi + bearing));
+    for (double t = 0.0; t <= options_.view_range; t += step) {
+      const GridIndex g = s.cell_of(p.position() + t * d);
+      if (!s.contains(g)) break;
+      const std::size_t i = s.linear(g);
+      if (map.is_explored(i) && map.obstacle[i] > 0.5f) break;
+      if (i != last && viewed_[i] == 0) ++unseen;  // cells crossed by several rays count more:
+      last = i;                                    // a wide view of new ground is worth a frame
+    }
+  }
+  return unseen * s.cell * s.cell * (0.5 * s.cell / step);
+}
+
 void VslamNavigator::sighting(RobotView& view) {
   last_look_phi_ = view.estimated_pose().phi;
   since_look_ = 0;
-  if (const auto det = view.look()) {
+  const auto det = view.look();
+  mark_viewed(view);
+  if (det) {
     const Pose2& p = view.estimated_pose();
     const double h = p.phi + det->bearing;
     // The latest sighting replaces the estimate: it is the nearest (range error grows with range)
@@ -125,7 +164,8 @@ bool VslamNavigator::choose_goal(RobotView& view) {
     }
     std::erase_if(clusters, [](const FrontierCluster& c) { return c.cells.empty(); });
   }
-  const auto goal = choose_global_goal(clusters, view.estimated_pose(), map, options_.global);
+  const auto goal = choose_global_goal(clusters, view.estimated_pose(), map, options_.global,
+                                       viewed_.empty() ? nullptr : &viewed_);
   if (goal) {
     goal_ = goal->target;
   } else {
@@ -173,7 +213,13 @@ NavCommand VslamNavigator::act(RobotView& view) {
                                                                     : options_.look_every_approach;
   }
   ++since_look_;
-  if (since_look_ >= period || std::abs(angle_diff(p.phi, last_look_phi_)) >= deg2rad(30.0)) sighting(view);
+  if (target_) {
+    if (since_look_ >= period) sighting(view);
+  } else if (since_look_ >= options_.look_every ||
+             (since_look_ >= options_.look_min_gap && unseen_in_view(view) >= options_.look_unseen)) {
+    // Exploring: a frame when the camera would show ground no frame has shown.
+    sighting(view);
+  }
   if (target_) {
     mode_ = NavMode::kApproach;
     if (auto a = approach(view)) return NavCommand::primitive(*a);

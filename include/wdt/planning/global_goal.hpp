@@ -4,6 +4,7 @@
 /// of path. The new area is the unexplored area a sensor of range `view_range` would see from
 /// that cell (rays stopped by known obstacles); the cost is the Dijkstra path length through
 /// explored, non-inflated cells plus a fixed overhead (turning on the spot, re-planning).
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -35,17 +36,20 @@ struct GlobalGoal {
 };
 
 /// Unexplored area (m^2) visible from p on the map within `range`: cells crossed by `rays` rays
-/// from p, each stopped at the first known obstacle cell or the map's edge.
+/// from p, each stopped at the first known obstacle cell or the map's edge. With `seen` (one flag
+/// per map cell, e.g. what a camera has looked at), an explored cell not seen counts as well.
 double visible_unknown_area(const MapView& map, const Vec2& p, double range, int rays,
-                            double obstacle_threshold = 0.5);
+                            double obstacle_threshold = 0.5, const std::vector<std::uint8_t>* seen = nullptr);
 
 /// Every cluster's score (same order as `clusters`; unreachable or too-small clusters have
 /// score -1 and path_length inf).
 std::vector<GlobalGoal> score_global_goals(const std::vector<FrontierCluster>& clusters, const Pose2& pose,
-                                           const MapView& map, const GlobalGoalOptions& options = {});
+                                           const MapView& map, const GlobalGoalOptions& options = {},
+                                           const std::vector<std::uint8_t>* seen = nullptr);
 
 /// The best global goal, or nullopt when no cluster is reachable through explored cells.
 std::optional<GlobalGoal> choose_global_goal(const std::vector<FrontierCluster>& clusters, const Pose2& pose,
-                                             const MapView& map, const GlobalGoalOptions& options = {});
+                                             const MapView& map, const GlobalGoalOptions& options = {},
+                                             const std::vector<std::uint8_t>* seen = nullptr);
 
 }  // namespace wdt

@@ -15,8 +15,11 @@
 namespace wdt {
 
 struct VslamOptions {
-  int look_every = 8;            ///< primitive actions between camera frames while exploring (also
-                                 ///< after every 30 deg of turning since the last frame)
+  int look_every = 8;            ///< at most this many actions between frames while exploring ...
+  int look_min_gap = 2;          ///< ... at least this many, and a frame as soon as the camera's
+  double look_unseen = 1.0;      ///< wedge would show this much area (m^2) it has not seen yet
+  double view_range = 8.0;       ///< m: what a frame counts as seen (the target is found this far)
+  int view_rays = 24;            ///< columns of a frame marked seen (and rays of the wedge test)
   int look_every_approach = 4;   ///< while going to a sighted target ...
   int look_every_near = 2;       ///< ... and within near_range of it
   double near_range = 1.5;       ///< m
@@ -30,6 +33,7 @@ struct VslamOptions {
   GlobalGoalOptions global = [] {
     GlobalGoalOptions g;
     g.turn_cost = 0.25 / deg2rad(10.0);
+    g.view_range = 5.0;  // the camera sees farther than the 3.2 m depth fan
     return g;
   }();
   double lookahead = 2.5;        ///< m, the walkers' line-of-sight waypoint (fewer zig-zag turns)
@@ -67,7 +71,13 @@ class VslamNavigator final : public Navigator {
   /// reached or when the walker gives up on it.
   Action explore(RobotView& view);
   bool choose_goal(RobotView& view);
+  /// Marks the map cells the last frame showed (up to each column's range, view_range at most).
+  void mark_viewed(RobotView& view);
+  /// Area (m^2) in the camera's field of view from the pose that no frame has shown yet, up to
+  /// view_range or the first obstacle of the map.
+  double unseen_in_view(RobotView& view) const;
   ScanMatcher matcher_;
+  std::vector<std::uint8_t> viewed_;  ///< per map cell: a frame has shown it
   GoalWalker explore_walker_;
   std::optional<Vec2> goal_;     ///< the global goal (odometry frame)
   int goal_age_ = 0;             ///< actions since it was chosen
