@@ -4,7 +4,7 @@ namespace wdt {
 
 std::optional<TargetDetection> RobotView::look() {
   ++frames_;
-  return world_->detect(image_);
+  return world_->detect_fast(image_);
 }
 
 }  // namespace wdt

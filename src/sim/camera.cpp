@@ -49,45 +49,86 @@ double hit_marker(const Vec3& o, const Vec3& d, const TargetMarker& m, Vec3* nor
 }
 }  // namespace
 
+namespace {
+/// The camera's rays and the per-pixel shading shared by the full and the detection renders.
+struct CameraRig {
+  CameraRig(const Pose2& pose, double floor_z, const CameraConfig& config, int w, int h)
+      : width(w), height(h), f(0.5 * w / std::tan(0.5 * config.hfov)),
+        origin(pose.x, pose.y, floor_z + config.mount_height), fwd(std::cos(pose.phi), std::sin(pose.phi), 0.0),
+        left(-fwd.y(), fwd.x(), 0.0) {}
+  /// Horizontal image coordinate of column u (right of the axis), in focal lengths.
+  double column_x(int u) const { return (u + 0.5 - 0.5 * width) / f; }
+  void shade(const Scene& scene, const TargetMarker& marker, const CameraConfig& config, int u, int v,
+             CameraImage& image) const {
+    const double x = column_x(u);                 // right of the axis
+    const double y = (0.5 * height - (v + 0.5)) / f;  // above the axis
+    const Vec3 dir = (fwd - x * left + y * Vec3(0, 0, 1)).normalized();
+    const RayHit hit = scene.valid() ? scene.intersect(origin, dir, 0.0, config.max_range) : RayHit{};
+    Vec3 mn = Vec3::Zero();
+    const double tm = hit_marker(origin, dir, marker, &mn);
+    const auto pix = static_cast<std::size_t>(v * width + u);
+    std::uint8_t* px = &image.rgb[3 * pix];
+    const double horiz = std::hypot(dir.x(), dir.y());
+    if (tm < config.max_range && (!hit.hit || tm < hit.t)) {
+      // Lambert lit from the camera; never darker than half so the hue stays saturated magenta.
+      const double s = 0.5 + 0.5 * std::abs(mn.dot(dir));
+      px[0] = static_cast<std::uint8_t>(255.0 * s);
+      px[1] = 0;
+      px[2] = static_cast<std::uint8_t>(255.0 * s);
+      image.range[pix] = static_cast<float>(tm * horiz);
+    } else if (hit.hit) {
+      const auto c = material_colour(hit.material);
+      const double s = 0.25 + 0.75 * std::abs(hit.normal.dot(dir));
+      for (int k = 0; k < 3; ++k) px[k] = static_cast<std::uint8_t>(c[static_cast<std::size_t>(k)] * s);
+      image.range[pix] = static_cast<float>(hit.t * horiz);
+    } else {
+      px[0] = px[1] = px[2] = 0;
+      image.range[pix] = std::numeric_limits<float>::infinity();
+    }
+  }
+  int width, height;
+  double f;
+  Vec3 origin, fwd, left;
+};
+
+void size_image(const CameraConfig& config, CameraImage& image) {
+  image.width = config.width;
+  image.height = config.height;
+  image.rgb.resize(static_cast<std::size_t>(config.width * config.height * 3));
+  image.range.resize(static_cast<std::size_t>(config.width * config.height));
+}
+}  // namespace
+
 void render_camera(const Scene& scene, const Pose2& true_pose, double floor_z,
                    const TargetMarker& marker, const CameraConfig& config, CameraImage& image) {
-  const int w = config.width, h = config.height;
-  image.width = w;
-  image.height = h;
-  image.rgb.resize(static_cast<std::size_t>(w * h * 3));
-  image.range.resize(static_cast<std::size_t>(w * h));
-  const double f = 0.5 * w / std::tan(0.5 * config.hfov);  // focal length, pixels
-  const Vec3 origin(true_pose.x, true_pose.y, floor_z + config.mount_height);
-  const Vec3 fwd(std::cos(true_pose.phi), std::sin(true_pose.phi), 0.0);
-  const Vec3 left(-fwd.y(), fwd.x(), 0.0);
-  const Vec3 up(0, 0, 1);
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const double x = (u + 0.5 - 0.5 * w) / f;   // right of the axis
-      const double y = (0.5 * h - (v + 0.5)) / f; // above the axis
-      const Vec3 dir = (fwd - x * left + y * up).normalized();
-      const RayHit hit = scene.valid() ? scene.intersect(origin, dir, 0.0, config.max_range) : RayHit{};
-      Vec3 mn = Vec3::Zero();
-      const double tm = hit_marker(origin, dir, marker, &mn);
-      const auto pix = static_cast<std::size_t>(v * w + u);
-      std::uint8_t* px = &image.rgb[3 * pix];
-      const double horiz = std::hypot(dir.x(), dir.y());
-      if (tm < config.max_range && (!hit.hit || tm < hit.t)) {
-        // Lambert lit from the camera; never darker than half so the hue stays saturated magenta.
-        const double s = 0.5 + 0.5 * std::abs(mn.dot(dir));
-        px[0] = static_cast<std::uint8_t>(255.0 * s);
-        px[1] = 0;
-        px[2] = static_cast<std::uint8_t>(255.0 * s);
-        image.range[pix] = static_cast<float>(tm * horiz);
-      } else if (hit.hit) {
-        const auto c = material_colour(hit.material);
-        const double s = 0.25 + 0.75 * std::abs(hit.normal.dot(dir));
-        for (int k = 0; k < 3; ++k) px[k] = static_cast<std::uint8_t>(c[static_cast<std::size_t>(k)] * s);
-        image.range[pix] = static_cast<float>(hit.t * horiz);
-      } else {
-        px[0] = px[1] = px[2] = 0;
-        image.range[pix] = std::numeric_limits<float>::infinity();
-      }
+  size_image(config, image);
+  const CameraRig rig(true_pose, floor_z, config, config.width, config.height);
+  for (int v = 0; v < config.height; ++v)
+    for (int u = 0; u < config.width; ++u) rig.shade(scene, marker, config, u, v, image);
+}
+
+void render_camera_for_detection(const Scene& scene, const Pose2& true_pose, double floor_z,
+                                 const TargetMarker& marker, const CameraConfig& config, CameraImage& image,
+                                 int range_row) {
+  size_image(config, image);
+  std::fill(image.rgb.begin(), image.rgb.end(), std::uint8_t{0});
+  std::fill(image.range.begin(), image.range.end(), std::numeric_limits<float>::infinity());
+  const CameraRig rig(true_pose, floor_z, config, config.width, config.height);
+  // A ray meets the vertical cylinder only if its horizontal direction passes within the radius of
+  // the axis: column u's rays all share the bearing -atan(x_u), whatever the row. The band of
+  // such columns is widened by one column's angle on each side, so rounding never drops one.
+  const Vec2 to(marker.position.x() - rig.origin.x(), marker.position.y() - rig.origin.y());
+  const double dist = to.norm();
+  const bool inside = dist <= marker.radius * 1.001;
+  const double half = inside ? kPi : std::asin(marker.radius / dist) + config.hfov / config.width;
+  const double bearing = std::atan2(rig.fwd.x() * to.y() - rig.fwd.y() * to.x(), rig.fwd.x() * to.x() + rig.fwd.y() * to.y());
+  const bool in_reach = inside || dist - marker.radius < config.max_range;
+  for (int u = 0; u < config.width; ++u) {
+    const bool band = in_reach && std::abs(angle_diff(-std::atan(rig.column_x(u)), bearing)) <= half;
+    if (band) {
+      for (int v = 0; v < config.height; ++v) rig.shade(scene, marker, config, u, v, image);
+    } else if (range_row >= 0 && range_row < config.height) {
+      rig.shade(scene, marker, config, u, range_row, image);
     }
   }
 }

@@ -241,7 +241,7 @@ StepResult World::step_heading(double relative_heading) {
   return r;
 }
 
-void World::render(CameraImage& image) const {
+TargetMarker World::marker() const {
   const FloorPlan& plan = *task_.plan;
   const double floor_z = plan.grid.options().floor_z;
   TargetMarker m;
@@ -249,11 +249,23 @@ void World::render(CameraImage& image) const {
   m.z_lo = floor_z;
   m.z_hi = floor_z + plan.spec.tx_height;
   m.radius = config_.camera.marker_radius;
-  render_camera(plan.scene, true_pose_, floor_z, m, config_.camera, image);
+  return m;
+}
+
+void World::render(CameraImage& image) const {
+  const FloorPlan& plan = *task_.plan;
+  render_camera(plan.scene, true_pose_, plan.grid.options().floor_z, marker(), config_.camera, image);
 }
 
 std::optional<TargetDetection> World::detect(CameraImage& image) const {
   render(image);
+  return detect_target(image, config_.camera);
+}
+
+std::optional<TargetDetection> World::detect_fast(CameraImage& image) const {
+  const FloorPlan& plan = *task_.plan;
+  render_camera_for_detection(plan.scene, true_pose_, plan.grid.options().floor_z, marker(), config_.camera, image,
+                              config_.camera.height / 2);
   return detect_target(image, config_.camera);
 }
 

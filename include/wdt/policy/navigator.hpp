@@ -47,7 +47,8 @@ class RobotView {
   /// Renders the camera and runs the detector (costly: only navigators that use vision call it).
   std::optional<TargetDetection> look();
   int camera_frames() const { return frames_; }
-  /// The image of the last look() (its per-pixel range tells how far the camera saw).
+  /// The image of the last look(): World::detect_fast draws only the target's columns and the
+  /// middle row (its per-pixel range tells how far the camera saw along each column).
   const CameraImage& last_image() const { return image_; }
 
  private:

@@ -59,6 +59,14 @@ struct TargetMarker {
 void render_camera(const Scene& scene, const Pose2& true_pose, double floor_z,
                    const TargetMarker& marker, const CameraConfig& config, CameraImage& image);
 
+/// The detector's share of render_camera: only the columns whose rays can meet the marker's
+/// cylinder (all their rows) and, if range_row is in the image, that row in full; every other
+/// pixel black with infinite range. detect_target finds in it exactly what it finds in the full
+/// image (no other pixel can be magenta), at a tenth of the rays or less.
+void render_camera_for_detection(const Scene& scene, const Pose2& true_pose, double floor_z,
+                                 const TargetMarker& marker, const CameraConfig& config, CameraImage& image,
+                                 int range_row);
+
 /// A detection of the target in a camera image.
 struct TargetDetection {
   double bearing = 0.0;  ///< rad, relative to the camera heading, CCW (left) positive

@@ -113,9 +113,13 @@ class World {
   void render(CameraImage& image) const;
   /// Renders and detects the target (bearing relative to the true heading).
   std::optional<TargetDetection> detect(CameraImage& image) const;
+  /// The same detection from render_camera_for_detection (the navigators' look): only the
+  /// marker's columns and the middle row (the horizontal one: how far the view reaches) are drawn.
+  std::optional<TargetDetection> detect_fast(CameraImage& image) const;
 
  private:
   StepResult primitive(Action action);
+  TargetMarker marker() const;  ///< the target's magenta cylinder in the world
   void sense();
   void observe_map();
   double euclid_to_target(const Vec2& p) const;
