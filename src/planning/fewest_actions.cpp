@@ -110,6 +110,7 @@ std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const P
   steps.validate("fewest_actions");
   require(options.goal_radius >= 0.0, "", "fewest_actions.goal_radius", "must be >= 0");
   require(options.position_quantum > 0.0, "", "fewest_actions.position_quantum", "must be > 0");
+  require(options.heuristic_weight >= 1.0, "", "fewest_actions.heuristic_weight", "must be >= 1");
   const double r = options.goal_radius;
   const Vec2 p0 = start.position();
   if ((p0 - target).norm() <= r) return FewestActionsResult{0, {}, 1};
@@ -131,9 +132,19 @@ std::optional<FewestActionsResult> fewest_actions(const FloorGrid& grid, const P
   };
   // Lower bound on remaining actions: forwards needed to close the distance (consistent: one
   // action changes it by at most 1).
+  const Grid2D<float>* hint = options.distance_hint;
+  const double weight = options.heuristic_weight;
+  const double hint_slack = hint != nullptr ? hint->spec().cell * std::sqrt(2.0) + r : 0.0;
   auto heuristic = [&](double x, double y) {
-    const double d = std::hypot(x - target.x(), y - target.y()) - r;
-    return d <= 0.0 ? 0 : static_cast<int>(std::ceil(d / steps.forward - 1e-9));
+    double d = std::hypot(x - target.x(), y - target.y()) - r;
+    if (hint != nullptr) {
+      const GridIndex g = hint->spec().cell_of(Vec2(x, y));
+      if (hint->contains(g)) {
+        const double h = static_cast<double>((*hint)(g));
+        if (std::isfinite(h)) d = std::max(d, h / 1.0824 - hint_slack);
+      }
+    }
+    return d <= 0.0 ? 0 : static_cast<int>(std::ceil(weight * d / steps.forward - 1e-9));
   };
 
   std::vector<Node> nodes;

@@ -100,7 +100,12 @@ NavCommand OracleNavigator::act(RobotView& /*view*/) {
   // new plan the same way.
   if (++blocked_ >= 2) {
     blocked_ = 0;
-    if (const auto r = fewest_actions(grid, p, truth_.task().target().position, w.config().steps)) {
+    // The task's geodesic guides a weighted search (the start's plan is the exact one): an exact
+    // re-plan from a far, noisy pose floods every room the detour passes (up to 2 s each).
+    FewestActionsOptions options;
+    if (truth_.geometry()) options.distance_hint = &truth_.geometry()->geodesic;
+    options.heuristic_weight = 1.5;  // near-optimal re-plans at ~1/14 of the CPU (docs/planning.md)
+    if (const auto r = fewest_actions(grid, p, truth_.task().target().position, w.config().steps, options)) {
       follow(r->actions, p, w.config());
       next_ = 0;
       progress_ = 0;

@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "wdt/geometry/grid2d.hpp"
 #include "wdt/planning/actions.hpp"
 #include "wdt/scene/floor_grid.hpp"
 
@@ -22,6 +23,16 @@ struct FewestActionsOptions {
   /// floors at 1/6 of the time (docs/planning.md).
   double position_quantum = 0.05;
   std::size_t max_states = 30'000'000;  ///< safety bound on stored states (about 32 B each)
+  /// Optional path-length estimate to the target per floor cell (m; e.g. TaskGeometry's geodesic,
+  /// octile through cell centres). The heuristic then also takes (hint / 1.0824 - one cell
+  /// diagonal - goal_radius) / forward, which stops the Euclidean flood of every room a detour
+  /// passes (a 1.8 M-state search takes a few thousand). The hint can overestimate where the
+  /// cell path must staircase, so the count may then exceed the optimum by a few actions: for
+  /// re-planning (the oracle), never for the NPL denominator. Not part of the cache key.
+  const Grid2D<float>* distance_hint = nullptr;
+  /// Weighted A*: the heuristic times this (>= 1). Above 1 the count can exceed the optimum (by
+  /// this factor at worst) and the search visits far fewer states; 1 for the NPL denominator.
+  double heuristic_weight = 1.0;
 };
 
 /// A shortest action sequence. Every forward in it satisfies grid.segment_free(from, to) and its
