@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "planning/robot_map.hpp"
 
 namespace wdt {
@@ -76,6 +78,63 @@ TEST(GlobalGoal, MaximisesNewAreaPerCost) {
   EXPECT_NEAR(goal2->target.y(), 1.125, 1e-12);
   EXPECT_NEAR(goal2->path_length, 0.5, 1e-9);
   EXPECT_DOUBLE_EQ(goal2->new_area, 6 * 0.0625);
+}
+
+// A straight corridor (iy 1..3) explored from ix 4 to 20, unknown 4 columns beyond each end: two
+// frontiers of equal size and equal path length from the middle cell (12, 2).
+test::RobotMap two_ended_corridor() {
+  std::vector<std::string> rows(5, std::string(25, '?'));
+  auto set = [&](int ix, int iy, char c) { rows[static_cast<std::size_t>(4 - iy)][static_cast<std::size_t>(ix)] = c; };
+  for (int ix = 0; ix < 25; ++ix) {
+    set(ix, 0, '#');
+    set(ix, 4, '#');
+    for (int iy = 1; iy <= 3; ++iy)
+      if (ix >= 4 && ix <= 20) set(ix, iy, '.');
+  }
+  return test::RobotMap(rows);
+}
+
+TEST(GlobalGoal, TurnCostPrefersTheGoalAhead) {
+  const auto map = two_ended_corridor();
+  const auto cl = frontiers(map.view());
+  ASSERT_EQ(cl.size(), 2u);
+  GlobalGoalOptions turning;
+  turning.turn_cost = 0.25 / deg2rad(10.0);
+  for (const double heading : {0.0, kPi}) {
+    const Pose2 robot{3.125, 0.625, heading};  // centre of cell (12, 2)
+    // Without the turn cost both ends score the same (mirror images).
+    const auto plain = score_global_goals(cl, robot, map.view());
+    ASSERT_EQ(plain.size(), 2u);
+    EXPECT_NEAR(plain[0].score, plain[1].score, 1e-12);
+    // With it, the end behind pays pi rad of turning: the end ahead wins whichever way it faces.
+    const auto scores = score_global_goals(cl, robot, map.view(), turning);
+    const auto goal = choose_global_goal(cl, robot, map.view(), turning);
+    ASSERT_TRUE(goal);
+    EXPECT_EQ(goal->target.x() > robot.x, heading == 0.0) << "heading " << heading;
+    for (const GlobalGoal& g : scores) {
+      const Vec2 to = g.target - robot.position();
+      const double turn = std::abs(angle_diff(std::atan2(to.y(), to.x()), heading));
+      EXPECT_NEAR(g.score, g.new_area / (g.path_length + 1.0 + turning.turn_cost * turn), 1e-12);
+    }
+  }
+}
+
+TEST(GlobalGoal, SeenMaskCountsExploredCellsNotSeenYet) {
+  const auto map = corridor_and_closet(false);
+  const Vec2 door(0.875, 1.125);
+  const double unknown = visible_unknown_area(map.view(), door, 3.2, 72);
+  // Everything seen: only the unexplored cells count, as without a mask.
+  std::vector<std::uint8_t> all(map.spec.size(), 1);
+  EXPECT_DOUBLE_EQ(visible_unknown_area(map.view(), door, 3.2, 72, 0.5, &all), unknown);
+  // Nothing seen: the explored corridor cells in view count too.
+  std::vector<std::uint8_t> none(map.spec.size(), 0);
+  const double unseen = visible_unknown_area(map.view(), door, 3.2, 72, 0.5, &none);
+  EXPECT_GT(unseen, unknown + 1.0);
+  // Seen everywhere but one explored cell in view (cell (3, 2), 0.5 m below the door's middle):
+  // exactly one cell more.
+  std::vector<std::uint8_t> one = all;
+  one[map.spec.linear(GridIndex{3, 2})] = 0;
+  EXPECT_DOUBLE_EQ(visible_unknown_area(map.view(), door, 3.2, 72, 0.5, &one), unknown + 0.0625);
 }
 
 TEST(GlobalGoal, NoneWhenNothingIsReachable) {

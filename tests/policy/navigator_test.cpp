@@ -408,5 +408,44 @@ TEST(Vslam, SeesTheTargetAndGoesThere) {
   EXPECT_LT(w->steps(), 200);
 }
 
+TEST(Vslam, GoesStraightToATargetInView) {
+  // Target 2 of the fixture room, (0.6, 2.4), lies 1.8 m straight ahead of the start (0.6, 0.6)
+  // facing +y: the first frame sees it and the direct approach walks the line, so the noisy
+  // episodes take about the fewest actions (NPL near 1; the looking-around explorer would not).
+  const auto fewest = fewest_actions(room().plan->grid, room().plan->spec.start,
+                                     room().plan->spec.targets[1].position, SimConfig{}.steps);
+  ASSERT_TRUE(fewest);
+  const auto make = [](const GroundTruth&) { return std::make_unique<VslamNavigator>(); };
+  const auto exact = run(make, VslamNavigator::kNeedsMap, 1, noise_free());
+  EXPECT_TRUE(exact->success());
+  EXPECT_EQ(exact->steps(), fewest->count);
+  double npl = 0.0;
+  constexpr int kSeeds = 20;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const auto w = run(make, VslamNavigator::kNeedsMap, 1, SimConfig{}, static_cast<std::uint64_t>(seed));
+    EXPECT_TRUE(w->success()) << "seed " << seed;
+    npl += static_cast<double>(w->steps()) / fewest->count / kSeeds;
+  }
+  EXPECT_LT(npl, 1.25);
+}
+
+TEST(Vslam, LocalizationKeepsTheEstimateNearTheTruth) {
+  // Target 1 is out of view at the start: a look-around, then the approach around the pillar.
+  // With scan matching the estimate ends nearer the truth than dead reckoning leaves it, on
+  // the same noise (paired seeds), on average over the seeds.
+  double err_matched = 0.0, err_dead = 0.0;
+  for (int seed = 1; seed <= 10; ++seed) {
+    for (const bool localize : {true, false}) {
+      VslamOptions o;
+      o.localize = localize;
+      const auto make = [o](const GroundTruth&) { return std::make_unique<VslamNavigator>(o); };
+      const auto w = run(make, VslamNavigator::kNeedsMap, 0, SimConfig{}, static_cast<std::uint64_t>(seed));
+      const double e = std::abs(angle_diff(w->estimated_pose().phi, w->true_pose().phi));
+      (localize ? err_matched : err_dead) += e / 10.0;
+    }
+  }
+  EXPECT_LT(err_matched, err_dead);
+}
+
 }  // namespace
 }  // namespace wdt

@@ -67,6 +67,43 @@ TEST_F(RoomCamera, DetectsTheTargetAtItsBearingAndRange) {
   EXPECT_NEAR(e->bearing, std::atan2(0.9, 2.8) - deg2rad(20.0), deg2rad(1.0));
 }
 
+TEST_F(RoomCamera, DetectionRenderFindsWhatTheFullRenderFinds) {
+  // The navigators' look draws only the marker's columns and the middle row: over poses all over
+  // the room (target in view, at the image's edge, behind the pillar, behind the robot, very
+  // near), its detection equals the full image's bit for bit, and so does the middle row.
+  int seen = 0, compared = 0;
+  CameraImage fast;
+  for (const Vec2& target : {Vec2(3.4, 2.4), Vec2(3.4, 1.5), Vec2(0.6, 2.4)}) {
+    plan->spec.targets[0].position = target;
+    for (double x = 0.45; x < 4.0; x += 0.35) {
+      for (double y = 0.45; y < 2.6; y += 0.35) {
+        for (int k = 0; k < 24; ++k) {
+          plan->spec.start = Pose2{x, y, wrap_angle(k * deg2rad(15.0) + 0.01)};
+          World w(test::noiseless());
+          w.reset(test::make_task(plan, field));
+          const auto full = w.detect(image);
+          const auto quick = w.detect_fast(fast);
+          ++compared;
+          ASSERT_EQ(full.has_value(), quick.has_value()) << x << " " << y << " " << k;
+          if (full) {
+            ++seen;
+            EXPECT_EQ(full->bearing, quick->bearing);
+            EXPECT_EQ(full->range, quick->range);
+            EXPECT_EQ(full->pixels, quick->pixels);
+          }
+          const int row = image.height / 2;
+          for (int u = 0; u < image.width; ++u) {
+            const auto i = static_cast<std::size_t>(row * image.width + u);
+            ASSERT_EQ(image.range[i], fast.range[i]) << "column " << u;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(seen, compared / 8);   // the target was in view often enough to mean something
+  EXPECT_LT(seen, compared);       // and out of view too
+}
+
 TEST_F(RoomCamera, NothingWhenOccludedOrOutOfView) {
   // Straight behind the pillar [1.75, 2.25] x [1.25, 1.75].
   EXPECT_FALSE(detect_from(Pose2{0.6, 1.5, 0.0}, Vec2(3.4, 1.5)).has_value());

@@ -37,6 +37,37 @@ class OpenFloor : public ::testing::Test {
   std::shared_ptr<const TaskGeometry> geometry;
 };
 
+TEST(Localizer, ReplacesTheEstimateUntilReset) {
+  // The scene tests' room (a real scene: the depth fan is cast), start (0.6, 0.6) facing north.
+  auto plan = test::room_plan();
+  auto field = test::make_field(*plan, [](const Vec2& p) { return test::los_channel(p, Vec2(3.4, 2.4)); });
+  SimConfig cfg = test::noiseless();
+  cfg.mapping = true;
+  World w(cfg);
+  w.reset(test::make_task(plan, field));
+  const Pose2 start = w.estimated_pose();
+  int calls = 0;
+  // A localizer that moves the belief 0.1 m along +x on every fan, and checks it is handed the
+  // fan the world just cast.
+  w.set_localizer([&](const Pose2& estimate, const DepthScan& scan) {
+    ++calls;
+    EXPECT_EQ(&scan, &w.depth_scan());
+    EXPECT_EQ(scan.size(), 64u);
+    return Pose2{estimate.x + 0.1, estimate.y, estimate.phi};
+  });
+  w.step(Action::kForward);
+  w.step(Action::kLeft);
+  EXPECT_EQ(calls, 2);
+  EXPECT_NEAR(w.estimated_pose().x, start.x + 0.2, 1e-9);
+  EXPECT_NEAR(w.estimated_pose().y, start.y + 0.25, 1e-9);
+  EXPECT_NEAR(w.true_pose().x, start.x, 1e-9);  // the truth does not move with the belief
+  // A new episode starts without it: dead reckoning again.
+  w.reset(test::make_task(plan, field));
+  w.step(Action::kForward);
+  EXPECT_EQ(calls, 2);
+  EXPECT_NEAR(w.estimated_pose().x, start.x, 1e-9);
+}
+
 TEST_F(OpenFloor, ActuationNoiseStatistics) {
   SimConfig cfg = test::noiseless();
   cfg.actuation = MotionNoise{0.025, 0.015, deg2rad(1.5)};
