@@ -117,15 +117,35 @@ bool VslamNavigator::line_clear(RobotView& view, const Vec2& from, const Vec2& t
   return true;
 }
 
+Action VslamNavigator::escape(RobotView& view, std::optional<double> toward) {
+  escaping_ = true;
+  const double turn = view.config().steps.turn;
+  if (toward && std::abs(*toward) > 0.5 * turn) return *toward > 0.0 ? Action::kLeft : Action::kRight;
+  // Room ahead: the shortest beam within 12 deg of the heading; room to each side: the mean range.
+  const DepthScan& scan = view.depth_scan();
+  double ahead = scan.max_range, left = 0.0, right = 0.0;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (std::abs(scan.angles[i]) <= deg2rad(12.0)) ahead = std::min(ahead, scan.ranges[i]);
+    (scan.angles[i] > 0.0 ? left : right) += scan.ranges[i];
+  }
+  if (ahead >= options_.escape_room && !view.collided()) return Action::kForward;
+  return left >= right ? Action::kLeft : Action::kRight;
+}
+
 std::optional<Action> VslamNavigator::approach(RobotView& view) {
   const Pose2& p = view.estimated_pose();
-  if (view.collided()) goto_.planner().report_collision(p);
+  // A failed forward of the straight walk goes into the planner's overlay (the walker reports
+  // its own).
+  if (view.collided() && walked_straight_) goto_.planner().report_collision(p);
+  walked_straight_ = false;
   // At the estimate without success: it was wrong (the caller looks again).
   if ((*target_ - p.position()).norm() <= goto_.planner().options().goal_tolerance) return std::nullopt;
+  const double err = angle_diff(std::atan2(target_->y() - p.y, target_->x() - p.x), p.phi);
   // Straight at it while the map holds nothing on the line: the camera saw the target, so the
   // line is free at camera height, and the planner's cell path would only add turns.
   if (line_clear(view, p.position(), *target_)) {
-    const double err = angle_diff(std::atan2(target_->y() - p.y, target_->x() - p.x), p.phi);
+    approach_escapes_ = 0;
+    walked_straight_ = true;
     const double turn = view.config().steps.turn;
     // Hysteresis as the local planner: reversing the last turn needs a full turn step of error.
     const double left_band = last_turn_ < 0 ? turn : 0.5 * turn;
@@ -143,7 +163,15 @@ std::optional<Action> VslamNavigator::approach(RobotView& view) {
   }
   last_turn_ = 0;
   if (!goto_.has_goal()) goto_.set_goal(*target_);
-  return goto_.next(view);
+  if (auto a = goto_.next(view)) {
+    approach_escapes_ = 0;
+    return a;
+  }
+  // The planner sees no way (the robot's own cell marked, say): edge toward the target on the
+  // depth fan for a while before giving the estimate up.
+  if (++approach_escapes_ > options_.approach_escapes) return std::nullopt;
+  goto_.set_goal(*target_);
+  return escape(view, err);
 }
 
 bool VslamNavigator::choose_goal(RobotView& view) {
@@ -191,7 +219,9 @@ Action VslamNavigator::explore(RobotView& view) {
     dead_goals_.push_back(*goal_);
     goal_.reset();
   }
-  return rng_.uniform() < 0.5 ? Action::kLeft : Action::kRight;
+  // No goal the planner can walk to (its own cell marked, phantom walls around): move on the
+  // depth fan until the map lets it plan again.
+  return escape(view, std::nullopt);
 }
 
 NavCommand VslamNavigator::act(RobotView& view) {
@@ -237,8 +267,10 @@ NavCommand VslamNavigator::act(RobotView& view) {
     if (auto a = approach(view)) return NavCommand::primitive(*a);
     target_.reset();
   }
-  mode_ = NavMode::kExplore;
-  return NavCommand::primitive(explore(view));
+  escaping_ = false;
+  const Action a = explore(view);
+  mode_ = escaping_ ? NavMode::kEscape : NavMode::kExplore;
+  return NavCommand::primitive(a);
 }
 
 }  // namespace wdt

@@ -26,6 +26,8 @@ struct VslamOptions {
   int look_around_turns = 36;    ///< a look-around: one full turn of 10 deg steps ...
   int look_around_every = 3;     ///< ... with a frame every 3 turns (30 deg; the camera sees 79 deg)
   double line_margin = 0.3;      ///< m before the target where the straight line need not be free
+  int approach_escapes = 40;     ///< escape steps toward a target the planner sees no way to
+  double escape_room = 0.5;      ///< m of depth fan ahead that an escape walks into
   int global_period = 25;        ///< actions between global-goal choices (Active Neural SLAM's)
   double dead_goal_radius = 0.5; ///< m: frontier cells this near a goal that failed are not chosen again
   /// The global goal's cost counts turning toward the goal like walking (1.43 m per rad: one
@@ -60,6 +62,10 @@ class VslamNavigator final : public Navigator {
  private:
   /// One camera frame; a detection replaces the target estimate.
   void sighting(RobotView& view);
+  /// One step on the depth fan alone, where the planner sees no way: turn toward `toward` (rad,
+  /// relative) if given and off by more than half a turn, else forward into room, else turn to
+  /// the roomier side.
+  Action escape(RobotView& view, std::optional<double> toward);
   /// One action toward the target estimate.
   std::optional<Action> approach(RobotView& view);
   /// The straight line from the pose to the estimate (up to line_margin before it) crosses no
@@ -91,6 +97,9 @@ class VslamNavigator final : public Navigator {
   double last_look_phi_ = 0.0;  ///< estimated heading at the last frame, rad
   int spin_left_ = 0;           ///< turns left in the current look-around
   int last_turn_ = 0;           ///< +1 the last direct-approach action was kLeft, -1 kRight, 0 else
+  int approach_escapes_ = 0;    ///< escape steps in a row while approaching
+  bool walked_straight_ = false;  ///< the last approach action was the straight walk's
+  bool escaping_ = false;       ///< the last action came from escape()
 };
 
 }  // namespace wdt
