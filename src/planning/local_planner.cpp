@@ -226,7 +226,9 @@ PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map,
   // rocks the robot left-right around the +-5 deg band.
   const double left_band = last_turn_ < 0 ? steps.turn : 0.5 * steps.turn;
   const double right_band = last_turn_ > 0 ? steps.turn : 0.5 * steps.turn;
-  if (err > left_band || err < -right_band) {
+  const bool straight_is_fine = options_.miss_tolerance > 0.0 && std::abs(err) < 0.5 * kPi &&
+                                (wp - pos).norm() * std::abs(std::sin(err)) <= options_.miss_tolerance;
+  if (!straight_is_fine && (err > left_band || err < -right_band)) {
     out.action = err > 0.0 ? Action::kLeft : Action::kRight;
   } else if (collision_pending_) {
     // The same forward just failed: turn instead, toward the waypoint's side.

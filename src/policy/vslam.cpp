@@ -8,6 +8,7 @@ namespace {
 LocalPlannerOptions walker_options(const VslamOptions& o) {
   LocalPlannerOptions p = navigator_planner_options();
   p.lookahead = o.lookahead;
+  p.miss_tolerance = o.miss_tolerance;
   return p;
 }
 }  // namespace

@@ -89,6 +89,29 @@ TEST(LocalPlanner, TurnsTowardTheWaypointFirst) {
   EXPECT_EQ(d.status, PlannerStatus::kReached);
 }
 
+TEST(LocalPlanner, MissToleranceLeavesSmallHeadingErrorsAlone) {
+  const RobotMap map(std::vector<std::string>(16, std::string(16, '.')));
+  // Waypoint 1 m ahead (+y), heading 8 deg off: the default corrects (left), a 0.15 m miss
+  // tolerance goes straight (1 m x sin 8 deg = 0.14 m), a 0.1 m one corrects again.
+  const Pose2 pose{2.0, 2.0, deg2rad(82.0)};
+  LocalPlanner plain;
+  EXPECT_EQ(plain.next_action(pose, map.view(), Vec2(2.0, 3.0), ActionSteps{}).action, Action::kLeft);
+  LocalPlannerOptions loose;
+  loose.miss_tolerance = 0.15;
+  LocalPlanner tolerant(loose);
+  EXPECT_EQ(tolerant.next_action(pose, map.view(), Vec2(2.0, 3.0), ActionSteps{}).action, Action::kForward);
+  loose.miss_tolerance = 0.1;
+  LocalPlanner tight(loose);
+  EXPECT_EQ(tight.next_action(pose, map.view(), Vec2(2.0, 3.0), ActionSteps{}).action, Action::kLeft);
+  // Behind the robot no tolerance helps: it turns.
+  loose.miss_tolerance = 0.5;
+  LocalPlanner wide(loose);
+  EXPECT_EQ(wide.next_action(Pose2{2.0, 2.0, -deg2rad(90.0)}, map.view(), Vec2(2.0, 3.0), ActionSteps{}).status,
+            PlannerStatus::kAct);
+  EXPECT_NE(wide.next_action(Pose2{2.0, 2.0, -deg2rad(90.0)}, map.view(), Vec2(2.0, 3.0), ActionSteps{}).action,
+            Action::kForward);
+}
+
 TEST(LocalPlanner, BlockedWhenWalledOff) {
   std::vector<std::string> rows(16, std::string(16, '.'));
   for (int k = 9; k <= 13; ++k) rows[2][static_cast<std::size_t>(k)] = rows[6][static_cast<std::size_t>(k)] = '#';

@@ -25,6 +25,10 @@ struct LocalPlannerOptions {
   /// same, the robot's cell is on it and none of its remaining cells has become blocked; 1 re-plans
   /// on every call.
   int replan_every = 1;
+  /// m; > 0: a heading error is left uncorrected while going straight on still passes within
+  /// this of the waypoint (each correction is a whole turn action; heading noise crosses the
+  /// half-turn band every few steps). 0: correct whenever the error exceeds the band.
+  double miss_tolerance = 0.0;
 };
 
 enum class PlannerStatus : std::uint8_t {

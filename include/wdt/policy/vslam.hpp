@@ -39,6 +39,7 @@ struct VslamOptions {
     return g;
   }();
   double lookahead = 2.5;        ///< m, the walkers' line-of-sight waypoint (fewer zig-zag turns)
+  double miss_tolerance = 0.12;  ///< m, LocalPlannerOptions::miss_tolerance of the walkers
   bool localize = true;          ///< correct the odometry by scan matching (ScanMatcher)
   ScanMatcherOptions matcher;
 };
