@@ -30,7 +30,8 @@ namespace {
 void hit_points(const DepthScan& scan, std::vector<Vec2>& out) {
   out.clear();
   for (std::size_t i = 0; i < scan.size(); ++i)
-    if (scan.hit[i] != 0) out.emplace_back(scan.ranges[i] * std::cos(scan.angles[i]), scan.ranges[i] * std::sin(scan.angles[i]));
+    if (scan.hit[i] != 0)
+      out.emplace_back(scan.ranges[i] * std::cos(scan.angles[i]), scan.ranges[i] * std::sin(scan.angles[i]));
 }
 }  // namespace
 
@@ -81,7 +82,8 @@ Pose2 ScanMatcher::correct(const Pose2& estimate, const DepthScan& scan) {
       const double c = std::cos(phi), s = std::sin(phi);
       for (std::size_t i = 0; i < local_.size(); ++i) {
         const Vec2& q = local_[i];
-        const GridIndex g = spec_.cell_of(Vec2(estimate.x + c * q.x() - s * q.y(), estimate.y + s * q.x() + c * q.y()));
+        const GridIndex g =
+            spec_.cell_of(Vec2(estimate.x + c * q.x() - s * q.y(), estimate.y + s * q.x() + c * q.y()));
         base[i] = (g.ix >= r && g.iy >= r && g.ix < spec_.width - r && g.iy < spec_.height - r)
                       ? static_cast<std::int64_t>(spec_.linear(g))
                       : -1;

@@ -8,8 +8,8 @@
 
 namespace wdt {
 
-double visible_unknown_area(const MapView& map, const Vec2& p, double range, int rays, double obstacle_threshold,
-                            const std::vector<std::uint8_t>* seen_by) {
+double visible_unknown_area(const MapView& map, const Vec2& p, double range, int rays,
+                            double obstacle_threshold, const std::vector<std::uint8_t>* seen_by) {
   const GridSpec& s = map.spec;
   // Each ray steps half a cell at a time; a cell crossed by several rays counts once.
   std::vector<std::uint8_t> counted(s.size(), 0);
@@ -63,10 +63,11 @@ std::vector<GlobalGoal> score_global_goals(const std::vector<FrontierCluster>& c
     }
     if (!std::isfinite(g.path_length)) continue;
     g.target = s.center(at);
-    g.new_area =
-        visible_unknown_area(map, g.target, options.view_range, options.view_rays, options.obstacle_threshold, seen);
+    g.new_area = visible_unknown_area(map, g.target, options.view_range, options.view_rays,
+                                      options.obstacle_threshold, seen);
     const Vec2 to = g.target - pose.position();
-    const double turn = to.squaredNorm() > 0.0 ? std::abs(angle_diff(std::atan2(to.y(), to.x()), pose.phi)) : 0.0;
+    const double turn =
+        to.squaredNorm() > 0.0 ? std::abs(angle_diff(std::atan2(to.y(), to.x()), pose.phi)) : 0.0;
     g.score = g.new_area / (g.path_length + options.cost_overhead + options.turn_cost * turn);
   }
   return out;

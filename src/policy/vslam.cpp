@@ -14,7 +14,9 @@ LocalPlannerOptions walker_options(const VslamOptions& o) {
 }  // namespace
 
 VslamNavigator::VslamNavigator(VslamOptions options)
-    : options_(options), matcher_(options.matcher), explore_walker_(walker_options(options)),
+    : options_(options),
+      matcher_(options.matcher),
+      explore_walker_(walker_options(options)),
       goto_(walker_options(options)) {}
 
 void VslamNavigator::reset(const TaskContext& context, RobotView& view) {
@@ -34,7 +36,8 @@ void VslamNavigator::reset(const TaskContext& context, RobotView& view) {
     // The first fan (taken at the known start) anchors the field; every later one is matched.
     matcher_.reset(view.occupancy_map()->spec());
     matcher_.add(view.estimated_pose(), view.depth_scan());
-    view.set_localizer([this](const Pose2& estimate, const DepthScan& scan) { return matcher_.correct(estimate, scan); });
+    view.set_localizer(
+        [this](const Pose2& estimate, const DepthScan& scan) { return matcher_.correct(estimate, scan); });
   }
   // Active Neural SLAM starts with a look around on the spot.
   spin_left_ = options_.look_around_turns;
@@ -53,7 +56,8 @@ void VslamNavigator::mark_viewed(RobotView& view) {
   for (int k = 0; k < options_.view_rays; ++k) {
     const int u = (2 * k + 1) * img.width / (2 * options_.view_rays);
     const double bearing = std::atan((0.5 * img.width - (u + 0.5)) / f);
-    const double r = std::min<double>(options_.view_range, img.range[static_cast<std::size_t>(row * img.width + u)]);
+    const double r =
+        std::min<double>(options_.view_range, img.range[static_cast<std::size_t>(row * img.width + u)]);
     const Vec2 d(std::cos(p.phi + bearing), std::sin(p.phi + bearing));
     for (double t = 0.0; t <= r; t += step) {
       const GridIndex g = s.cell_of(p.position() + t * d);

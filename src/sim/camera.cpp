@@ -53,14 +53,17 @@ namespace {
 /// The camera's rays and the per-pixel shading shared by the full and the detection renders.
 struct CameraRig {
   CameraRig(const Pose2& pose, double floor_z, const CameraConfig& config, int w, int h)
-      : width(w), height(h), f(0.5 * w / std::tan(0.5 * config.hfov)),
-        origin(pose.x, pose.y, floor_z + config.mount_height), fwd(std::cos(pose.phi), std::sin(pose.phi), 0.0),
+      : width(w),
+        height(h),
+        f(0.5 * w / std::tan(0.5 * config.hfov)),
+        origin(pose.x, pose.y, floor_z + config.mount_height),
+        fwd(std::cos(pose.phi), std::sin(pose.phi), 0.0),
         left(-fwd.y(), fwd.x(), 0.0) {}
   /// Horizontal image coordinate of column u (right of the axis), in focal lengths.
   double column_x(int u) const { return (u + 0.5 - 0.5 * width) / f; }
   void shade(const Scene& scene, const TargetMarker& marker, const CameraConfig& config, int u, int v,
              CameraImage& image) const {
-    const double x = column_x(u);                 // right of the axis
+    const double x = column_x(u);                     // right of the axis
     const double y = (0.5 * height - (v + 0.5)) / f;  // above the axis
     const Vec3 dir = (fwd - x * left + y * Vec3(0, 0, 1)).normalized();
     const RayHit hit = scene.valid() ? scene.intersect(origin, dir, 0.0, config.max_range) : RayHit{};
@@ -121,7 +124,8 @@ void render_camera_for_detection(const Scene& scene, const Pose2& true_pose, dou
   const double dist = to.norm();
   const bool inside = dist <= marker.radius * 1.001;
   const double half = inside ? kPi : std::asin(marker.radius / dist) + config.hfov / config.width;
-  const double bearing = std::atan2(rig.fwd.x() * to.y() - rig.fwd.y() * to.x(), rig.fwd.x() * to.x() + rig.fwd.y() * to.y());
+  const double bearing =
+      std::atan2(rig.fwd.x() * to.y() - rig.fwd.y() * to.x(), rig.fwd.x() * to.x() + rig.fwd.y() * to.y());
   const bool in_reach = inside || dist - marker.radius < config.max_range;
   for (int u = 0; u < config.width; ++u) {
     const bool band = in_reach && std::abs(angle_diff(-std::atan(rig.column_x(u)), bearing)) <= half;

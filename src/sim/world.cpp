@@ -264,8 +264,8 @@ std::optional<TargetDetection> World::detect(CameraImage& image) const {
 
 std::optional<TargetDetection> World::detect_fast(CameraImage& image) const {
   const FloorPlan& plan = *task_.plan;
-  render_camera_for_detection(plan.scene, true_pose_, plan.grid.options().floor_z, marker(), config_.camera, image,
-                              config_.camera.height / 2);
+  render_camera_for_detection(plan.scene, true_pose_, plan.grid.options().floor_z, marker(), config_.camera,
+                              image, config_.camera.height / 2);
   return detect_target(image, config_.camera);
 }
 

@@ -29,7 +29,8 @@ DepthScan room_scan(const Pose2& pose) {
     t = std::min(t, dx > 0 ? (6.0 - pose.x) / dx : dx < 0 ? -pose.x / dx : t);
     t = std::min(t, dy > 0 ? (4.0 - pose.y) / dy : dy < 0 ? -pose.y / dy : t);
     double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
-    if (slab(pose.x, dx, 3.5, 4.5, t0, t1) && slab(pose.y, dy, 1.5, 2.5, t0, t1) && t0 > 0.0) t = std::min(t, t0);
+    if (slab(pose.x, dx, 3.5, 4.5, t0, t1) && slab(pose.y, dy, 1.5, 2.5, t0, t1) && t0 > 0.0)
+      t = std::min(t, t0);
     scan.add(rel, std::min(t, scan.max_range), t <= scan.max_range);
   }
   return scan;

@@ -84,7 +84,9 @@ TEST(GlobalGoal, MaximisesNewAreaPerCost) {
 // frontiers of equal size and equal path length from the middle cell (12, 2).
 test::RobotMap two_ended_corridor() {
   std::vector<std::string> rows(5, std::string(25, '?'));
-  auto set = [&](int ix, int iy, char c) { rows[static_cast<std::size_t>(4 - iy)][static_cast<std::size_t>(ix)] = c; };
+  auto set = [&](int ix, int iy, char c) {
+    rows[static_cast<std::size_t>(4 - iy)][static_cast<std::size_t>(ix)] = c;
+  };
   for (int ix = 0; ix < 25; ++ix) {
     set(ix, 0, '#');
     set(ix, 4, '#');

@@ -106,10 +106,12 @@ TEST(LocalPlanner, MissToleranceLeavesSmallHeadingErrorsAlone) {
   // Behind the robot no tolerance helps: it turns.
   loose.miss_tolerance = 0.5;
   LocalPlanner wide(loose);
-  EXPECT_EQ(wide.next_action(Pose2{2.0, 2.0, -deg2rad(90.0)}, map.view(), Vec2(2.0, 3.0), ActionSteps{}).status,
-            PlannerStatus::kAct);
-  EXPECT_NE(wide.next_action(Pose2{2.0, 2.0, -deg2rad(90.0)}, map.view(), Vec2(2.0, 3.0), ActionSteps{}).action,
-            Action::kForward);
+  EXPECT_EQ(
+      wide.next_action(Pose2{2.0, 2.0, -deg2rad(90.0)}, map.view(), Vec2(2.0, 3.0), ActionSteps{}).status,
+      PlannerStatus::kAct);
+  EXPECT_NE(
+      wide.next_action(Pose2{2.0, 2.0, -deg2rad(90.0)}, map.view(), Vec2(2.0, 3.0), ActionSteps{}).action,
+      Action::kForward);
 }
 
 TEST(LocalPlanner, BlockedWhenWalledOff) {

@@ -100,8 +100,8 @@ TEST_F(RoomCamera, DetectionRenderFindsWhatTheFullRenderFinds) {
       }
     }
   }
-  EXPECT_GT(seen, compared / 8);   // the target was in view often enough to mean something
-  EXPECT_LT(seen, compared);       // and out of view too
+  EXPECT_GT(seen, compared / 8);  // the target was in view often enough to mean something
+  EXPECT_LT(seen, compared);      // and out of view too
 }
 
 TEST_F(RoomCamera, NothingWhenOccludedOrOutOfView) {

@@ -18,15 +18,15 @@
 namespace wdt {
 
 struct ScanMatcherOptions {
-  double cell = 0.025;                ///< m, likelihood grid (a shift step is one cell)
-  double sigma = 0.05;                ///< m, splat of a hit point
-  double max_turn = deg2rad(4.5);     ///< rad, heading window +- (per-action noise: ~2.1 deg)
-  double turn_step = deg2rad(0.75);   ///< rad
-  int max_shift_cells = 2;            ///< position window +- cells per axis (0.05 m)
-  int min_hits = 10;                  ///< fewer hit beams: no matching (nothing to hold on to)
-  double min_mean = 0.35;             ///< mean field at the hits of the best pose below this: new
-                                      ///< ground, no correction
-  double min_gain = 0.5;              ///< the best pose must beat the estimate by this (field units)
+  double cell = 0.025;               ///< m, likelihood grid (a shift step is one cell)
+  double sigma = 0.05;               ///< m, splat of a hit point
+  double max_turn = deg2rad(4.5);    ///< rad, heading window +- (per-action noise: ~2.1 deg)
+  double turn_step = deg2rad(0.75);  ///< rad
+  int max_shift_cells = 2;           ///< position window +- cells per axis (0.05 m)
+  int min_hits = 10;                 ///< fewer hit beams: no matching (nothing to hold on to)
+  double min_mean = 0.35;            ///< mean field at the hits of the best pose below this: new
+                                     ///< ground, no correction
+  double min_gain = 0.5;             ///< the best pose must beat the estimate by this (field units)
 };
 
 class ScanMatcher {
@@ -52,9 +52,9 @@ class ScanMatcher {
   std::vector<float> kernel_;  ///< (2 r + 1)^2 splat weights
   int radius_ = 0;             ///< splat radius, cells
   int corrections_ = 0;
-  Pose2 last_;                 ///< the last pose returned by correct()
+  Pose2 last_;  ///< the last pose returned by correct()
   bool have_last_ = false;
-  std::vector<Vec2> local_;    ///< scratch: hit points in the robot frame
+  std::vector<Vec2> local_;  ///< scratch: hit points in the robot frame
 };
 
 }  // namespace wdt

@@ -15,21 +15,21 @@
 namespace wdt {
 
 struct VslamOptions {
-  int look_every = 8;            ///< at most this many actions between frames while exploring ...
-  int look_min_gap = 2;          ///< ... at least this many, and a frame as soon as the camera's
-  double look_unseen = 1.0;      ///< wedge would show this much area (m^2) it has not seen yet
-  double view_range = 8.0;       ///< m: what a frame counts as seen (the target is found this far)
-  int view_rays = 24;            ///< columns of a frame marked seen (and rays of the wedge test)
-  int look_every_approach = 4;   ///< while going to a sighted target ...
-  int look_every_near = 2;       ///< ... and within near_range of it
-  double near_range = 1.5;       ///< m
-  int look_around_turns = 36;    ///< a look-around: one full turn of 10 deg steps ...
-  int look_around_every = 3;     ///< ... with a frame every 3 turns (30 deg; the camera sees 79 deg)
-  double line_margin = 0.3;      ///< m before the target where the straight line need not be free
-  int approach_escapes = 40;     ///< escape steps toward a target the planner sees no way to
-  double escape_room = 0.5;      ///< m of depth fan ahead that an escape walks into
-  int global_period = 25;        ///< actions between global-goal choices (Active Neural SLAM's)
-  double dead_goal_radius = 0.5; ///< m: frontier cells this near a goal that failed are not chosen again
+  int look_every = 8;             ///< at most this many actions between frames while exploring ...
+  int look_min_gap = 2;           ///< ... at least this many, and a frame as soon as the camera's
+  double look_unseen = 1.0;       ///< wedge would show this much area (m^2) it has not seen yet
+  double view_range = 8.0;        ///< m: what a frame counts as seen (the target is found this far)
+  int view_rays = 24;             ///< columns of a frame marked seen (and rays of the wedge test)
+  int look_every_approach = 4;    ///< while going to a sighted target ...
+  int look_every_near = 2;        ///< ... and within near_range of it
+  double near_range = 1.5;        ///< m
+  int look_around_turns = 36;     ///< a look-around: one full turn of 10 deg steps ...
+  int look_around_every = 3;      ///< ... with a frame every 3 turns (30 deg; the camera sees 79 deg)
+  double line_margin = 0.3;       ///< m before the target where the straight line need not be free
+  int approach_escapes = 40;      ///< escape steps toward a target the planner sees no way to
+  double escape_room = 0.5;       ///< m of depth fan ahead that an escape walks into
+  int global_period = 25;         ///< actions between global-goal choices (Active Neural SLAM's)
+  double dead_goal_radius = 0.5;  ///< m: frontier cells this near a goal that failed are not chosen again
   /// The global goal's cost counts turning toward the goal like walking (1.43 m per rad: one
   /// 10 deg turn = one 0.25 m step), so a goal behind the robot pays for turning around.
   GlobalGoalOptions global = [] {
@@ -86,10 +86,10 @@ class VslamNavigator final : public Navigator {
   ScanMatcher matcher_;
   std::vector<std::uint8_t> viewed_;  ///< per map cell: a frame has shown it
   GoalWalker explore_walker_;
-  std::optional<Vec2> goal_;     ///< the global goal (odometry frame)
-  int goal_age_ = 0;             ///< actions since it was chosen
+  std::optional<Vec2> goal_;  ///< the global goal (odometry frame)
+  int goal_age_ = 0;          ///< actions since it was chosen
   int searches_ = 0;
-  std::vector<Vec2> dead_goals_; ///< goals reached or given up on without the frontier going away
+  std::vector<Vec2> dead_goals_;  ///< goals reached or given up on without the frontier going away
   Rng rng_;
   GoalWalker goto_;
   NavMode mode_ = NavMode::kLookAround;
@@ -100,7 +100,7 @@ class VslamNavigator final : public Navigator {
   int last_turn_ = 0;           ///< +1 the last direct-approach action was kLeft, -1 kRight, 0 else
   int approach_escapes_ = 0;    ///< escape steps in a row while approaching
   bool walked_straight_ = false;  ///< the last approach action was the straight walk's
-  bool escaping_ = false;       ///< the last action came from escape()
+  bool escaping_ = false;         ///< the last action came from escape()
 };
 
 }  // namespace wdt
