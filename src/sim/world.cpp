@@ -54,6 +54,7 @@ void World::reset(const Task& task, std::shared_ptr<const TaskGeometry> geometry
   success_ = collided_ = false;
   last_action_ = -1;
   last_heading_ = 0.0;
+  localizer_ = nullptr;
   executor_.reset();
   true_traj_.clear();
   est_traj_.clear();
@@ -89,6 +90,7 @@ void World::observe_map() {
   const FloorPlan& plan = *task_.plan;
   if (!plan.scene.valid()) return;
   cast_depth_scan(plan.scene, true_pose_, plan.grid.options().floor_z, config_.depth, scan_);
+  if (localizer_) est_pose_ = localizer_(est_pose_, scan_);
   map_->insert_scan(est_pose_, scan_, config_.depth.height);
   map_->project_incremental(map_out_);
 }
@@ -189,11 +191,11 @@ StepResult World::primitive(Action action) {
   ++steps_;
   last_action_ = static_cast<int>(action);
   success_ = euclid_to_target(true_pose_.position()) <= config_.success_radius;
+  if (map_) observe_map();  // may correct the estimate (localizer)
   if (record_) {
     true_traj_.push_back(true_pose_);
     est_traj_.push_back(est_pose_);
   }
-  if (map_) observe_map();
   if (observer_) observer_(*this);
   StepResult r;
   r.success = success_;
@@ -239,7 +241,7 @@ StepResult World::step_heading(double relative_heading) {
   return r;
 }
 
-void World::render(CameraImage& image) const {
+TargetMarker World::marker() const {
   const FloorPlan& plan = *task_.plan;
   const double floor_z = plan.grid.options().floor_z;
   TargetMarker m;
@@ -247,11 +249,23 @@ void World::render(CameraImage& image) const {
   m.z_lo = floor_z;
   m.z_hi = floor_z + plan.spec.tx_height;
   m.radius = config_.camera.marker_radius;
-  render_camera(plan.scene, true_pose_, floor_z, m, config_.camera, image);
+  return m;
+}
+
+void World::render(CameraImage& image) const {
+  const FloorPlan& plan = *task_.plan;
+  render_camera(plan.scene, true_pose_, plan.grid.options().floor_z, marker(), config_.camera, image);
 }
 
 std::optional<TargetDetection> World::detect(CameraImage& image) const {
   render(image);
+  return detect_target(image, config_.camera);
+}
+
+std::optional<TargetDetection> World::detect_fast(CameraImage& image) const {
+  const FloorPlan& plan = *task_.plan;
+  render_camera_for_detection(plan.scene, true_pose_, plan.grid.options().floor_z, marker(), config_.camera,
+                              image, config_.camera.height / 2);
   return detect_target(image, config_.camera);
 }
 

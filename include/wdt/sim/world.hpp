@@ -102,15 +102,24 @@ class World {
   void set_map_buffer(float* buffer);
   /// The last depth fan (mapping on).
   const DepthScan& depth_scan() const { return scan_; }
+  /// Localization (the robot's own, e.g. scan matching): called with the odometry estimate and
+  /// the new depth fan after every primitive action (mapping on), before the fan enters the map;
+  /// its result replaces the estimate. None by default (dead reckoning); reset() removes it.
+  using Localizer = std::function<Pose2(const Pose2& estimate, const DepthScan& scan)>;
+  void set_localizer(Localizer localizer) { localizer_ = std::move(localizer); }
 
   // --- camera (on request) ------------------------------------------------------------------
   /// Renders the camera at the true pose (with the target marker) into image.
   void render(CameraImage& image) const;
   /// Renders and detects the target (bearing relative to the true heading).
   std::optional<TargetDetection> detect(CameraImage& image) const;
+  /// The same detection from render_camera_for_detection (the navigators' look): only the
+  /// marker's columns and the middle row (the horizontal one: how far the view reaches) are drawn.
+  std::optional<TargetDetection> detect_fast(CameraImage& image) const;
 
  private:
   StepResult primitive(Action action);
+  TargetMarker marker() const;  ///< the target's magenta cylinder in the world
   void sense();
   void observe_map();
   double euclid_to_target(const Vec2& p) const;
@@ -132,6 +141,7 @@ class World {
   DepthScan scan_;
   DecisionExecutor executor_;
   std::function<void(const World&)> observer_;
+  Localizer localizer_;
 };
 
 }  // namespace wdt
