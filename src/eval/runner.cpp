@@ -121,6 +121,16 @@ MethodSpec resolve_method(const std::string& name_or_path, const std::filesystem
     }
     return m;
   }
+  // A learned method's training seeds live in models_dir/<name>/seed*.wdtm; a folder that holds
+  // them is the method (all its models), else the single file models_dir/<name>.wdtm.
+  if (!is_path) {
+    std::error_code ec;
+    const fs::path seeds = models_dir / name_or_path;
+    if (fs::is_directory(seeds, ec))
+      for (const auto& entry : fs::directory_iterator(seeds, ec))
+        if (entry.is_regular_file() && wildcard_match("seed*.wdtm", entry.path().filename().string()))
+          return resolve_model_set(name_or_path + "=" + (seeds / "seed*.wdtm").string(), request);
+  }
   const fs::path file = is_path ? fs::path(name_or_path) : models_dir / (name_or_path + ".wdtm");
   if (fs::is_directory(file))
     return unavailable(m, Error(file.string(), "", "is a folder, not a model file"));

@@ -251,6 +251,28 @@ TEST(Learned, ModelSetPatternResolvesEveryMatchingFile) {
   fs::remove_all(dir);
 }
 
+// A method's name finds its training seeds: models/<name>/seed*.wdtm when that folder holds any,
+// else the single file models/<name>.wdtm.
+TEST(Learned, MethodNameFindsItsSeedFolderBeforeTheSingleFile) {
+  const fs::path dir = fs::path(WDT_BINARY_DIR) / "models_by_name";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "pirl");
+  fs::create_directories(dir / "nprl");
+  fs::copy_file(kPolicyData / "const_heading.wdtm", dir / "pirl.wdtm");
+  for (const char* f : {"seed2.wdtm", "seed1.wdtm", "notes.wdtm"})
+    fs::copy_file(kPolicyData / "const_heading.wdtm", dir / "pirl" / f);
+  fs::copy_file(kPolicyData / "const_heading.wdtm", dir / "nprl.wdtm");  // its folder holds no seed
+  const MethodSpec pirl = resolve_method("pirl", dir, MethodRequest::kNamed);
+  EXPECT_EQ(pirl.name, "pirl");
+  ASSERT_EQ(pirl.model_files.size(), 2u);
+  EXPECT_EQ(fs::path(pirl.model_files[0]), dir / "pirl" / "seed1.wdtm");
+  EXPECT_EQ(fs::path(pirl.model_files[1]), dir / "pirl" / "seed2.wdtm");
+  const MethodSpec nprl = resolve_method("nprl", dir, MethodRequest::kNamed);
+  EXPECT_TRUE(nprl.models.empty());
+  EXPECT_TRUE(nprl.factory);
+  fs::remove_all(dir);
+}
+
 TEST(Learned, BadPolicyFilesAreRejectedWithTheirReason) {
   try {
     load_learned_policy(kPolicyData / "always_los.wdtm");

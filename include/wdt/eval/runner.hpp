@@ -44,8 +44,9 @@ struct MethodSpec {
 /// user by name (--methods: a model that cannot be loaded is an error).
 enum class MethodRequest { kDefault, kNamed };
 
-/// Resolves a method: oracle, wan, vslam, a learned policy <name> read from models_dir/<name>.wdtm
-/// ("pirl", "nprl", "pirl_no_snr", "pirl_no_ls", or any other file name), or a path ending in
+/// Resolves a method: oracle, wan, vslam, a learned policy <name> ("pirl", "nprl", "pirl_no_snr",
+/// "pirl_no_ls", or any other name) read from its training seeds models_dir/<name>/seed*.wdtm when
+/// that folder holds any (one method, several models), else from models_dir/<name>.wdtm; or a path ending in
 /// .wdtm (a learned policy named by the file's stem), or NAME=PATTERN: the learned policies of every
 /// file matching PATTERN (a path whose file name may hold '*' wildcards, e.g.
 /// models/pirl/seed*.wdtm; sorted by name), one method NAME with several models. kDefault: a missing or invalid model gives a
