@@ -37,9 +37,10 @@ BenchConfig slice_config(std::size_t threads) {
 
 std::string as_csv(const BenchResult& r) {
   std::ostringstream o;
-  o << "method,map,target,seed,success,actions,fewest_actions,collisions\n";
+  o << "method,model,map,target,seed,success,actions,fewest_actions,collisions\n";
   for (const EpisodeRecord& e : r.records)
-    o << e.key.method << "," << e.key.map << "," << e.key.target_id << "," << e.key.seed << "," << e.success << ","
+    o << e.key.method << "," << e.key.model << "," << e.key.map << "," << e.key.target_id << "," << e.key.seed << ","
+      << e.success << ","
       << e.actions << "," << e.fewest_actions << "," << e.collisions << "\n";
   return o.str();
 }
