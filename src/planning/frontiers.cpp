@@ -144,4 +144,21 @@ std::optional<FrontierChoice> choose_frontier(const std::vector<FrontierCluster>
   return std::nullopt;
 }
 
+bool near_frontier(const MapView& map, const Vec2& p) {
+  const GridSpec& s = map.spec;
+  const GridIndex g = s.cell_of(p);
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const GridIndex c{g.ix + dx, g.iy + dy};
+      if (!s.contains(c)) continue;
+      const std::size_t i = s.linear(c);
+      if (!map.is_explored(i) || map.obstacle[i] > 0.5f) continue;
+      const GridIndex n[4] = {{c.ix + 1, c.iy}, {c.ix - 1, c.iy}, {c.ix, c.iy + 1}, {c.ix, c.iy - 1}};
+      for (const GridIndex& k : n)
+        if (s.contains(k) && !map.is_explored(s.linear(k))) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace wdt

@@ -35,33 +35,12 @@ void FrontierExplorer::reset(std::uint64_t seed) {
   searches_ = 0;
 }
 
-namespace {
-// True while some cell within one cell of p is still a frontier cell (explored, free, 4-adjacent
-// to an unexplored cell): the goal is worth walking on to.
-bool still_frontier(const MapView& map, const Vec2& p) {
-  const GridSpec& s = map.spec;
-  const GridIndex g = s.cell_of(p);
-  for (int dy = -1; dy <= 1; ++dy) {
-    for (int dx = -1; dx <= 1; ++dx) {
-      const GridIndex c{g.ix + dx, g.iy + dy};
-      if (!s.contains(c)) continue;
-      const std::size_t i = s.linear(c);
-      if (!map.is_explored(i) || map.obstacle[i] > 0.5f) continue;
-      const GridIndex n[4] = {{c.ix + 1, c.iy}, {c.ix - 1, c.iy}, {c.ix, c.iy + 1}, {c.ix, c.iy - 1}};
-      for (const GridIndex& k : n)
-        if (s.contains(k) && !map.is_explored(s.linear(k))) return true;
-    }
-  }
-  return false;
-}
-}  // namespace
-
 Action FrontierExplorer::next(RobotView& view) {
   for (int attempt = 0; attempt < 2; ++attempt) {
     // Keep walking to the chosen frontier while it is one (re-choosing on a timer made the robot
     // swing between two frontiers of similar score); a random excursion goal is kept until reached.
     if (walker_.has_goal() && walker_.steps_on_goal() >= replan_every_) {
-      if (!excursion_ && !still_frontier(robot_map_view(view), walker_.goal())) walker_.clear();
+      if (!excursion_ && !near_frontier(robot_map_view(view), walker_.goal())) walker_.clear();
       else if (walker_.steps_on_goal() >= 8 * replan_every_) walker_.clear();  // stuck on it
     }
     if (!walker_.has_goal()) {

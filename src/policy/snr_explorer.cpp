@@ -73,27 +73,6 @@ std::optional<Vec2> SnrExplorer::goal() const {
   return walker_.goal();
 }
 
-namespace {
-// True while some cell within one cell of p is still a frontier cell (explored, free, 4-adjacent
-// to an unexplored cell): the goal is worth walking on to.
-bool near_frontier(const MapView& map, const Vec2& p) {
-  const GridSpec& s = map.spec;
-  const GridIndex g = s.cell_of(p);
-  for (int dy = -1; dy <= 1; ++dy) {
-    for (int dx = -1; dx <= 1; ++dx) {
-      const GridIndex c{g.ix + dx, g.iy + dy};
-      if (!s.contains(c)) continue;
-      const std::size_t i = s.linear(c);
-      if (!map.is_explored(i) || map.obstacle[i] > 0.5f) continue;
-      const GridIndex n[4] = {{c.ix + 1, c.iy}, {c.ix - 1, c.iy}, {c.ix, c.iy + 1}, {c.ix, c.iy - 1}};
-      for (const GridIndex& k : n)
-        if (s.contains(k) && !map.is_explored(s.linear(k))) return true;
-    }
-  }
-  return false;
-}
-}  // namespace
-
 std::optional<Vec2> SnrExplorer::choose(RobotView& view, bool guided) {
   const MapView map = robot_map_view(view);
   const GridSpec& s = map.spec;

@@ -18,6 +18,10 @@ struct FrontierCluster {
 /// All frontier clusters of the map, ordered by their first cell in row-major order.
 std::vector<FrontierCluster> frontiers(const MapView& map, double obstacle_threshold = 0.5);
 
+/// True while some cell within one cell of p is still a frontier cell (explored, free, 4-adjacent
+/// to an unexplored cell): an exploration goal there is worth walking on to.
+bool near_frontier(const MapView& map, const Vec2& p);
+
 enum class FrontierMetric : std::uint8_t {
   kPathCost = 0,   ///< Dijkstra distance through explored, non-inflated cells
   kEuclidean = 1,  ///< straight-line distance
