@@ -10,19 +10,14 @@
 #include "wdt/core/error.hpp"
 #include "wdt/core/file_io.hpp"
 
+#include "support/error_of.hpp"
+
 namespace wdt {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string error_of(const auto& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 EpisodeRecord record(int index) {
   EpisodeRecord r;

@@ -12,19 +12,14 @@
 #include "wdt/rf/field_builder.hpp"
 #include "wdt/scene/map_file.hpp"
 
+#include "support/error_of.hpp"
+
 namespace wdt {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string error_of(const auto& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 TEST(GeneratedFloors, ParsesGenEntries) {
   EXPECT_FALSE(parse_generated_floors("P").has_value());
