@@ -29,6 +29,8 @@ PowerBoundTable::PowerBoundTable(const std::function<TeTm(double theta)>& coeffi
   const std::vector<double> d2_te = curvature(te), d2_tm = curvature(tm);
   lo_.resize(n);
   hi_.resize(n);
+  te_hi_.resize(n);
+  tm_hi_.resize(n);
   for (std::size_t j = 0; j < n; ++j) {
     // The two ends of cell j and two samples either side: a cell's curvature seen from around it.
     double m_te = 0.0, m_tm = 0.0;
@@ -43,6 +45,8 @@ PowerBoundTable::PowerBoundTable(const std::function<TeTm(double theta)>& coeffi
     // max(te, tm) lies between the larger of the lower and the larger of the upper bounds.
     lo_[j] = std::max({te_lo, tm_lo, 0.0});
     hi_[j] = std::max(te_hi, tm_hi);
+    te_hi_[j] = te_hi;
+    tm_hi_[j] = tm_hi;
   }
   loss_lo_.resize(n);
   loss_hi_.resize(n);

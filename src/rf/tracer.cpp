@@ -187,6 +187,12 @@ struct Tracer::Impl {
                        SeqKey key, std::vector<Deposit>& out) const;
   bool refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path, bool detected_only,
               std::uint64_t& checks) const;
+  /// Whether a candidate whose reflection points are rpt (image method) can reach the detection
+  /// threshold: its power is at most the polarisation-tracked product of the bound tables' upper
+  /// bounds of |c_TE| and |c_TM| at each interaction's exact incidence (1 for a solid's slab,
+  /// whose thickness the Embree walk finds). False only where path_field() would stop the path
+  /// anyway, so the Embree walk and the exact coefficients of a hopeless candidate are skipped.
+  bool may_be_detected(const Vec3& tx, const Vec3& rx, SeqKey key, int n, const Vec3* rpt) const;
   bool walk_leg(const Vec3& a, const Vec3& b, std::uint32_t end_face, bool from_tx,
                 const std::uint32_t* expected, int n_expected, int max_new, SlabHit* out,
                 int& n_out, std::uint64_t& checks) const;
@@ -819,6 +825,70 @@ double Tracer::Impl::stop_power(const TracedPath& p, bool detected_only) const {
   return detectable_power(len) * (1.0 - 1e-6);
 }
 
+bool Tracer::Impl::may_be_detected(const Vec3& tx, const Vec3& rx, SeqKey key, int n,
+                                   const Vec3* rpt) const {
+  // The field is bounded as E = x1 u1 + x2 u2 on a real orthonormal basis (u1, u2) transverse to
+  // the ray, |x1| <= a1, |x2| <= a2. An interaction decomposes E on its (s, p) as path_field()
+  // does: |E.s| <= a1 |u1.s| + a2 |u2.s| (likewise p), then scales each by the table's bound of
+  // |c_TE| or |c_TM|. Near normal incidence the TE direction is ill-conditioned; there both
+  // components take the larger bound, which holds on any basis.
+  std::array<Vec3, kMaxTraceDepth + 2> pts;  // Tx, reflection points, Rx
+  int n_pts = 0;
+  pts[static_cast<std::size_t>(n_pts++)] = tx;
+  int r = 0;
+  for (int j = 0; j < n; ++j)
+    if (!key.is_transmission(j)) pts[static_cast<std::size_t>(n_pts++)] = rpt[r++];
+  pts[static_cast<std::size_t>(n_pts++)] = rx;
+  double len = 0.0;
+  Vec3 k = pts[1] - pts[0];
+  {
+    const double l = k.norm();
+    if (!(l > 0.0)) return true;  // degenerate: let the walk decide
+    len += l;
+    k /= l;
+  }
+  Vec3 u1 = vertical_polarisation(k), u2 = k.cross(u1);
+  double a1 = 1.0, a2 = 0.0;
+  int leg = 0;
+  for (int j = 0; j < n; ++j) {
+    const std::uint32_t f = key.get(j);
+    const PlanarFace& pf = faces[f];
+    const auto mat = static_cast<std::size_t>(pf.material);
+    const double c = std::min(1.0, std::abs(k.dot(pf.normal)));
+    const bool trans = key.is_transmission(j);
+    double te_hi = 1.0, tm_hi = 1.0;  // a solid's slab: |T| <= 1 (its thickness is not known yet)
+    if (!trans) sbr_loss->reflection[mat].polarisation_hi(c, te_hi, tm_hi);
+    else if (assembly_of(f).kind != AssemblyKind::kSolid) sbr_loss->transmission[mat].polarisation_hi(c, te_hi, tm_hi);
+    Vec3 s = k.cross(pf.normal);
+    const double s2 = s.squaredNorm();
+    if (s2 < 1e-6) {
+      const double m = std::max(te_hi, tm_hi);
+      te_hi = tm_hi = m;
+      s = k.unitOrthogonal();
+    } else {
+      s /= std::sqrt(s2);
+    }
+    const Vec3 p_in = s.cross(k);
+    const double xs = a1 * std::abs(u1.dot(s)) + a2 * std::abs(u2.dot(s));
+    const double xp = a1 * std::abs(u1.dot(p_in)) + a2 * std::abs(u2.dot(p_in));
+    a1 = std::sqrt(te_hi) * xs;
+    a2 = std::sqrt(tm_hi) * xp;
+    u1 = s;
+    u2 = p_in;
+    if (!trans) {  // the next leg
+      ++leg;
+      Vec3 d = pts[static_cast<std::size_t>(leg + 1)] - pts[static_cast<std::size_t>(leg)];
+      const double l = d.norm();
+      if (!(l > 0.0)) return true;
+      len += l;
+      k = d / l;
+      u2 = s.cross(k);  // p_out = s x k_out
+    }
+  }
+  // Margins far above rounding and the tables' verified error: a doubt keeps the candidate.
+  return (a1 * a1 + a2 * a2) * (1.0 + 1e-3) >= detectable_power(len) * (1.0 - 1e-6);
+}
+
 bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path,
                           bool detected_only, std::uint64_t& checks) const {
   const int n = key.size();
@@ -850,6 +920,7 @@ bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath
     target = target + t * (im - target);
     rpt[static_cast<std::size_t>(r - 1)] = target;
   }
+  if (detected_only && !may_be_detected(tx, rx, key, n, rpt.data())) return false;
   path.n_interactions = n;
   path.points[0] = tx;
   path.points[static_cast<std::size_t>(n + 1)] = rx;

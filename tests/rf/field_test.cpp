@@ -105,10 +105,11 @@ TEST(Field, TraceFieldIsTheChannelsOfEveryTracedPath) {
   const auto paths = tracer.trace_grid(f.tx, f.grid.spec(), f.rx_z, mask, pool);
   std::vector<std::vector<TracedPath>> visited(mask.size());
   std::vector<int> visits(mask.size(), 0);
+  TraceCounters all_queries, detected_queries;
   tracer.trace_grid_visit(f.tx, f.grid.spec(), f.rx_z, mask, pool, [&](std::size_t cell, std::span<TracedPath> p) {
     visited[cell].assign(p.begin(), p.end());
     ++visits[cell];
-  });
+  }, nullptr, &all_queries);
   std::size_t n_paths = 0;
   for (std::size_t i = 0; i < mask.size(); ++i) {
     EXPECT_EQ(visits[i], mask[i] != 0 ? 1 : 0);
@@ -141,7 +142,11 @@ TEST(Field, TraceFieldIsTheChannelsOfEveryTracedPath) {
         // Cells run concurrently, each writes only its own entry.
         visits[cell] = static_cast<int>(paths[cell].size() - want.size());
       },
-      nullptr, nullptr, true);
+      nullptr, &detected_queries, true);
+  // detected_only skips the Embree checks of candidates whose coefficient bounds already put them
+  // below the threshold (the same paths come out: above); the SBR is the same.
+  EXPECT_EQ(detected_queries.sbr_rays, all_queries.sbr_rays);
+  EXPECT_LT(detected_queries.check_rays, all_queries.check_rays);
   for (std::size_t i = 0; i < mask.size(); ++i) {
     n_undetected += static_cast<std::size_t>(mask[i] != 0 ? visits[i] : 0);
     n_detected += paths[i].size();

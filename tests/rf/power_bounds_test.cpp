@@ -52,6 +52,13 @@ TEST(PowerBounds, ExactValuesInsideEveryCell) {
         table.loss_bounds(cos_i, loss_lo, loss_hi);
         ASSERT_LE(lo, p) << c.name << " cos " << cos_i;
         ASSERT_GE(hi, p) << c.name << " cos " << cos_i;
+        // Each polarisation's own bound (the refinement's polarisation-aware bound).
+        const TeTm k_exact = c.coefficients(std::acos(std::min(1.0, cos_i)));
+        double te_hi, tm_hi;
+        table.polarisation_hi(cos_i, te_hi, tm_hi);
+        ASSERT_GE(te_hi, std::norm(k_exact.te)) << c.name << " cos " << cos_i;
+        ASSERT_GE(tm_hi, std::norm(k_exact.tm)) << c.name << " cos " << cos_i;
+        ASSERT_LE(std::max(te_hi, tm_hi), hi) << c.name << " cos " << cos_i;
         const double loss = pruning_loss_db(p);
         ASSERT_LE(loss_lo, loss) << c.name << " cos " << cos_i;
         ASSERT_GE(loss_hi, loss) << c.name << " cos " << cos_i;

@@ -37,6 +37,13 @@ class PowerBoundTable {
     lo = lo_[j];
     hi = hi_[j];
   }
+  /// Upper bounds of |te|^2 and of |tm|^2 separately at c (the cell's, as bounds()): a path's
+  /// polarisation-aware power bound before its exact coefficients (tracer refinement).
+  void polarisation_hi(double c, double& te_hi, double& tm_hi) const {
+    const std::size_t j = cell(c);
+    te_hi = te_hi_[j];
+    tm_hi = tm_hi_[j];
+  }
   /// Bounds of pruning_loss_db(max(|te|^2, |tm|^2)) at c: those of the power, widened by
   /// kLossSlackDb past log10's rounding.
   void loss_bounds(double c, double& lo, double& hi) const {
@@ -57,7 +64,7 @@ class PowerBoundTable {
     return static_cast<std::size_t>(j);
   }
   int cells_ = 0;
-  std::vector<double> lo_, hi_, loss_lo_, loss_hi_;
+  std::vector<double> lo_, hi_, te_hi_, tm_hi_, loss_lo_, loss_hi_;
 };
 
 }  // namespace wdt
