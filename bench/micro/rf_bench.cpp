@@ -14,6 +14,7 @@
 #include "scene/embree_access.hpp"
 #include "wdt/core/rng.hpp"
 #include "wdt/core/thread_pool.hpp"
+#include "wdt/rf/coefficient_table.hpp"
 #include "wdt/rf/field_builder.hpp"
 
 namespace {
@@ -99,7 +100,7 @@ BENCHMARK(BM_RawIntersect1);
 // tracer's Embree queries per second (rays_per_s, all threads; rays_per_s_per_thread) and the
 // time per field. Second argument: 0 = defaults (UTD, reflection + diffraction paths), 1 = the
 // former diffraction model (knife edge in the shadow only, no reflection + diffraction), the
-// baseline of the UTD's cost in the same run.
+// baseline of the UTD's cost in the same run. Third: 1 = TracerConfig::tabulated_coefficients.
 void BM_FullField(benchmark::State& state) {
   const BenchScene& b = bench_scene();
   const auto threads = static_cast<std::size_t>(state.range(0));
@@ -109,6 +110,7 @@ void BM_FullField(benchmark::State& state) {
     cfg.diffraction_model = wdt::DiffractionModel::kKnifeEdge;
     cfg.reflection_diffraction = false;
   }
+  cfg.tabulated_coefficients = state.range(2) == 1;
   const wdt::Tracer tracer(b.scene, cfg);
   wdt::TraceCounters counters;
   std::size_t fields = 0;
@@ -144,11 +146,25 @@ void BM_TracerBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_TracerBuild)->Unit(benchmark::kMillisecond);
 
+// One coefficient table of the approximate mode (TracerConfig::tabulated_coefficients), the
+// costliest: the drywall partition's stack R (three layers). Built once per process and material.
+void BM_CoefficientTableBuild(benchmark::State& state) {
+  const wdt::Assembly as = wdt::material_assembly(wdt::Material::kDrywallPartition, 28e9);
+  for (auto _ : state) {
+    const wdt::CoefficientTable t(
+        [&](double theta) { return wdt::stack_reflection(as.layers, theta, 28e9); });
+    benchmark::DoNotOptimize(t.exact_cells());
+  }
+}
+BENCHMARK(BM_CoefficientTableBuild)->Unit(benchmark::kMillisecond);
+
 BENCHMARK(BM_FullField)
-    ->ArgNames({"threads", "knife_edge"})
-    ->Args({1, 0})
-    ->Args({2, 0})
-    ->Args({2, 1})
+    ->ArgNames({"threads", "knife_edge", "tabulated"})
+    ->Args({1, 0, 0})
+    ->Args({1, 0, 1})
+    ->Args({2, 0, 0})
+    ->Args({2, 0, 1})
+    ->Args({2, 1, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);

@@ -4,6 +4,14 @@
 // unchanged: build this tool before and after and diff the outputs
 //   build/release/bench/micro/rf_digest maps/P.yaml maps/A.yaml > after.txt
 // Thread count (WDT_RF_DIGEST_THREADS, default 2) must not matter either.
+//
+// rf_digest --tolerance MAP.yaml...: the approximate mode (TracerConfig::tabulated_coefficients)
+// against the exact one (the default, whose digests above are main's bit for bit), per target,
+// on the detected paths a field keeps: the same set of paths except ones within 1e-4 dB of the
+// detection threshold, every matched path's SNR within 1e-4 dB, delay, AoA and AoD within 1e-9
+// relative. Prints the worst differences per target; exit 1 on any violation.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -43,6 +51,17 @@ void digest_path(Digest& d, const wdt::TracedPath& p) {
   d.add(p.aoa), d.add(p.aod);
 }
 
+/// Order by interaction sequence (kinds and ids identify a path within a cell).
+bool sequence_less(const wdt::TracedPath& a, const wdt::TracedPath& b) {
+  if (a.n_interactions != b.n_interactions) return a.n_interactions < b.n_interactions;
+  for (int i = 0; i < a.n_interactions; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (a.kinds[k] != b.kinds[k]) return a.kinds[k] < b.kinds[k];
+    if (a.ids[k] != b.ids[k]) return a.ids[k] < b.ids[k];
+  }
+  return false;
+}
+
 void digest_field(Digest& d, const wdt::WirelessField& f) {
   for (const wdt::Channel& c : f.channels()) {
     d.add(c.n_paths), d.add(c.link_state), d.add(c.outage), d.add(c.total_snr_db), d.add(c.n_detected);
@@ -55,15 +74,96 @@ void digest_field(Digest& d, const wdt::WirelessField& f) {
   for (const auto a : f.ascent()) d.add(a);
 }
 
+/// The detected paths of every cell (trace_field's view), each cell's sorted by interaction
+/// sequence so that two modes' lists can be merged.
+std::vector<std::vector<wdt::TracedPath>> detected_paths(const wdt::Tracer& tracer, const wdt::Vec3& tx,
+                                                         const wdt::GridSpec& spec, double rx_z,
+                                                         const std::vector<std::uint8_t>& mask,
+                                                         wdt::ThreadPool& pool) {
+  std::vector<std::vector<wdt::TracedPath>> out(spec.size());
+  tracer.trace_grid_visit(
+      tx, spec, rx_z, mask, pool,
+      [&](std::size_t cell, std::span<wdt::TracedPath> p) { out[cell].assign(p.begin(), p.end()); }, nullptr,
+      nullptr, true);
+  for (auto& cell : out) std::sort(cell.begin(), cell.end(), sequence_less);
+  return out;
+}
+
+double relative(double a, double b) {
+  return a == b ? 0.0 : std::abs(a - b) / std::max(std::abs(a), std::abs(b));
+}
+
+constexpr double kSnrTolDb = 1e-4, kGeometryTol = 1e-9;
+
+/// Tolerance mode; returns the number of violations.
+int tolerance(const wdt::FloorPlan& plan, const std::vector<std::uint8_t>& mask, wdt::ThreadPool& pool) {
+  wdt::TracerConfig approx_cfg;
+  approx_cfg.tabulated_coefficients = true;
+  const wdt::Tracer exact(plan.scene, wdt::TracerConfig{}), approx(plan.scene, approx_cfg);
+  const double threshold = exact.config().radio.detection_snr_db;
+  const wdt::GridSpec& spec = plan.grid.spec();
+  int violations = 0;
+  for (std::size_t t = 0; t < plan.spec.targets.size(); ++t) {
+    const wdt::Vec3 tx = wdt::tx_position(plan, plan.spec.targets[t].position);
+    const auto a = detected_paths(exact, tx, spec, wdt::rx_height_z(plan), mask, pool);
+    const auto b = detected_paths(approx, tx, spec, wdt::rx_height_z(plan), mask, pool);
+    std::size_t matched = 0, near_threshold = 0, bad = 0;
+    double worst_db = 0.0, worst_geometry = 0.0;
+    auto unmatched = [&](const wdt::TracedPath& p) {
+      if (std::abs(p.snr_db - threshold) <= kSnrTolDb) ++near_threshold;
+      else ++bad;
+    };
+    for (std::size_t c = 0; c < a.size(); ++c) {
+      std::size_t i = 0, j = 0;
+      while (i < a[c].size() || j < b[c].size()) {
+        if (j == b[c].size() || (i < a[c].size() && sequence_less(a[c][i], b[c][j]))) {
+          unmatched(a[c][i++]);
+        } else if (i == a[c].size() || sequence_less(b[c][j], a[c][i])) {
+          unmatched(b[c][j++]);
+        } else {
+          const wdt::TracedPath &p = a[c][i++], &q = b[c][j++];
+          ++matched;
+          const double db = std::abs(p.snr_db - q.snr_db);
+          const double geo =
+              std::max({relative(p.delay_s, q.delay_s), relative(p.aoa, q.aoa), relative(p.aod, q.aod)});
+          worst_db = std::max(worst_db, db);
+          worst_geometry = std::max(worst_geometry, geo);
+          if (!(db <= kSnrTolDb) || !(geo <= kGeometryTol)) ++bad;
+        }
+      }
+    }
+    std::printf("%s target %zu: %zu paths matched, worst |dSNR| %.3g dB, worst relative delay/angle %.3g, "
+                "%zu unmatched within %.0e dB of the threshold, %zu violations\n",
+                plan.spec.name.c_str(), t, matched, worst_db, worst_geometry, near_threshold, kSnrTolDb, bad);
+    std::fflush(stdout);
+    violations += static_cast<int>(bad);
+  }
+  return violations;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: rf_digest MAP.yaml...\n");
+  const bool tolerance_mode = argc >= 2 && std::strcmp(argv[1], "--tolerance") == 0;
+  if (argc < (tolerance_mode ? 3 : 2)) {
+    std::fprintf(stderr, "usage: rf_digest [--tolerance] MAP.yaml...\n");
     return 2;
   }
   const char* env = std::getenv("WDT_RF_DIGEST_THREADS");
   wdt::ThreadPool pool(env != nullptr ? static_cast<std::size_t>(std::atoi(env)) : 2);
+  if (tolerance_mode) {
+    int violations = 0;
+    for (int a = 2; a < argc; ++a) {
+      const wdt::FloorPlan plan = wdt::load_floor_plan(argv[a], wdt::LoadOptions{false});
+      const wdt::GridSpec& spec = plan.grid.spec();
+      std::vector<std::uint8_t> mask(spec.size(), 0);
+      for (std::size_t i = 0; i < mask.size(); ++i)
+        mask[i] = plan.grid.cells().data()[i] == wdt::CellState::kFree ? 1 : 0;
+      violations += tolerance(plan, mask, pool);
+    }
+    std::printf("%s: %d violations\n", violations == 0 ? "within tolerance" : "OUT OF TOLERANCE", violations);
+    return violations == 0 ? 0 : 1;
+  }
   for (int a = 1; a < argc; ++a) {
     const wdt::FloorPlan plan = wdt::load_floor_plan(argv[a], wdt::LoadOptions{false});
     const wdt::Tracer tracer(plan.scene, wdt::TracerConfig{});

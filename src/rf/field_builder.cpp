@@ -268,6 +268,8 @@ std::uint64_t field_cache_key(const Scene& scene, const FloorGrid& grid, const V
                                std::int64_t{c.diffraction ? static_cast<int>(c.diffraction_model) : 0},
                                std::int64_t{c.diffraction && c.reflection_diffraction ? 1 : 0}})
     h = hash64(&v, sizeof v, h);
+  // Only when on, so that the exact mode's keys (every cached field so far) stay valid.
+  if (c.tabulated_coefficients) h = hash64(std::string_view("tabulated-coefficients"), h);
   // The electromagnetic build of every material at this frequency: editing the P.2040 table or an
   // assembly retires the cached fields without a version bump.
   h = hash_assemblies(assembly_table(r.frequency_hz), h);

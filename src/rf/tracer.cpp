@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <numeric>
 #include <string>
 #include <tuple>
@@ -14,6 +16,7 @@
 #include "wdt/core/error.hpp"
 #include "wdt/core/progress.hpp"
 #include "wdt/core/thread_pool.hpp"
+#include "wdt/rf/coefficient_table.hpp"
 #include "wdt/rf/diffraction.hpp"
 #include "wdt/rf/materials.hpp"
 #include "wdt/rf/power_bounds.hpp"
@@ -179,6 +182,16 @@ struct Tracer::Impl {
     std::array<PowerBoundTable, kMaterialCount> reflection, transmission;
   };
   std::unique_ptr<SbrLoss> sbr_loss;
+  /// tabulated_coefficients: per material, the reflection and (assemblies) transmission tables
+  /// path_field() reads; null in the exact mode.
+  struct Tables {
+    std::array<std::shared_ptr<const CoefficientTable>, kMaterialCount> reflection, transmission;
+  };
+  std::unique_ptr<Tables> tables;
+  void build_tables();
+  /// The coefficients of interaction i of p at cosine of incidence c: tabulated, or exact at
+  /// theta = acos(c) (incidence_angle()'s, bit for bit).
+  TeTm interaction_coefficients(const TracedPath& p, std::size_t i, double c) const;
 
   void shoot(const Vec3& tx, const GridSpec& grid, double rx_z, const std::vector<std::uint8_t>& mask,
              int ray_begin, int ray_end, std::vector<Deposit>& out, std::uint64_t& rays) const;
@@ -222,6 +235,9 @@ struct Tracer::Impl {
   double detectable_power(double length) const {
     return std::pow(10.0, (config.radio.detection_snr_db - snr_db(length, 0.0)) / 10.0);
   }
+  /// detectable_power(1 m): detectable_power(l) is this times l^2 (free space) up to rounding, for
+  /// decisions with margins far above it (may_be_detected()).
+  double detectable_power_1m = 0.0;
   bool hits_face_at(const Vec3& from, const Vec3& p, std::uint32_t face, std::uint64_t& checks) const;
   bool diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_id, TracedPath& path,
                 std::uint64_t& checks) const;
@@ -435,6 +451,7 @@ Tracer::Tracer(const Scene& scene, const TracerConfig& config) : impl_(std::make
   impl_->config = config;
   impl_->snr_base_db = config.radio.tx_power_dbm + config.radio.array_gain_db;
   impl_->noise_dbm = config.radio.noise_dbm();
+  impl_->detectable_power_1m = impl_->detectable_power(1.0);
   for (int m = 0; m < kMaterialCount; ++m) {
     const auto mat = static_cast<Material>(m);
     impl_->eta[static_cast<std::size_t>(m)] = relative_permittivity(mat, config.radio.frequency_hz);
@@ -444,6 +461,7 @@ Tracer::Tracer(const Scene& scene, const TracerConfig& config) : impl_(std::make
   if (impl_->faces.size() >= kMaxFaces) throw Error("tracer: more than 2^20 planar faces");
   impl_->build_edge_models();
   impl_->sbr_loss = std::make_unique<Impl::SbrLoss>(*impl_);
+  if (config.tabulated_coefficients) impl_->build_tables();
   // Floor and ceiling slabs are not penetrated: nothing is traced on their far side. A shell's
   // faces are thin skins of a hollow box (a cabinet's top included): all penetrable.
   impl_->transmissible.resize(impl_->faces.size());
@@ -595,9 +613,9 @@ void resolve(const Tracer::Impl& im, LazyLoss& l) {
   l.lo = l.hi = l.known;
 }
 
-/// The branch's bound with one more term of loss in [lo, hi] (lo == hi: exact).
-LazyLoss with_term(const LazyLoss& l, const LossTerm& t, double lo, double hi) {
-  LazyLoss c = l;
+/// Adds to a branch's bound one more term of loss in [lo, hi] (lo == hi: exact), in place (a
+/// child starts as a copy of its parent on the SBR stack: no further copies).
+void add_term(LazyLoss& c, const LossTerm& t, double lo, double hi) {
   c.terms[static_cast<std::size_t>(c.n_terms++)] = t;
   if (t.exact >= 0.0 && c.n_known + 1 == c.n_terms) {
     c.known = c.known + t.exact;
@@ -608,7 +626,6 @@ LazyLoss with_term(const LazyLoss& l, const LossTerm& t, double lo, double hi) {
     c.lo = c.lo + lo;
     c.hi = c.hi + hi;
   }
-  return c;
 }
 
 /// Whether snr_with_fsl(fsl, the branch's exact loss) >= threshold. snr_with_fsl() is monotone
@@ -675,15 +692,16 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
         // A shell's skin, entered or left: one transmission, going on from the hit point.
         term.transmission = true;
         table_term(sbr_loss->transmission[mat], cos_i, lo, hi);
-        RayNode c = nd;
-        c.loss = with_term(nd.loss, term, lo, hi);
+        RayNode& c = stack.emplace_back(nd);
+        add_term(c.loss, term, lo, hi);
         if (snr_at_least(*this, c.loss, fsl_trav, keep)) {
           c.o = p;
           c.travelled = trav;
           c.key.set(nd.n, f, true);
           ++c.n;
           ++c.n_trans;
-          stack.push_back(c);
+        } else {
+          stack.pop_back();
         }
       } else if (!shell && nd.n_trans < max_t && transmissible[f] != 0 && nd.d.dot(pf.normal) < -1e-3) {
         // Solid or panel: enter here, leave through the parallel opposite face.
@@ -698,15 +716,16 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
           } else {
             table_term(sbr_loss->transmission[mat], cos_i, lo, hi);
           }
-          RayNode c = nd;
-          c.loss = with_term(nd.loss, term, lo, hi);
+          RayNode& c = stack.emplace_back(nd);
+          add_term(c.loss, term, lo, hi);
           if (snr_at_least(*this, c.loss, fsl_db(std::max(trav + x.t, 1e-3)), keep)) {
             c.o = p + x.t * nd.d;
             c.travelled = trav + x.t;
             c.key.set(nd.n, f, true);
             ++c.n;
             ++c.n_trans;
-            stack.push_back(c);
+          } else {
+            stack.pop_back();
           }
         }
       }
@@ -715,8 +734,8 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
         r.transmission = false;
         r.exact = -1.0;
         table_term(sbr_loss->reflection[mat], cos_i, lo, hi);
-        RayNode c = nd;
-        c.loss = with_term(nd.loss, r, lo, hi);
+        RayNode& c = stack.emplace_back(nd);
+        add_term(c.loss, r, lo, hi);
         if (snr_at_least(*this, c.loss, fsl_trav, keep)) {
           c.o = p;
           c.d = nd.d - 2.0 * nd.d.dot(pf.normal) * pf.normal;
@@ -724,7 +743,8 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
           c.key.set(nd.n, f, false);
           ++c.n;
           ++c.n_refl;
-          stack.push_back(c);
+        } else {
+          stack.pop_back();
         }
       }
     }
@@ -798,19 +818,62 @@ bool Tracer::Impl::walk_leg(const Vec3& a, const Vec3& b, std::uint32_t end_face
   }
 }
 
+void Tracer::Impl::build_tables() {
+  // Tables depend on the material and the frequency only: built once per process and shared by
+  // every tracer (a field's tracer is built per trace_field(scene, ...) call).
+  static std::mutex mutex;
+  static std::map<std::pair<int, double>, std::shared_ptr<const CoefficientTable>> cache;
+  const double f = config.radio.frequency_hz;
+  tables = std::make_unique<Tables>();
+  std::array<bool, kMaterialCount> used{};
+  for (const PlanarFace& pf : faces) used[static_cast<std::size_t>(pf.material)] = true;
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (int m = 0; m < kMaterialCount; ++m) {
+    if (!used[static_cast<std::size_t>(m)]) continue;
+    const Assembly as = assembly[static_cast<std::size_t>(m)];
+    const Complex e = eta[static_cast<std::size_t>(m)];
+    auto get = [&](int slot, std::function<TeTm(double)> fn) {
+      auto& t = cache[{2 * m + slot, f}];
+      if (!t) t = std::make_shared<const CoefficientTable>(std::move(fn));
+      return t;
+    };
+    if (as.kind == AssemblyKind::kSolid) {
+      tables->reflection[static_cast<std::size_t>(m)] =
+          get(0, [e](double theta) { return fresnel_coefficients(e, theta); });
+    } else {
+      tables->reflection[static_cast<std::size_t>(m)] =
+          get(0, [as, f](double theta) { return stack_reflection(as.layers, theta, f); });
+      tables->transmission[static_cast<std::size_t>(m)] =
+          get(1, [as, f](double theta) { return stack_coefficients(as.layers, theta, f).t; });
+    }
+  }
+}
+
+TeTm Tracer::Impl::interaction_coefficients(const TracedPath& p, std::size_t i, double c) const {
+  const std::uint32_t f = p.ids[i];
+  const bool trans = p.kinds[i] == Interaction::kTransmission;
+  if (tables != nullptr) {
+    const auto mat = static_cast<std::size_t>(faces[f].material);
+    if (!trans) return tables->reflection[mat]->at(c);
+    if (assembly_of(f).kind != AssemblyKind::kSolid) return tables->transmission[mat]->at(c);
+  }
+  const double theta = std::acos(c);
+  return trans ? transmission(f, theta, p.thickness[i]) : reflection(f, theta);
+}
+
 /// Field after the path's interactions, tracked from the Tx's vertical dipole (|E_in| = 1).
 Vec3c Tracer::Impl::path_field(const TracedPath& p, double stop_below) const {
   Vec3 k = (p.points[1] - p.points[0]).normalized();
   Vec3c e = vertical_polarisation(k).cast<Complex>();
   for (int i = 0; i < p.n_interactions; ++i) {
     const auto ii = static_cast<std::size_t>(i);
-    const std::uint32_t f = p.ids[ii];
-    const Vec3& n = faces[f].normal;
-    const double theta = incidence_angle(k, n);
+    const Vec3& n = faces[p.ids[ii]].normal;
+    const double c = std::min(1.0, std::abs(k.dot(n)));  // incidence_angle(k, n) = acos(c)
+    const TeTm coefficients = interaction_coefficients(p, ii, c);
     if (p.kinds[ii] == Interaction::kTransmission)
-      e = transmit_field(e, k, n, transmission(f, theta, p.thickness[ii]));
+      e = transmit_field(e, k, n, coefficients);
     else
-      e = reflect_field(e, k, n, reflection(f, theta));
+      e = reflect_field(e, k, n, coefficients);
     if (stop_below > 0.0 && e.squaredNorm() < stop_below) return Vec3c::Zero();
     k = (p.points[ii + 2] - p.points[ii + 1]).normalized();
   }
@@ -886,7 +949,7 @@ bool Tracer::Impl::may_be_detected(const Vec3& tx, const Vec3& rx, SeqKey key, i
     }
   }
   // Margins far above rounding and the tables' verified error: a doubt keeps the candidate.
-  return (a1 * a1 + a2 * a2) * (1.0 + 1e-3) >= detectable_power(len) * (1.0 - 1e-6);
+  return (a1 * a1 + a2 * a2) * (1.0 + 1e-3) >= detectable_power_1m * len * len * (1.0 - 1e-6);
 }
 
 bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath& path,

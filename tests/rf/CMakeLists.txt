@@ -7,3 +7,4 @@ wdt_add_test(rf_map_targets_test SOURCES map_targets_test.cpp DEPS wdt::rf LABEL
 wdt_add_test(rf_stack_test SOURCES stack_test.cpp DEPS wdt::rf LABEL unit)
 wdt_add_test(rf_layers_tracer_test SOURCES layers_tracer_test.cpp DEPS wdt::rf LABEL unit)
 wdt_add_test(rf_power_bounds_test SOURCES power_bounds_test.cpp DEPS wdt::rf LABEL unit)
+wdt_add_test(rf_coefficient_table_test SOURCES coefficient_table_test.cpp DEPS wdt::rf LABEL unit)

@@ -183,6 +183,9 @@ TEST(Field, CacheRoundTripAndRejection) {
   other = cfg;
   other.radio.array_gain_db = 19.0;
   EXPECT_NE(field_cache_key(f.scene, f.grid, f.tx, f.rx_z, other), key);
+  other = cfg;
+  other.tabulated_coefficients = true;  // the approximate mode's fields are other fields
+  EXPECT_NE(field_cache_key(f.scene, f.grid, f.tx, f.rx_z, other), key);
   test::RoomsSpec rs;
   rs.furniture = false;
   const Scene other_scene(test::make_rooms(rs));

@@ -60,6 +60,13 @@ struct TracerConfig {
   /// Reception-sphere radius = reception_factor * (mean ray spacing, rad) * unfolded distance.
   /// Generous on purpose: false candidates are rejected by the exact refinement.
   double reception_factor = 1.0;
+  /// Approximate mode (docs/physics.md, "Speed"): exact paths take their reflection and
+  /// assembly-transmission coefficients from per-material tables over the cosine of incidence
+  /// (CoefficientTable: each polarisation within 1e-7 relative, exact where a table cell cannot
+  /// meet that) instead of the Fresnel / layer-stack formulas; a solid slab's transmission stays
+  /// exact. Paths, delays and angles are the exact mode's; powers agree within 1e-4 dB
+  /// (rf_digest --tolerance). Off by default: the exact mode is the reference (and the tests').
+  bool tabulated_coefficients = false;
   /// Throws Error naming the field if a value is out of range.
   void validate() const;
 };
