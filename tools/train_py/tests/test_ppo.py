@@ -7,6 +7,7 @@ import pytest
 import torch
 
 from wdt_train.policy import HEADING_BINS, OBS_GROUPS, GruActorCritic, heading_of_bin, obs_to_torch
+from wdt_train.gru_sequence import gru_sequence
 from wdt_train.ppo import Actor, PpoConfig, Rollout, gae, ppo_update
 
 
@@ -142,3 +143,44 @@ def test_ppo_update_raises_the_probability_of_advantaged_actions():
 def test_obs_groups_order_is_the_contract():
     assert list(OBS_GROUPS) == ["wireless", "mask", "total_snr", "pose", "prev", "local_map"]
     assert list(OBS_GROUPS.values()) == [15, 5, 1, 3, 2, 2 * 32 * 32]
+
+
+def _gru_cell_loop(cell, x, h0, starts):
+    """The reference recurrence: nn.GRUCell step by step, the state zeroed where starts[t] = 1."""
+    h, outs = h0, []
+    for t in range(x.shape[0]):
+        h = cell(x[t], h * (1.0 - starts[t]).unsqueeze(-1))
+        outs.append(h)
+    return torch.stack(outs)
+
+
+def test_gru_sequence_equals_the_gru_cell_loop_values_and_gradients():
+    # The fused recurrence of the update (one autograd node, hand-written backward) against the
+    # GRUCell loop it replaces, with resets at the first step, mid-chunk and the last step.
+    torch.manual_seed(4)
+    cell = torch.nn.GRUCell(6, 5).double()
+    x = torch.randn(7, 3, 6, dtype=torch.double, requires_grad=True)
+    h0 = torch.randn(3, 5, dtype=torch.double, requires_grad=True)
+    starts = torch.zeros(7, 3, dtype=torch.double)
+    starts[0, 1] = starts[3, 0] = starts[3, 2] = starts[6, 1] = 1.0
+    ref = _gru_cell_loop(cell, x, h0, starts)
+    got = gru_sequence(cell, x, h0, starts)
+    torch.testing.assert_close(got, ref, rtol=0, atol=1e-12)
+    w = torch.randn_like(ref)  # a loss that weighs every step and unit differently
+    params = [x, h0, *cell.parameters()]
+    g_ref = torch.autograd.grad((ref * w).sum(), params)
+    g_got = torch.autograd.grad((got * w).sum(), params)
+    for name, a, b in zip(["x", "h0", "w_ih", "w_hh", "b_ih", "b_hh"], g_got, g_ref):
+        torch.testing.assert_close(a, b, rtol=0, atol=1e-12, msg=f"gradient of {name}")
+    # ... and the numerical Jacobian (finite differences) of every input.
+    assert torch.autograd.gradcheck(lambda x, h, *p: gru_sequence(cell, x, h, starts), (x, h0))
+
+
+def test_gru_sequence_float32_matches_the_loop_to_rounding():
+    torch.manual_seed(5)
+    cell = torch.nn.GRUCell(64, 64)
+    x = torch.randn(32, 8, 64)
+    starts = (torch.rand(32, 8) < 0.1).float()
+    h0 = torch.randn(8, 64)
+    torch.testing.assert_close(gru_sequence(cell, x, h0, starts), _gru_cell_loop(cell, x, h0, starts),
+                               rtol=0, atol=1e-5)

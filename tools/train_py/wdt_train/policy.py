@@ -28,6 +28,7 @@ import torch
 from torch import nn
 
 from wdt_train import contract, wdtm
+from wdt_train.gru_sequence import gru_sequence
 from wdt_train.contract import LOCAL_MAP, OBS_GROUPS, OBS_LAYOUT, OBS_SHAPES, REQUIRED_GROUPS
 
 #: Relative heading bins: bin k -> contract.heading_of_bin(k, K) relative to the estimated heading
@@ -168,14 +169,7 @@ class GruActorCritic(nn.Module):
         """Truncated BPTT over a chunk: obs groups [T, B, size], h0 [B, H], starts [T, B] (1 where
         an episode starts at t: the hidden state is zeroed before step t). Returns logits [T, B, K],
         values [T, B]."""
-        x = self.encode(obs)
-        h = h0
-        outs = []
-        for t in range(x.shape[0]):
-            h = h * (1.0 - starts[t]).unsqueeze(-1)
-            h = self.gru(x[t], h)
-            outs.append(h)
-        hs = torch.stack(outs)
+        hs = gru_sequence(self.gru, self.encode(obs), h0, starts)
         return self.actor(hs), self.critic(hs).squeeze(-1)
 
     def wdtm_graph(self, inputs=None, normalisation=None) -> wdtm.WdtmGraph:
