@@ -106,3 +106,31 @@ def test_multitask_resume_at_a_stage_boundary_equals_an_uninterrupted_run(tmp_pa
     b.regime = "curriculum"
     with pytest.raises(ValueError, match="config.regime"):
         train(b, resume=True, log=lambda m: None)
+
+
+def test_overlap_update_is_one_update_stale_reproducible_and_resumes(tmp_path, cache):
+    """--overlap-update: the update of chunk k runs on a thread while chunk k+1 is collected with
+    the weights before it. The threads meet at fixed points, so two runs (and a resumed one) are
+    equal; against the in-line run the first chunk is the same (both act with the initial
+    weights), the second is not (in line it is collected after the first update)."""
+    from wdt_train.train import paths_for, train
+
+    kw = dict(tasks="A1,A2", regime="multitask", updates=4, stage_updates=2, max_updates_total=0)
+    a = _cfg(tmp_path / "a", cache, overlap_update=True, **kw)
+    train(a, log=lambda m: None)
+    b = _cfg(tmp_path / "b", cache, overlap_update=True, stop_after_tasks=1, **kw)
+    train(b, log=lambda m: None)
+    b.stop_after_tasks = 0
+    train(b, resume=True, log=lambda m: None)
+    c = _cfg(tmp_path / "c", cache, **kw)
+    train(c, log=lambda m: None)
+    ra, rb, rc = (list(csv.DictReader(open(paths_for(x.out)["updates"]))) for x in (a, b, c))
+    keys = ("update", "task", "decisions", "mean_reward", "policy_loss", "value_loss", "entropy")
+    assert [r["update"] for r in ra] == ["1", "2", "3", "4"]
+    assert [[r[k] for k in keys] for r in ra] == [[r[k] for k in keys] for r in rb]
+    wa = torch.load(paths_for(a.out)["ckpt"], weights_only=False)["net"]
+    wb = torch.load(paths_for(b.out)["ckpt"], weights_only=False)["net"]
+    for k in wa:
+        assert torch.equal(wa[k], wb[k]), k
+    assert ra[0]["mean_reward"] == rc[0]["mean_reward"]
+    assert ra[1]["mean_reward"] != rc[1]["mean_reward"]

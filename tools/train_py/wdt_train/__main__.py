@@ -58,6 +58,9 @@ def main(argv=None) -> int:
     t.add_argument("--max-minutes", type=float, default=0.0,
                    help="wall-time cap of this run in minutes (0: none); the run stays resumable")
     t.add_argument("--no-map", action="store_true", help="the pre-map contract: no local_map input, no CNN")
+    t.add_argument("--overlap-update", action="store_true",
+                   help="run each PPO update on a background thread while the next rollout is collected "
+                        "(one update of policy lag; changes the algorithm, off by default)")
     d = PpoConfig()
     for k, v in asdict(d).items():
         t.add_argument(f"--{k.replace('_', '-')}", type=type(v), default=v, help=f"PPO {k} (default {v})")
@@ -125,10 +128,12 @@ def main(argv=None) -> int:
                           mlp=list(a.mlp), hidden=a.hidden, activation=a.activation, device=a.device,
                           field_cache=a.field_cache, ppo=ppo, max_updates_total=a.max_updates,
                           horizon=a.horizon, regime=a.regime, updates=a.updates, stage_updates=a.stage_updates,
-                          max_minutes=a.max_minutes, use_map=not a.no_map)
+                          max_minutes=a.max_minutes, use_map=not a.no_map, overlap_update=a.overlap_update)
         if a.ray:
             if a.resume:
                 raise ValueError("--resume: not with --ray")
+            if a.overlap_update:
+                raise ValueError("--overlap-update: not with --ray")
             from wdt_train.ray_train import train_ray
 
             train_ray(cfg, a.ray, a.workers)

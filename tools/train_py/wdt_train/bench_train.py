@@ -6,7 +6,9 @@ Python and PyTorch cost nothing next to the simulator).
     PYTHONPATH=build/<preset>/python:tools/train_py python -m wdt_train.bench_train \\
         [--tasks A1,C3,I5] [--envs 16] [--seconds 20] [--no-map] [--mapping-off]
 
-Prints one line per case and the ratio; --json FILE writes them too.
+Prints one line per case with the shares of the loop's wall time (simulator step, acting, update,
+the rest) and the ratio; a third case runs the loop with --overlap-update (the update on a
+background thread during the next rollout); --json FILE writes the figures too.
 """
 from __future__ import annotations
 
@@ -24,6 +26,7 @@ from wdt_train.policy import HEADING_BINS, GruActorCritic, heading_of_bin, polic
 from wdt_train.ppo import Actor, PpoConfig
 from wdt_train.rewards import load_weights
 from wdt_train.train import StageCounts, TrainConfig, apply_update, collect_rollout
+from wdt_train.update_runner import UpdateRunner
 
 
 def _sim_only(env, n: int, seconds: float, seed: int) -> float:
@@ -37,28 +40,67 @@ def _sim_only(env, n: int, seconds: float, seed: int) -> float:
     return k * n / (time.perf_counter() - t0)
 
 
+class _Timed:
+    """A proxy that adds the wall time of the named methods of `obj` to seconds[key]."""
+
+    def __init__(self, obj, seconds: dict, **methods: str):
+        self._obj, self._seconds, self._methods = obj, seconds, methods
+
+    def __getattr__(self, name):
+        attr = getattr(self._obj, name)
+        key = self._methods.get(name)
+        if key is None:
+            return attr
+
+        def timed(*args, **kwargs):
+            t = time.perf_counter()
+            try:
+                return attr(*args, **kwargs)
+            finally:
+                self._seconds[key] += time.perf_counter() - t
+        return timed
+
+
 def _training_loop(env, cfg: TrainConfig, seconds: float) -> tuple[float, dict]:
-    """Decisions/s of the trainer's loop, and the share of its time in the update."""
+    """Decisions/s of the trainer's loop, and the shares of its wall time: the simulator's step,
+    acting (policy inference and sampling), the update (in line: all of it; with
+    cfg.overlap_update: the wait for the background update) and the rest (rewards, copies)."""
     torch.manual_seed(cfg.seed)
     net = GruActorCritic(groups=policy_groups(cfg.use_map))
     ppo_cfg = PpoConfig(**cfg.ppo)
     opt = torch.optim.Adam(net.parameters(), lr=ppo_cfg.lr, eps=1e-5)
     weights = load_weights(cfg.weights)
     gen = torch.Generator().manual_seed(cfg.seed)
+    upd_gen = torch.Generator().manual_seed(cfg.seed + 1) if cfg.overlap_update else gen
     device = torch.device("cpu")
-    actor = Actor(net, cfg.envs, device)
+    secs = {"simulator": 0.0, "acting": 0.0, "update": 0.0}
+    runner = UpdateRunner(net, opt, ppo_cfg, upd_gen, device, background=cfg.overlap_update)
+    actor = _Timed(Actor(runner.acting_net, cfg.envs, device), secs, act="acting")
+    timed_env = _Timed(env, secs, step="simulator")
     window = SuccessWindow()
     counts = StageCounts()
     obs = env.obs(net.groups)
-    t_update, t0 = 0.0, time.perf_counter()
-    while time.perf_counter() - t0 < seconds:
-        ro, obs, _ = collect_rollout(env, actor, obs, net, cfg, ppo_cfg, weights, gen, device, counts,
-                                     lambda s: window.add(s) or False)
+    t0 = time.perf_counter()
+    try:
+        while time.perf_counter() - t0 < seconds:
+            ro, obs, _ = collect_rollout(timed_env, actor, obs, net, cfg, ppo_cfg, weights, gen, device, counts,
+                                         lambda s: window.add(s) or False)
+            tu = time.perf_counter()
+            apply_update(runner, ro, actor, obs, device)
+            secs["update"] += time.perf_counter() - tu
         tu = time.perf_counter()
-        apply_update(net, opt, ro, actor, obs, ppo_cfg, gen, device)
-        t_update += time.perf_counter() - tu
+        runner.drain()  # the last update counts: its rollout's decisions are in the figure
+        secs["update"] += time.perf_counter() - tu
+    finally:
+        runner.close()
     total = time.perf_counter() - t0
-    return counts.decisions / total, {"update_share": t_update / total}
+    shares = {f"{k}_share": v / total for k, v in secs.items()}
+    shares["other_share"] = 1.0 - sum(shares.values())
+    return counts.decisions / total, shares
+
+
+def _shares(extra: dict) -> str:
+    return ", ".join(f"{k[:-6]} {100 * v:.0f}%" for k, v in extra.items() if k.endswith("_share"))
 
 
 def main(argv=None) -> int:
@@ -73,6 +115,8 @@ def main(argv=None) -> int:
     ap.add_argument("--seconds", type=float, default=20.0, help="measuring time per case")
     ap.add_argument("--no-map", action="store_true", help="the policy without the local_map CNN")
     ap.add_argument("--mapping-off", action="store_true", help="simulator without mapping (the pre-map twin)")
+    ap.add_argument("--no-overlap-case", action="store_true",
+                    help="skip the third case (the loop with --overlap-update)")
     ap.add_argument("--json", default=None, help="also write the figures here")
     a = ap.parse_args(argv)
     torch.set_num_threads(a.torch_threads)
@@ -90,12 +134,22 @@ def main(argv=None) -> int:
     out = {"tasks": a.tasks, "envs": a.envs, "env_threads": a.threads, "torch_threads": a.torch_threads,
            "mapping": not a.mapping_off, "policy_map": not a.no_map, "simulator_decisions_per_s": sim_rate,
            "training_decisions_per_s": train_rate, "ratio_training_to_simulator": train_rate / sim_rate, **extra}
-    print(f"simulator alone (step_heading, random bins): {sim_rate:9.0f} decisions/s")
-    print(f"training loop (env + policy + PPO update):   {train_rate:9.0f} decisions/s "
-          f"({100 * extra['update_share']:.0f}% of it in the PPO update)")
+    print(f"simulator alone (step_heading, random bins):  {sim_rate:9.0f} decisions/s")
+    print(f"training loop (env + policy + PPO update):    {train_rate:9.0f} decisions/s "
+          f"(ratio {train_rate / sim_rate:.2f}; {_shares(extra)})")
+    if not a.no_overlap_case:
+        cfg.overlap_update = True
+        ov_rate, ov_extra = _training_loop(fresh_env(), cfg, a.seconds)
+        out.update({"overlap_training_decisions_per_s": ov_rate,
+                    "overlap_ratio_training_to_simulator": ov_rate / sim_rate,
+                    **{f"overlap_{k}": v for k, v in ov_extra.items()}})
+        print(f"training loop, --overlap-update:              {ov_rate:9.0f} decisions/s "
+              f"(ratio {ov_rate / sim_rate:.2f}; {_shares(ov_extra)}; update = the wait for it)")
     print(f"ratio training / simulator: {train_rate / sim_rate:.2f}")
     if a.json:
-        Path(a.json).write_text(json.dumps(out, indent=2) + "\n")
+        tmp = Path(f"{a.json}.tmp")
+        tmp.write_text(json.dumps(out, indent=2) + "\n")
+        tmp.replace(a.json)
     return 0
 
 

@@ -28,8 +28,8 @@ import torch
 from torch import nn
 
 from wdt_train import contract, wdtm
-from wdt_train.gru_sequence import gru_sequence
 from wdt_train.contract import LOCAL_MAP, OBS_GROUPS, OBS_LAYOUT, OBS_SHAPES, REQUIRED_GROUPS
+from wdt_train.gru_sequence import gru_sequence
 
 #: Relative heading bins: bin k -> contract.heading_of_bin(k, K) relative to the estimated heading
 #: (CCW +), the C++ mapping.

@@ -16,11 +16,15 @@ After every stage: a checkpoint (<out>.ckpt.pt, for --resume), the .wdtm export,
 after the update that crosses the wall-time cap; the unfinished stage is not checkpointed.
 
 The loop is two functions: collect_rollout (one chunk of decisions from the envs, the actor's
-hidden state carried) and apply_update (one PPO update on it).
+hidden state carried) and apply_update (the PPO update of it, through update_runner.UpdateRunner:
+in line, or with --overlap-update on a background thread while the next chunk is collected, one
+update of policy lag; off by default).
 
 Reproducibility: torch.manual_seed(seed); every stage draws actions and minibatch orders from a
 torch.Generator seeded by (seed, stage position) and its env seed likewise, so a run resumed at a
 stage boundary continues exactly as an uninterrupted one (on the same device and thread count).
+With --overlap-update the update draws its minibatch orders from a generator of its own (seeded
+likewise), so the run is as reproducible as without.
 """
 from __future__ import annotations
 
@@ -41,8 +45,9 @@ from wdt_train import envs as envs_mod
 from wdt_train.contract import ING
 from wdt_train.curriculum import SuccessWindow, TaskRef, parse_tasks
 from wdt_train.policy import GruActorCritic, export_policy, heading_of_bin, obs_to_torch, policy_groups
-from wdt_train.ppo import Actor, PpoConfig, Rollout, ppo_update
+from wdt_train.ppo import Actor, PpoConfig, Rollout
 from wdt_train.rewards import POLICIES, RewardWeights, compose, load_weights
+from wdt_train.update_runner import UpdateRunner
 
 TASK_FIELDS = ["task_pos", "task", "map", "target", "category", "episodes", "successes", "solved", "decisions",
                "primitives", "updates", "seconds", "total_episodes", "last10_rate"]
@@ -85,6 +90,7 @@ class TrainConfig:
     updates: int = 600            # multitask: PPO updates in all
     stage_updates: int = 25       # multitask: updates per stage (checkpoint / resume granularity)
     max_minutes: float = 0.0      # wall-time cap of this run (0 = none); the run stays resumable
+    overlap_update: bool = False  # PPO update on a background thread during the next rollout (1 update of lag)
 
 REGIMES = ("curriculum", "multitask")
 
@@ -186,11 +192,12 @@ def collect_rollout(env, actor: Actor, obs: dict, net: GruActorCritic, cfg: Trai
     return ro, obs, stop
 
 
-def apply_update(net: GruActorCritic, opt, ro: Rollout, actor: Actor, obs: dict, ppo_cfg: PpoConfig,
-                 gen: torch.Generator, device) -> dict:
-    """One PPO update on the chunk, bootstrapped from V of the observations after it."""
-    last_v = actor.value(obs_to_torch(obs, device, net.groups))
-    return ppo_update(net, opt, ro, last_v, ppo_cfg, gen, device)
+def apply_update(runner: UpdateRunner, ro: Rollout, actor: Actor, obs: dict, device, info=None) -> list:
+    """Starts the PPO update of the chunk, bootstrapped from V of the observations after it (under
+    the acting network, the one that collected the chunk). Returns the updates that finished, as
+    (stats, rollout, info) (UpdateRunner.update)."""
+    last_v = actor.value(obs_to_torch(obs, device, actor.net.groups))
+    return runner.update(ro, last_v, info)
 
 
 def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
@@ -246,7 +253,12 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
                                    threads=cfg.threads, field_cache=cfg.field_cache,
                                    config=envs_mod.sim_config(cfg.horizon))
             gen = torch.Generator().manual_seed(derive_seed(cfg.seed, pos, stage.name, "torch"))
-            actor = Actor(net, cfg.envs, device)
+            # In line the update shares the acting generator (the draws of the published runs);
+            # in the background it must not: the two threads would interleave their draws.
+            upd_gen = torch.Generator().manual_seed(derive_seed(cfg.seed, pos, stage.name, "update")) \
+                if cfg.overlap_update else gen
+            runner = UpdateRunner(net, opt, ppo_cfg, upd_gen, device, background=cfg.overlap_update)
+            actor = Actor(runner.acting_net, cfg.envs, device)
             window = SuccessWindow(cfg.success_window, cfg.success_need)
             c = StageCounts()
 
@@ -257,29 +269,37 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
             stop = False
             obs = env.obs(net.groups)
             last_print = time.perf_counter()
-            while not stop:
-                ro, obs, stop = collect_rollout(env, actor, obs, net, cfg, ppo_cfg, weights, gen, device, c, on_episode)
-                stats = apply_update(net, opt, ro, actor, obs, ppo_cfg, gen, device)
-                c.updates += 1
-                counters["updates"] += 1
-                now = time.perf_counter()
-                upd_log.row({"update": counters["updates"], "task": stage.name, "task_episodes": c.episodes,
-                             "total_episodes": counters["episodes"] + c.episodes,
-                             "decisions": counters["decisions"] + c.decisions,
-                             "mean_reward": float(ro.rewards[: ro.t].mean()), **stats, "last10_rate": window.rate,
-                             "seconds": seconds_before + now - t_run})
-                if stage.updates and c.updates >= stage.updates:
-                    stop = True
-                if cfg.max_updates_total and counters["updates"] >= cfg.max_updates_total:
-                    stop = True
-                if cfg.max_minutes and now - t_run >= 60.0 * cfg.max_minutes and not stop:
-                    capped = True
-                    break
-                if now - last_print >= cfg.progress_every_s:
-                    last_print = now
-                    _progress(log, pos, len(stages), stage, c.episodes, window, counters, c.episodes, now - t_run,
-                              tasks_this_run, start_pos, now - t0, episodes_at_start=episodes_at_start,
-                              decisions=counters["decisions"] + c.decisions)
+            try:
+                while not stop:
+                    ro, obs, stop = collect_rollout(env, actor, obs, net, cfg, ppo_cfg, weights, gen, device, c,
+                                                    on_episode)
+                    c.updates += 1
+                    counters["updates"] += 1
+                    row = {"update": counters["updates"], "task": stage.name, "task_episodes": c.episodes,
+                           "total_episodes": counters["episodes"] + c.episodes,
+                           "decisions": counters["decisions"] + c.decisions}
+                    finished = apply_update(runner, ro, actor, obs, device, row)
+                    if stage.updates and c.updates >= stage.updates:
+                        stop = True
+                    if cfg.max_updates_total and counters["updates"] >= cfg.max_updates_total:
+                        stop = True
+                    capped = bool(cfg.max_minutes and time.perf_counter() - t_run >= 60.0 * cfg.max_minutes
+                                  and not stop)
+                    if stop or capped:
+                        finished += runner.drain()
+                    now = time.perf_counter()
+                    for stats, done_ro, done_row in finished:
+                        upd_log.row({**done_row, "mean_reward": float(done_ro.rewards[: done_ro.t].mean()), **stats,
+                                     "last10_rate": window.rate, "seconds": seconds_before + now - t_run})
+                    if capped:
+                        break
+                    if now - last_print >= cfg.progress_every_s:
+                        last_print = now
+                        _progress(log, pos, len(stages), stage, c.episodes, window, counters, c.episodes,
+                                  now - t_run, tasks_this_run, start_pos, now - t0,
+                                  episodes_at_start=episodes_at_start, decisions=counters["decisions"] + c.decisions)
+            finally:
+                runner.close()
             if capped:
                 log(f"wall-time cap of {cfg.max_minutes:g} min reached in stage {pos + 1}/{len(stages)} "
                     f"{stage.name} (not checkpointed; --resume continues from stage {pos + 1})")
