@@ -23,7 +23,7 @@ import torch
 from wdt_train import envs as envs_mod
 from wdt_train.curriculum import SuccessWindow, parse_tasks
 from wdt_train.policy import HEADING_BINS, GruActorCritic, heading_of_bin, policy_groups
-from wdt_train.ppo import Actor, PpoConfig
+from wdt_train.ppo import Actor, PpoConfig, make_optimizer
 from wdt_train.rewards import load_weights
 from wdt_train.train import StageCounts, TrainConfig, apply_update, collect_rollout
 from wdt_train.update_runner import UpdateRunner
@@ -68,7 +68,7 @@ def _training_loop(env, cfg: TrainConfig, seconds: float) -> tuple[float, dict]:
     torch.manual_seed(cfg.seed)
     net = GruActorCritic(groups=policy_groups(cfg.use_map))
     ppo_cfg = PpoConfig(**cfg.ppo)
-    opt = torch.optim.Adam(net.parameters(), lr=ppo_cfg.lr, eps=1e-5)
+    opt = make_optimizer(net, ppo_cfg)
     weights = load_weights(cfg.weights)
     gen = torch.Generator().manual_seed(cfg.seed)
     upd_gen = torch.Generator().manual_seed(cfg.seed + 1) if cfg.overlap_update else gen

@@ -36,6 +36,13 @@ class PpoConfig:
         return asdict(self)
 
 
+def make_optimizer(net: nn.Module, cfg: PpoConfig) -> torch.optim.Optimizer:
+    """Adam (eps 1e-5), fused: one kernel over all parameters instead of ~10 small ops per
+    parameter tensor (a third of the optimiser's time on the CPU; the same update within float
+    rounding)."""
+    return torch.optim.Adam(net.parameters(), lr=cfg.lr, eps=1e-5, fused=True)
+
+
 def gae(rewards: np.ndarray, values: np.ndarray, dones: np.ndarray, last_value: np.ndarray,
         gamma: float, lam: float) -> tuple[np.ndarray, np.ndarray]:
     """Generalised advantage estimation over [T, N] arrays.

@@ -28,7 +28,7 @@ from wdt_train import envs as envs_mod
 from wdt_train.curriculum import SuccessWindow, parse_tasks
 from wdt_train.policy import GruActorCritic, export_policy, obs_to_torch, policy_groups
 from wdt_train.ray_eval import connect
-from wdt_train.ppo import Actor, PpoConfig, Rollout, ppo_update
+from wdt_train.ppo import Actor, PpoConfig, Rollout, make_optimizer, ppo_update
 from wdt_train.rewards import POLICIES, RewardWeights, load_weights
 from wdt_train.train import (TASK_FIELDS, UPDATE_FIELDS, StageCounts, TrainConfig, _Csv, collect_rollout, derive_seed,
                              paths_for, stderr_log)
@@ -140,7 +140,7 @@ def train_ray(cfg: TrainConfig, address: str, workers: int, log=None) -> dict:
     p = paths_for(cfg.out)
     net = GruActorCritic(mlp=cfg.mlp, hidden=cfg.hidden, activation=cfg.activation,
                          groups=policy_groups(cfg.use_map)).to(device)
-    opt = torch.optim.Adam(net.parameters(), lr=ppo_cfg.lr, eps=1e-5)
+    opt = make_optimizer(net, ppo_cfg)
     counters = {"episodes": 0, "decisions": 0, "updates": 0, "seconds": 0.0}
     meta_cfg = {**asdict(cfg), "reward_weights": weights.to_json(), "ray_workers": workers}
 

@@ -45,7 +45,7 @@ from wdt_train import envs as envs_mod
 from wdt_train.contract import ING
 from wdt_train.curriculum import SuccessWindow, TaskRef, parse_tasks
 from wdt_train.policy import GruActorCritic, export_policy, heading_of_bin, obs_to_torch, policy_groups
-from wdt_train.ppo import Actor, PpoConfig, Rollout
+from wdt_train.ppo import Actor, PpoConfig, Rollout, make_optimizer
 from wdt_train.rewards import POLICIES, RewardWeights, compose, load_weights
 from wdt_train.update_runner import UpdateRunner
 
@@ -221,7 +221,7 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
 
     net = GruActorCritic(mlp=cfg.mlp, hidden=cfg.hidden, activation=cfg.activation,
                          groups=policy_groups(cfg.use_map)).to(device)
-    opt = torch.optim.Adam(net.parameters(), lr=ppo_cfg.lr, eps=1e-5)
+    opt = make_optimizer(net, ppo_cfg)
     start_pos, counters = 0, {"episodes": 0, "decisions": 0, "updates": 0, "seconds": 0.0}
     if resume:
         if not p["ckpt"].exists():
