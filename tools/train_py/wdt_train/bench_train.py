@@ -104,8 +104,8 @@ class _TrainingLoop:
     def run(self, seconds: float) -> None:
         t0 = time.perf_counter()
         while time.perf_counter() - t0 < seconds:
-            ro, self.obs, _ = collect_rollout(self.env, self.actor, self.obs, self.net, self.cfg, self.ppo_cfg,
-                                              self.weights, self.gen, self.device, self.counts,
+            ro, self.obs, _ = collect_rollout(self.env, self.actor, self.obs, self.net, self.cfg,
+                                              self.ppo_cfg, self.weights, self.gen, self.device, self.counts,
                                               lambda s: self.window.add(s) or False)
             tu = time.perf_counter()
             apply_update(self.runner, ro, self.actor, self.obs, self.device)
@@ -159,7 +159,8 @@ def main(argv=None) -> int:
                       weights=a.weights, use_map=not a.no_map)
 
     def fresh_env():
-        return envs_mod.TaskEnv(tasks, a.envs, seed=1, threads=a.threads, field_cache=a.field_cache, config=sim)
+        return envs_mod.TaskEnv(tasks, a.envs, seed=1, threads=a.threads, field_cache=a.field_cache,
+                                config=sim)
 
     # The cases take turns in short slices, so that a change of the machine's load during the run
     # (it is shared) falls on every case alike and the ratios stay comparable.

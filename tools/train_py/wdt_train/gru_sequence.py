@@ -54,8 +54,9 @@ def _forward_loop(gi: torch.Tensor, h0: torch.Tensor, keep: torch.Tensor, resets
 
 
 @torch.jit.script
-def _backward_loop(d_hs: torch.Tensor, keep: torch.Tensor, resets: List[bool], r: torch.Tensor, z: torch.Tensor,
-                   dan_dh: torch.Tensor, daz_dh: torch.Tensor, dar_dan: torch.Tensor, w_hh: torch.Tensor):
+def _backward_loop(d_hs: torch.Tensor, keep: torch.Tensor, resets: List[bool], r: torch.Tensor,
+                   z: torch.Tensor, dan_dh: torch.Tensor, daz_dh: torch.Tensor, dar_dan: torch.Tensor,
+                   w_hh: torch.Tensor):
     """Reverse pass: the gradients of the input and hidden projections [T, B, 3H] and of h0."""
     T = d_hs.shape[0]
     d_gi = torch.empty(T, d_hs.shape[1], 3 * d_hs.shape[2], dtype=d_hs.dtype, device=d_hs.device)
@@ -101,7 +102,8 @@ class _GruSequence(torch.autograd.Function):
         dan_dh = (1 - z) * (1 - n * n)         # d a_n / d h' (through n)
         daz_dh = (prev - n) * z * (1 - z)      # d a_z / d h' (through z)
         dar_dan = gh[..., 2 * H:] * r * (1 - r)  # d a_r / d a_n (through r * h_n)
-        d_gi, d_gh, dh0 = _backward_loop(d_hs.contiguous(), keep, ctx.resets, r, z, dan_dh, daz_dh, dar_dan, w_hh)
+        d_gi, d_gh, dh0 = _backward_loop(d_hs.contiguous(), keep, ctx.resets, r, z, dan_dh, daz_dh, dar_dan,
+                                         w_hh)
         flat_gi = d_gi.reshape(T * B, 3 * H)
         flat_gh = d_gh.reshape(T * B, 3 * H)
         d_x = (flat_gi @ w_ih).reshape(x.shape) if ctx.needs_input_grad[0] else None

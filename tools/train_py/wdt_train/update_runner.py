@@ -40,13 +40,15 @@ class UpdateRunner:
         self.net, self.opt, self.cfg, self.gen, self.device = net, opt, cfg, gen, device
         self.background = background
         self.acting_net = copy.deepcopy(net) if background else net
-        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="ppo-update") if background else None
+        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="ppo-update") if background \
+            else None
         self._pending: tuple[Future, Rollout, Any] | None = None
 
     def _run(self, ro: Rollout, last_value: np.ndarray) -> dict:
         return ppo_update(self.net, self.opt, ro, last_value, self.cfg, self.gen, self.device)
 
-    def update(self, ro: Rollout, last_value: np.ndarray, info: Any = None) -> list[tuple[dict, Rollout, Any]]:
+    def update(self, ro: Rollout, last_value: np.ndarray,
+               info: Any = None) -> list[tuple[dict, Rollout, Any]]:
         if not self.background:
             return [(self._run(ro, last_value), ro, info)]
         finished = self.drain()
