@@ -15,10 +15,64 @@ namespace {
 
 constexpr unsigned kTreeDepth = 16;       // OctoMap's fixed depth
 constexpr std::uint32_t kKeyCentre = 32768;  // key of the voxel just above coordinate 0
+constexpr std::uint32_t kNoCell = 0xFFFFFFFFu;  // a dense voxel outside the map
+constexpr double kDenseMargin = 2.0;          // m of dense voxels around the map area
 
 std::uint64_t pack_key(const octomap::OcTreeKey& k) {
   return (static_cast<std::uint64_t>(k[0]) << 32) | (static_cast<std::uint64_t>(k[1]) << 16) |
          static_cast<std::uint64_t>(k[2]);
+}
+
+// Rays are horizontal, so each beam is traced in the sensor's voxel layer with a 2D DDA
+// (Amanatides-Woo) in the tree frame: the voxels before the end voxel are free, a hit's end voxel is
+// occupied (the voxels OctoMap's computeRayKeys would list, without its 3D overhead).
+struct BeamDda {
+  std::int64_t vx = 0, vy = 0;  // current voxel (starts at the sensor's)
+  std::int64_t ex = 0, ey = 0;  // end voxel
+  std::int64_t sx = 1, sy = 1;  // step directions
+  std::int64_t budget = 0;      // steps at most (|ex - vx| + |ey - vy|)
+  double tmx = 0, tmy = 0, tdx = 0, tdy = 0;
+  bool hit = false;
+};
+
+// Beam i of the scan from tree-frame (ox, oy) at heading phi, voxels of size res.
+BeamDda setup_beam(double ox, double oy, double phi, const DepthScan& scan, std::size_t i, double res) {
+  const double inv = 1.0 / res;
+  BeamDda b;
+  const double a = phi + scan.angles[i];
+  const double r = std::clamp(scan.hit[i] ? scan.ranges[i] : scan.max_range, 0.0, scan.max_range);
+  const double dx = r * std::cos(a), dy = r * std::sin(a);
+  b.vx = static_cast<std::int64_t>(std::floor(ox * inv));
+  b.vy = static_cast<std::int64_t>(std::floor(oy * inv));
+  b.ex = static_cast<std::int64_t>(std::floor((ox + dx) * inv));
+  b.ey = static_cast<std::int64_t>(std::floor((oy + dy) * inv));
+  b.sx = dx > 0 ? 1 : -1;
+  b.sy = dy > 0 ? 1 : -1;
+  constexpr double kBig = std::numeric_limits<double>::infinity();
+  b.tmx = dx != 0.0 ? ((static_cast<double>(b.vx + (b.sx > 0 ? 1 : 0)) * res) - ox) / dx : kBig;
+  b.tmy = dy != 0.0 ? ((static_cast<double>(b.vy + (b.sy > 0 ? 1 : 0)) * res) - oy) / dy : kBig;
+  b.tdx = dx != 0.0 ? res / std::abs(dx) : kBig;
+  b.tdy = dy != 0.0 ? res / std::abs(dy) : kBig;
+  b.budget = std::abs(b.ex - b.vx) + std::abs(b.ey - b.vy);
+  b.hit = scan.hit[i] != 0;
+  return b;
+}
+
+// Walks one beam: visit(vx, vy, false) for each voxel before the end voxel, then visit(ex, ey, true)
+// for a hit.
+template <class Visit>
+void trace_beam(BeamDda b, Visit&& visit) {
+  while ((b.vx != b.ex || b.vy != b.ey) && b.budget-- > 0) {
+    visit(b.vx, b.vy, false);
+    if (b.tmx < b.tmy) {
+      b.tmx += b.tdx;
+      b.vx += b.sx;
+    } else {
+      b.tmy += b.tdy;
+      b.vy += b.sy;
+    }
+  }
+  if (b.hit) visit(b.ex, b.ey, true);
 }
 
 }  // namespace
@@ -36,22 +90,31 @@ struct OccupancyMap::Impl {
   int ratio = 1;          // map cell / voxel
   int fast_depth = -1;    // octree depth whose nodes are exactly one map cell (ratio = 2^k)
 
-  // Dense handles to the leaves of the sensor's voxel layer inside the map area (vw x vw voxels).
+  // Dense handles to the leaves of the sensor's voxel layer over the map area and a margin around
+  // it (dw x dw voxels, voxel (vx, vy) of the tree frame at (vy + margin) dw + vx + margin): the
+  // margin catches the beams of a robot near the map's edge on floors wider than the map.
   // Updates are lazy (OctoMap never prunes or frees a node then), so a leaf pointer stays valid
   // until the tree is cleared; updating through it skips the 16-level descent from the root.
-  int vw = 0;
+  int vw = 0;      // voxels per side of the map area
+  int margin = 0;  // voxels of margin on each side
+  int dw = 0;      // vw + 2 margin
   int sensor_kz = -1;
   std::vector<octomap::OcTreeNode*> leaf;
+  std::vector<std::uint32_t> vcell;  // map cell holding each dense voxel's centre, or kNoCell
   std::vector<std::uint32_t> vstamp;
   std::vector<std::uint8_t> vocc;
   std::vector<std::uint32_t> dense_entries;
   std::uint32_t vgen = 0;
 
-  void add_any(const octomap::OcTreeKey& k, bool occupied) {
-    const int vx = static_cast<int>(k[0]) - static_cast<int>(kKeyCentre);
-    const int vy = static_cast<int>(k[1]) - static_cast<int>(kKeyCentre);
-    if (static_cast<int>(k[2]) == sensor_kz && vx >= 0 && vy >= 0 && vx < vw && vy < vw) {
-      const auto i = static_cast<std::uint32_t>(vy * vw + vx);
+  std::size_t dense_index(std::int64_t vx, std::int64_t vy) const {
+    return static_cast<std::size_t>((vy + margin) * dw + vx + margin);
+  }
+
+  // Collects one voxel of a scan in the dense layer (or, outside it, in the hash set).
+  void add_dense(std::int64_t vx, std::int64_t vy, bool occupied) {
+    const std::uint64_t ux = static_cast<std::uint64_t>(vx + margin), uy = static_cast<std::uint64_t>(vy + margin);
+    if (ux < static_cast<std::uint64_t>(dw) && uy < static_cast<std::uint64_t>(dw)) {
+      const auto i = static_cast<std::uint32_t>(uy * static_cast<std::uint64_t>(dw) + ux);
       if (vstamp[i] != vgen) {
         vstamp[i] = vgen;
         vocc[i] = occupied ? 1 : 0;
@@ -61,7 +124,16 @@ struct OccupancyMap::Impl {
       }
       return;
     }
-    add(k, occupied);
+    add_key(vx, vy, occupied);
+  }
+
+  // The voxel's key in the sensor layer, into the hash set; nothing beyond the tree's extent.
+  void add_key(std::int64_t vx, std::int64_t vy, bool occupied) {
+    const std::int64_t kx = vx + kKeyCentre, ky = vy + kKeyCentre;
+    if (kx < 0 || ky < 0 || kx > 65535 || ky > 65535) return;
+    add(octomap::OcTreeKey(static_cast<octomap::key_type>(kx), static_cast<octomap::key_type>(ky),
+                           static_cast<octomap::key_type>(sensor_kz)),
+        occupied);
   }
 
   // One-scan de-duplication: open-addressing set of packed keys, cleared by a generation stamp.
@@ -164,11 +236,20 @@ OccupancyMap::OccupancyMap(const OccupancyMapOptions& options) : options_(option
   spec_.width = options.map_size;
   spec_.height = options.map_size;
   touched_stamp_.assign(spec_.size(), 0);
-  impl_->vw = options.map_size * impl_->ratio;
-  const auto nv = static_cast<std::size_t>(impl_->vw) * static_cast<std::size_t>(impl_->vw);
-  impl_->leaf.assign(nv, nullptr);
-  impl_->vstamp.assign(nv, 0);
-  impl_->vocc.assign(nv, 0);
+  Impl& m = *impl_;
+  m.vw = options.map_size * m.ratio;
+  m.margin = static_cast<int>(std::ceil(kDenseMargin / options.resolution));
+  m.dw = m.vw + 2 * m.margin;
+  const auto nv = static_cast<std::size_t>(m.dw) * static_cast<std::size_t>(m.dw);
+  m.leaf.assign(nv, nullptr);
+  m.vstamp.assign(nv, 0);
+  m.vocc.assign(nv, 0);
+  m.vcell.assign(nv, kNoCell);
+  for (int vy = 0; vy < m.vw; ++vy) {
+    for (int vx = 0; vx < m.vw; ++vx) {
+      m.vcell[m.dense_index(vx, vy)] = static_cast<std::uint32_t>((vy / m.ratio) * spec_.width + vx / m.ratio);
+    }
+  }
   reset(Pose2{});
 }
 
@@ -193,96 +274,116 @@ void OccupancyMap::reset_origin(const Vec2& origin) {
 }
 
 void OccupancyMap::insert_scan(const Pose2& pose, const DepthScan& scan, double sensor_height) {
-  require(scan.ranges.size() == scan.angles.size() && scan.hit.size() == scan.angles.size(), "",
-          "DepthScan", "angles, ranges and hit must have the same length");
-  require(scan.max_range > 0.0, "", "DepthScan.max_range", "must be > 0");
+  // if/throw rather than require(): its std::string arguments would be built on every scan.
+  if (scan.ranges.size() != scan.angles.size() || scan.hit.size() != scan.angles.size())
+    throw Error("", "DepthScan", "angles, ranges and hit must have the same length");
+  if (!(scan.max_range > 0.0)) throw Error("", "DepthScan.max_range", "must be > 0");
   Impl& m = *impl_;
   if (std::isnan(m.sensor_height)) {
     m.sensor_height = sensor_height;
     m.z0 = sensor_height - 0.5 * options_.map_cell;
     m.sensor_kz = static_cast<int>(m.tree.coordToKey(0.5 * options_.map_cell));
-  } else {
-    require(std::abs(sensor_height - m.sensor_height) < 1e-3, "", "insert_scan.sensor_height",
-            "changed within an episode (the projection band is latched by the first scan)");
+  } else if (!(std::abs(sensor_height - m.sensor_height) < 1e-3)) {
+    throw Error("", "insert_scan.sensor_height",
+                "changed within an episode (the projection band is latched by the first scan)");
   }
-  const double res = options_.resolution;
-  const auto cells_per_beam = static_cast<std::size_t>(scan.max_range / res * 1.5) + 2;
-  m.begin_scan(std::min<std::size_t>(scan.size() * cells_per_beam, 1u << 20));
-  m.dense_entries.clear();
-  if (++m.vgen == 0) {
-    std::fill(m.vstamp.begin(), m.vstamp.end(), 0u);
-    m.vgen = 1;
-  }
-
-  // Rays are horizontal, so each one is traced in the sensor's voxel layer with a 2D DDA
-  // (Amanatides-Woo) in the tree frame; voxels before the end voxel are free, a hit's end voxel is
-  // occupied (the same voxels OctoMap's computeRayKeys would list, without its 3D overhead).
-  const double ox = pose.x - m.origin.x(), oy = pose.y - m.origin.y();
-  auto emit = [&](std::int64_t vx, std::int64_t vy, bool occupied) {
-    const std::int64_t kx = vx + kKeyCentre, ky = vy + kKeyCentre;
-    if (kx < 0 || ky < 0 || kx > 65535 || ky > 65535) return;  // beyond the tree's extent
-    m.add_any(octomap::OcTreeKey(static_cast<octomap::key_type>(kx), static_cast<octomap::key_type>(ky),
-                                 static_cast<octomap::key_type>(m.sensor_kz)),
-              occupied);
-  };
-  const double inv = 1.0 / res;
-  for (std::size_t i = 0; i < scan.size(); ++i) {
-    const double a = pose.phi + scan.angles[i];
-    const double r = std::clamp(scan.hit[i] ? scan.ranges[i] : scan.max_range, 0.0, scan.max_range);
-    const double dx = r * std::cos(a), dy = r * std::sin(a);
-    auto vx = static_cast<std::int64_t>(std::floor(ox * inv));
-    auto vy = static_cast<std::int64_t>(std::floor(oy * inv));
-    const auto ex = static_cast<std::int64_t>(std::floor((ox + dx) * inv));
-    const auto ey = static_cast<std::int64_t>(std::floor((oy + dy) * inv));
-    const std::int64_t sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
-    constexpr double kBig = std::numeric_limits<double>::infinity();
-    double tmx = dx != 0.0 ? ((static_cast<double>(vx + (sx > 0 ? 1 : 0)) * res) - ox) / dx : kBig;
-    double tmy = dy != 0.0 ? ((static_cast<double>(vy + (sy > 0 ? 1 : 0)) * res) - oy) / dy : kBig;
-    const double tdx = dx != 0.0 ? res / std::abs(dx) : kBig, tdy = dy != 0.0 ? res / std::abs(dy) : kBig;
-    std::int64_t budget = std::abs(ex - vx) + std::abs(ey - vy);
-    while ((vx != ex || vy != ey) && budget-- > 0) {
-      emit(vx, vy, false);
-      if (tmx < tmy) {
-        tmx += tdx;
-        vx += sx;
-      } else {
-        tmy += tdy;
-        vy += sy;
-      }
-    }
-    if (scan.hit[i]) emit(ex, ey, true);
-  }
-
-  // Touched map cells: the cell holding each updated voxel's centre, if inside the map.
   touched_.clear();
   if (++stamp_ == 0) {
     std::fill(touched_stamp_.begin(), touched_stamp_.end(), 0u);
     stamp_ = 1;
   }
-  const int n = m.ratio;
-  auto touch = [&](int ix, int iy) {
-    const auto lin = static_cast<std::uint32_t>(iy * spec_.width + ix);
+  if (options_.reference_path) {
+    insert_scan_reference(pose, scan);
+    return;
+  }
+  const double res = options_.resolution;
+  // The hash set only sees the voxels beyond the dense margin (a robot near the edge of a floor
+  // much wider than the map): a small expected count.
+  m.begin_scan(scan.size() * 4);
+  m.dense_entries.clear();
+  if (++m.vgen == 0) {
+    std::fill(m.vstamp.begin(), m.vstamp.end(), 0u);
+    m.vgen = 1;
+  }
+  const double ox = pose.x - m.origin.x(), oy = pose.y - m.origin.y();
+  const auto in_dense = [&m](std::int64_t v) { return v + m.margin >= 0 && v + m.margin < m.dw; };
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    BeamDda b = setup_beam(ox, oy, pose.phi, scan, i, res);
+    // x moves monotonically from vx towards vx + sx budget (y likewise), so a beam whose box lies
+    // in the dense layer is walked on dense indices without per-voxel bounds checks; the steps are
+    // the same comparisons and sums as trace_beam's, without its hard-to-predict branch.
+    if (!in_dense(b.vx) || !in_dense(b.vy) || !in_dense(b.vx + b.sx * b.budget) ||
+        !in_dense(b.vy + b.sy * b.budget)) {
+      trace_beam(b, [&m](std::int64_t vx, std::int64_t vy, bool occupied) { m.add_dense(vx, vy, occupied); });
+      continue;
+    }
+    auto idx = static_cast<std::int64_t>(m.dense_index(b.vx, b.vy));
+    const auto end = static_cast<std::int64_t>(m.dense_index(b.ex, b.ey));
+    const std::int64_t step_x = b.sx, step_y = b.sy * m.dw;
+    while (idx != end && b.budget-- > 0) {
+      const auto u = static_cast<std::size_t>(idx);
+      if (m.vstamp[u] != m.vgen) {
+        m.vstamp[u] = m.vgen;
+        m.vocc[u] = 0;
+        m.dense_entries.push_back(static_cast<std::uint32_t>(u));
+      }
+      const bool along_x = b.tmx < b.tmy;
+      b.tmx = along_x ? b.tmx + b.tdx : b.tmx;
+      b.tmy = along_x ? b.tmy : b.tmy + b.tdy;
+      idx += along_x ? step_x : step_y;
+    }
+    if (b.hit) {
+      const auto u = static_cast<std::size_t>(end);
+      if (m.vstamp[u] != m.vgen) {
+        m.vstamp[u] = m.vgen;
+        m.dense_entries.push_back(static_cast<std::uint32_t>(u));
+      }
+      m.vocc[u] = 1;  // occupied wins within a scan
+    }
+  }
+
+  auto touch = [&](std::uint32_t lin) {
     if (touched_stamp_[lin] != stamp_) {
       touched_stamp_[lin] = stamp_;
       touched_.push_back(lin);
     }
   };
+  // A leaf at the clamping bound that gets the update pushing it further keeps its value (OctoMap's
+  // updateNode aborts early for it too): skip it, and its cell unless another voxel changes it.
+  const float lo = m.tree.getClampingThresMinLog(), hi = m.tree.getClampingThresMaxLog();
   for (const std::uint32_t i : m.dense_entries) {
-    const int vx = static_cast<int>(i % static_cast<std::uint32_t>(m.vw));
-    const int vy = static_cast<int>(i / static_cast<std::uint32_t>(m.vw));
     const bool occ = m.vocc[i] != 0;
-    if (m.leaf[i] == nullptr) {
+    octomap::OcTreeNode* node = m.leaf[i];
+    if (node == nullptr) {
+      const int vx = static_cast<int>(i % static_cast<std::uint32_t>(m.dw)) - m.margin;
+      const int vy = static_cast<int>(i / static_cast<std::uint32_t>(m.dw)) - m.margin;
       const octomap::OcTreeKey k(static_cast<octomap::key_type>(static_cast<int>(kKeyCentre) + vx),
                                  static_cast<octomap::key_type>(static_cast<int>(kKeyCentre) + vy),
                                  static_cast<octomap::key_type>(m.sensor_kz));
       m.leaf[i] = m.tree.updateNode(k, occ, /*lazy_eval=*/true);
     } else if (occ) {
-      m.tree.integrateHit(m.leaf[i]);
+      if (node->getLogOdds() >= hi) continue;
+      m.tree.integrateHit(node);
     } else {
-      m.tree.integrateMiss(m.leaf[i]);
+      if (node->getLogOdds() <= lo) continue;
+      m.tree.integrateMiss(node);
     }
-    touch(vx / n, vy / n);
+    if (m.vcell[i] != kNoCell) touch(m.vcell[i]);
   }
+  // Beyond the margin: outside the map, so no cell to touch.
+  for (std::size_t j = 0; j < m.entry_key.size(); ++j) m.tree.updateNode(m.entry_key[j], m.entry_occ[j] != 0, true);
+}
+
+void OccupancyMap::insert_scan_reference(const Pose2& pose, const DepthScan& scan) {
+  Impl& m = *impl_;
+  const double res = options_.resolution;
+  const auto cells_per_beam = static_cast<std::size_t>(scan.max_range / res * 1.5) + 2;
+  m.begin_scan(std::min<std::size_t>(scan.size() * cells_per_beam, 1u << 20));
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    trace_beam(setup_beam(pose.x - m.origin.x(), pose.y - m.origin.y(), pose.phi, scan, i, res),
+               [&m](std::int64_t vx, std::int64_t vy, bool occupied) { m.add_key(vx, vy, occupied); });
+  }
+  const int n = m.ratio;
   for (std::size_t j = 0; j < m.entry_key.size(); ++j) {
     const octomap::OcTreeKey& k = m.entry_key[j];
     m.tree.updateNode(k, m.entry_occ[j] != 0, /*lazy_eval=*/true);
@@ -294,7 +395,11 @@ void OccupancyMap::insert_scan(const Pose2& pose, const DepthScan& scan, double 
     const int ix = vx >= 0 ? vx / n : -((-vx + n - 1) / n);
     const int iy = vy >= 0 ? vy / n : -((-vy + n - 1) / n);
     if (ix < 0 || iy < 0 || ix >= spec_.width || iy >= spec_.height) continue;
-    touch(ix, iy);
+    const auto lin = static_cast<std::uint32_t>(iy * spec_.width + ix);
+    if (touched_stamp_[lin] != stamp_) {
+      touched_stamp_[lin] = stamp_;
+      touched_.push_back(lin);
+    }
   }
 }
 
@@ -354,6 +459,10 @@ void OccupancyMap::project(Grid2D<float>& obstacle, Grid2D<float>& explored) con
 }
 
 void OccupancyMap::project_incremental(float* out) const {
+  if (options_.reference_path) {
+    for (const std::uint32_t lin : touched_) project_cell(lin, out);
+    return;
+  }
   const Impl& m = *impl_;
   const std::size_t mm = spec_.size();
   const int n = m.ratio;
@@ -365,8 +474,7 @@ void OccupancyMap::project_incremental(float* out) const {
     float best = -std::numeric_limits<float>::infinity();
     bool known = false;
     for (int dy = 0; dy < n; ++dy) {
-      const octomap::OcTreeNode* const* row =
-          &m.leaf[static_cast<std::size_t>((iy * n + dy) * m.vw + ix * n)];
+      const octomap::OcTreeNode* const* row = &m.leaf[m.dense_index(ix * n, iy * n + dy)];
       for (int dx = 0; dx < n; ++dx) {
         if (row[dx] != nullptr) {
           known = true;

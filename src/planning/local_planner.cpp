@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 
 #include "planning/map_cost.hpp"
 
@@ -98,38 +97,50 @@ bool LocalPlanner::plan(const MapView& map, GridIndex start, GridIndex goal) {
     g_.assign(n, 0.0f);
     parent_.assign(n, -1);
     stamp_.assign(n, 0);
+    passable_.assign(n, 0);
+    memo_stamp_.assign(n, 0);
     gen_ = 0;
   }
   if (++gen_ == 0) {
     std::fill(stamp_.begin(), stamp_.end(), 0u);
+    std::fill(memo_stamp_.begin(), memo_stamp_.end(), 0u);
     gen_ = 1;
   }
-  // Cell traversability, computed lazily once per call: stamp_ holds 2*gen_ + {0 free, 1 blocked}
-  // is avoided for simplicity; a separate memo keeps the A* loop tight.
-  std::vector<std::int8_t> memo(n, -1);
+  // Cell traversability, computed lazily once per search (memo_stamp_ marks this search's entries).
   const auto si = spec_.linear(start), gi = spec_.linear(goal);
   auto passable = [&](int x, int y) {
     if (x < 0 || y < 0 || x >= spec_.width || y >= spec_.height) return false;
     const std::size_t i = static_cast<std::size_t>(y * spec_.width + x);
     if (i == si) return true;
     if (i == gi) return !hard_obstacle(map, x, y);
-    if (memo[i] < 0) memo[i] = blocked(map, x, y) ? 0 : 1;
-    return memo[i] == 1;
+    if (memo_stamp_[i] != gen_) {
+      memo_stamp_[i] = gen_;
+      passable_[i] = blocked(map, x, y) ? 0 : 1;
+    }
+    return passable_[i] == 1;
   };
   auto h = [&](int x, int y) {
     const double dx = std::abs(x - goal.ix), dy = std::abs(y - goal.iy);
     return static_cast<float>(std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
   };
+  // A min-heap on (f, cell) kept between searches (std::push_heap / pop_heap, as
+  // std::priority_queue with std::greater does: the same order of expansion).
   using Entry = std::pair<float, std::uint32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  std::vector<Entry>& open = open_;
+  open.clear();
+  const auto push = [&open](Entry e) {
+    open.push_back(e);
+    std::push_heap(open.begin(), open.end(), std::greater<>());
+  };
   g_[si] = 0.0f;
   parent_[si] = -1;
   stamp_[si] = gen_;
-  open.push({h(start.ix, start.iy), static_cast<std::uint32_t>(si)});
+  push({h(start.ix, start.iy), static_cast<std::uint32_t>(si)});
   const float unknown = static_cast<float>(options_.unknown_cost);
   while (!open.empty()) {
-    const auto [f, cur] = open.top();
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), std::greater<>());
+    const auto [f, cur] = open.back();
+    open.pop_back();
     const GridIndex c = spec_.unlinear(cur);
     if (f > g_[cur] + h(c.ix, c.iy) + 1e-4f) continue;  // stale
     if (cur == gi) {
@@ -150,7 +161,7 @@ bool LocalPlanner::plan(const MapView& map, GridIndex start, GridIndex goal) {
       stamp_[ni] = gen_;
       g_[ni] = g;
       parent_[ni] = static_cast<std::int32_t>(cur);
-      open.push({g + h(x, y), static_cast<std::uint32_t>(ni)});
+      push({g + h(x, y), static_cast<std::uint32_t>(ni)});
     }
   }
   path_.clear();

@@ -1,6 +1,12 @@
 #include "wdt/sim/sensors.hpp"
 
+#include <embree3/rtcore.h>
+
+#include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "scene/embree_access.hpp"
 
 namespace wdt {
 
@@ -31,6 +37,14 @@ WirelessObservation observe_wireless(const WirelessField& field, const Pose2& tr
   return obs;
 }
 
+namespace {
+// Beam i's angle relative to the heading.
+double beam_angle(const DepthConfig& config, int i) {
+  const int n = config.beams;
+  return n == 1 ? 0.0 : -0.5 * config.fov + config.fov * i / (n - 1);
+}
+}  // namespace
+
 void cast_depth_scan(const Scene& scene, const Pose2& true_pose, double floor_z,
                      const DepthConfig& config, DepthScan& scan) {
   scan.angles.clear();
@@ -38,13 +52,22 @@ void cast_depth_scan(const Scene& scene, const Pose2& true_pose, double floor_z,
   scan.hit.clear();
   scan.max_range = config.max_range;
   const Vec3 origin(true_pose.x, true_pose.y, floor_z + config.height);
-  const int n = config.beams;
-  for (int i = 0; i < n; ++i) {
-    const double rel = n == 1 ? 0.0 : -0.5 * config.fov + config.fov * i / (n - 1);
+  // One rtcIntersect1 per beam, as Scene::intersect does, without its per-ray normal and material
+  // look-ups. (Embree's 16-ray packets are not an option: on the test floors they miss the nearest
+  // triangle for ~0.1 % of the beams, bench/README.md.)
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  const RTCScene rtc = detail::embree_scene(scene);
+  const float tfar = config.max_range >= 1e30 ? std::numeric_limits<float>::infinity()
+                                              : static_cast<float>(config.max_range);
+  for (int i = 0; i < config.beams; ++i) {
+    const double rel = beam_angle(config, i);
     const double a = true_pose.phi + rel;
-    const RayHit h = scene.intersect(origin, Vec3(std::cos(a), std::sin(a), 0.0), 0.0,
-                                     config.max_range);
-    scan.add(rel, h.t, h.hit && h.t <= config.max_range);
+    RTCRayHit rh = detail::make_ray_hit(origin, Vec3(std::cos(a), std::sin(a), 0.0), 0.0f, tfar);
+    rtcIntersect1(rtc, &ctx, &rh);
+    const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    const double t = hit ? static_cast<double>(rh.ray.tfar) : 0.0;
+    scan.add(rel, t, hit && t <= config.max_range);
   }
 }
 

@@ -204,7 +204,8 @@ StepResult World::primitive(Action action) {
 }
 
 StepResult World::step(Action action) {
-  require(!done(), "", "world.step", "episode is over; call reset()");
+  // if/throw rather than require(): its std::string arguments would be built on every step.
+  if (done()) throw Error("", "world.step", "episode is over; call reset()");
   const Snapshot b = snapshot(*this, *geometry_);
   double rel = 0.0;
   if (action == Action::kLeft) rel = config_.steps.turn;
@@ -218,8 +219,8 @@ StepResult World::step(Action action) {
 }
 
 StepResult World::step_heading(double relative_heading) {
-  require(!done(), "", "world.step_heading", "episode is over; call reset()");
-  require(std::isfinite(relative_heading), "", "world.step_heading", "heading is not finite");
+  if (done()) throw Error("", "world.step_heading", "episode is over; call reset()");
+  if (!std::isfinite(relative_heading)) throw Error("", "world.step_heading", "heading is not finite");
   ++decisions_;
   const Snapshot b = snapshot(*this, *geometry_);
   const double omega = true_pose_.phi + relative_heading;

@@ -30,6 +30,10 @@ struct OccupancyMapOptions {
   double prob_miss = 0.4;
   double clamp_min = 0.1192;
   double clamp_max = 0.971;
+  /// true: every voxel of a scan is updated through the tree from its root (plain OctoMap), and the
+  /// incremental projection searches the tree. The default fast path (dense leaf handles, OctoMap's
+  /// own early abort for saturated voxels) builds the same tree; tests and bench/micro compare them.
+  bool reference_path = false;
 };
 
 class OccupancyMap {
@@ -65,7 +69,8 @@ class OccupancyMap {
   /// Updates only the cells touched by the last insert_scan() in out, which must hold the result
   /// of an earlier project()/project_incremental() of this episode (or zeros right after reset).
   void project_incremental(float* out) const;
-  /// Cells (linear index iy * M + ix) touched by the last insert_scan, each once.
+  /// Cells (linear index iy * M + ix) whose voxels the last insert_scan changed, each once (the
+  /// reference path lists every cell it updated, changed or not).
   const std::vector<std::uint32_t>& touched_cells() const { return touched_; }
 
   /// Geometry of the projected map (odometry frame).
@@ -80,6 +85,7 @@ class OccupancyMap {
  private:
   struct Impl;
   void project_cell(std::uint32_t linear, float* out) const;
+  void insert_scan_reference(const Pose2& estimated_pose, const DepthScan& scan);
 
   OccupancyMapOptions options_;
   GridSpec spec_;

@@ -106,6 +106,9 @@ class LocalPlanner {
   std::vector<float> g_;
   std::vector<std::int32_t> parent_;
   std::vector<std::uint32_t> stamp_;
+  std::vector<std::uint8_t> passable_;  ///< a cell's traversability this search, valid where stamp_ = gen_
+  std::vector<std::uint32_t> memo_stamp_;
+  std::vector<std::pair<float, std::uint32_t>> open_;  ///< the A* heap (f, cell)
   std::uint32_t gen_ = 0;
 };
 
