@@ -7,10 +7,10 @@
 // of 1000 moves and turns per floor (one episode each); the paths alternate round by round and
 // the table gives the median per-round thread CPU time, so a shared machine's load hurts neither.
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,13 +33,16 @@ struct Walk {
 // 1000 poses of a walk from the start: forward when free (60 %), else a 10 deg turn.
 Walk make_walk(const std::string& floor) {
   Walk w;
-  w.plan = std::make_shared<const FloorPlan>(load_floor_plan(std::string(WDT_SOURCE_DIR) + "/maps/" + floor + ".yaml"));
+  w.plan = std::make_shared<const FloorPlan>(
+      load_floor_plan(std::string(WDT_SOURCE_DIR) + "/maps/" + floor + ".yaml"));
   Rng rng(derive_seed({std::string_view("mapping step speed"), std::string_view(floor)}));
   Pose2 p = w.plan->spec.start;
   for (int i = 0; i < 1000; ++i) {
     const Vec2 to = p.position() + 0.25 * Vec2(std::cos(p.phi), std::sin(p.phi));
-    if (rng.uniform() < 0.6 && w.plan->grid.segment_free(p.position(), to)) p = Pose2{to.x(), to.y(), p.phi};
-    else p.phi = wrap_angle(p.phi + deg2rad(rng.uniform() < 0.5 ? 10.0 : -10.0));
+    if (rng.uniform() < 0.6 && w.plan->grid.segment_free(p.position(), to))
+      p = Pose2{to.x(), to.y(), p.phi};
+    else
+      p.phi = wrap_angle(p.phi + deg2rad(rng.uniform() < 0.5 ? 10.0 : -10.0));
     w.poses.push_back(p);
   }
   return w;
@@ -114,10 +117,11 @@ int run(int argc, char** argv) {
     map_new.push_back(time_maps(walks, scans, false));
   }
   const double f = median(fan), mo = median(map_old), mn = median(map_new);
-  std::printf("mapping step on %zu floors, %.0f scans, median of %d rounds (CPU us per scan)\n", floors.size(),
-              steps, rounds);
+  std::printf("mapping step on %zu floors, %.0f scans, median of %d rounds (CPU us per scan)\n",
+              floors.size(), steps, rounds);
   std::printf("| part | reference path | fast path | ratio |\n|---|---:|---:|---:|\n");
-  std::printf("| insertion + projection | %.2f | %.2f | %.2fx |\n", 1e6 * mo / steps, 1e6 * mn / steps, mo / mn);
+  std::printf("| insertion + projection | %.2f | %.2f | %.2fx |\n", 1e6 * mo / steps, 1e6 * mn / steps,
+              mo / mn);
   std::printf("| with the depth fan (64 beams, %.2f) | %.2f | %.2f | %.2fx |\n", 1e6 * f / steps,
               1e6 * (f + mo) / steps, 1e6 * (f + mn) / steps, (f + mo) / (f + mn));
   return 0;

@@ -112,7 +112,7 @@ struct OccupancyMap::Impl {
 
   // Collects one voxel of a scan in the dense layer (or, outside it, in the hash set).
   void add_dense(std::int64_t vx, std::int64_t vy, bool occupied) {
-    const std::uint64_t ux = static_cast<std::uint64_t>(vx + margin), uy = static_cast<std::uint64_t>(vy + margin);
+    const auto ux = static_cast<std::uint64_t>(vx + margin), uy = static_cast<std::uint64_t>(vy + margin);
     if (ux < static_cast<std::uint64_t>(dw) && uy < static_cast<std::uint64_t>(dw)) {
       const auto i = static_cast<std::uint32_t>(uy * static_cast<std::uint64_t>(dw) + ux);
       if (vstamp[i] != vgen) {
@@ -247,7 +247,8 @@ OccupancyMap::OccupancyMap(const OccupancyMapOptions& options) : options_(option
   m.vcell.assign(nv, kNoCell);
   for (int vy = 0; vy < m.vw; ++vy) {
     for (int vx = 0; vx < m.vw; ++vx) {
-      m.vcell[m.dense_index(vx, vy)] = static_cast<std::uint32_t>((vy / m.ratio) * spec_.width + vx / m.ratio);
+      const int cell = (vy / m.ratio) * spec_.width + vx / m.ratio;
+      m.vcell[m.dense_index(vx, vy)] = static_cast<std::uint32_t>(cell);
     }
   }
   reset(Pose2{});
@@ -371,7 +372,8 @@ void OccupancyMap::insert_scan(const Pose2& pose, const DepthScan& scan, double 
     if (m.vcell[i] != kNoCell) touch(m.vcell[i]);
   }
   // Beyond the margin: outside the map, so no cell to touch.
-  for (std::size_t j = 0; j < m.entry_key.size(); ++j) m.tree.updateNode(m.entry_key[j], m.entry_occ[j] != 0, true);
+  for (std::size_t j = 0; j < m.entry_key.size(); ++j)
+    m.tree.updateNode(m.entry_key[j], m.entry_occ[j] != 0, /*lazy_eval=*/true);
 }
 
 void OccupancyMap::insert_scan_reference(const Pose2& pose, const DepthScan& scan) {

@@ -19,7 +19,8 @@ namespace wdt {
 namespace {
 
 std::shared_ptr<const FloorPlan> test_floor(const std::string& name) {
-  return std::make_shared<const FloorPlan>(load_floor_plan(std::string(WDT_SOURCE_DIR) + "/maps/" + name + ".yaml"));
+  return std::make_shared<const FloorPlan>(
+      load_floor_plan(std::string(WDT_SOURCE_DIR) + "/maps/" + name + ".yaml"));
 }
 
 // A uniformly drawn pose on a free cell of the floor grid (position jittered inside the cell).
@@ -101,18 +102,22 @@ void expect_same_maps(const FloorPlan& plan, OccupancyMapOptions options, std::u
       pose = random_free_pose(plan, rng);
     } else {
       const Vec2 to = pose.position() + 0.25 * Vec2(std::cos(pose.phi), std::sin(pose.phi));
-      if (rng.uniform() < 0.6 && plan.grid.segment_free(pose.position(), to)) pose = Pose2{to.x(), to.y(), pose.phi};
-      else pose.phi = wrap_angle(pose.phi + (rng.uniform() < 0.5 ? 0.5 : -0.5));
+      if (rng.uniform() < 0.6 && plan.grid.segment_free(pose.position(), to))
+        pose = Pose2{to.x(), to.y(), pose.phi};
+      else
+        pose.phi = wrap_angle(pose.phi + (rng.uniform() < 0.5 ? 0.5 : -0.5));
     }
     cast_depth_scan(plan.scene, pose, plan.grid.options().floor_z, depth, scan);
-    const Pose2 estimate{pose.x + 0.03 * rng.normal(), pose.y + 0.03 * rng.normal(), pose.phi + 0.02 * rng.normal()};
+    const Pose2 estimate{pose.x + 0.03 * rng.normal(), pose.y + 0.03 * rng.normal(),
+                         pose.phi + 0.02 * rng.normal()};
     fast.insert_scan(estimate, scan, depth.height);
     slow.insert_scan(estimate, scan, depth.height);
     fast.project_incremental(out_fast.data());
     slow.project_incremental(out_slow.data());
     changed += fast.touched_cells().size();
     listed += slow.touched_cells().size();
-    ASSERT_EQ(std::memcmp(out_fast.data(), out_slow.data(), out_fast.size() * sizeof(float)), 0) << "step " << step;
+    ASSERT_EQ(std::memcmp(out_fast.data(), out_slow.data(), out_fast.size() * sizeof(float)), 0)
+        << "step " << step;
   }
   fast.project(full.data());
   EXPECT_EQ(std::memcmp(full.data(), out_fast.data(), full.size() * sizeof(float)), 0);
