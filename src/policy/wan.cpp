@@ -31,7 +31,8 @@ WanNavigator::WanNavigator(std::shared_ptr<const LinkStateClassifier> classifier
       options_(options),
       evaluator_(classifier_->model, 1),
       state_(*classifier_->model, 1),
-      explorer_(options.explore) {
+      explorer_(options.explore),
+      matcher_(options.matcher) {
   for (const NnOutput& o : classifier_->model->outputs()) outputs_.emplace_back(static_cast<std::size_t>(o.size));
   for (auto& o : outputs_) output_ptrs_.push_back(o.data());
 }
@@ -52,7 +53,7 @@ std::span<const float> WanNavigator::last_logits() const {
   return outputs_[static_cast<std::size_t>(classifier_->logits_output)];
 }
 
-void WanNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
+void WanNavigator::reset(const TaskContext& context, RobotView& view) {
   detour_.reset();
   explorer_.reset(derive_seed({"wan-explore", static_cast<std::int64_t>(context.seed)}));
   visits_.clear();
@@ -61,6 +62,11 @@ void WanNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
   followed_aod_.reset();
   steer_dev_ = 0.0;
   approach_until_ = 0;
+  target_samples_ = 0;
+  best_distance_ = 0.0;
+  best_step_ = 0;
+  route_left_ = 0;
+  routes_ = 0;
   heading_error_ = 0.0;  // the odometry starts at the known start pose
   heading_error_var_ = 0.0;
   escape_left_ = 0;
@@ -74,6 +80,17 @@ void WanNavigator::reset(const TaskContext& context, RobotView& /*view*/) {
   have_cell_ = false;
   mode_ = NavMode::kExplore;
   state_.reset();
+  if (options_.localize && view.occupancy_map() != nullptr) {
+    // The first fan (taken at the known start) anchors the field; every later one is matched.
+    matcher_.reset(view.occupancy_map()->spec());
+    matcher_.add(view.estimated_pose(), view.depth_scan());
+    view.set_localizer([this](const Pose2& estimate, const DepthScan& scan) {
+      const Pose2 corrected = matcher_.correct(estimate, scan);
+      // The tracked heading error is estimated minus true heading: it moves with the estimate.
+      heading_error_ = wrap_angle(heading_error_ + angle_diff(corrected.phi, estimate.phi));
+      return corrected;
+    });
+  }
 }
 
 bool WanNavigator::walkable(const MapView& map, const Pose2& pose, double aoa, double distance) const {
@@ -151,7 +168,7 @@ std::optional<double> WanNavigator::steer(const MapView& map, const Pose2& pose,
 }
 
 std::optional<Action> WanNavigator::walk_heading(RobotView& view, const MapView& map, double aoa,
-                                                 double max_dev) {
+                                                 double max_dev, double keep) {
   const Pose2& p = view.estimated_pose();
   const ActionSteps& steps = view.config().steps;
   const double look = steps.forward + options_.clearance;
@@ -161,13 +178,17 @@ std::optional<Action> WanNavigator::walk_heading(RobotView& view, const MapView&
   if (!heading) return std::nullopt;
   // Turn while the heading is more than 3/4 of a turn step off; reversing the last turn needs a
   // full step (AoA noise must not rock the robot left-right).
+  // A wider `keep` (the approach's line still passes near the target) applies to the heading
+  // actually driven, so it needs that line free too.
   const bool reverse = last_turn_ != 0 && (*heading > 0) != (last_turn_ > 0);
-  if (std::abs(*heading) > (reverse ? 1.0 : 0.75) * steps.turn) {
+  const double band = (reverse ? 1.0 : 0.75) * steps.turn;
+  const bool kept = std::abs(*heading) <= std::max(band, keep) && walkable(map, p, 0.0, look);
+  if (std::abs(*heading) > band && !kept) {
     last_turn_ = *heading > 0 ? 1 : -1;
     return *heading > 0 ? Action::kLeft : Action::kRight;
   }
   last_turn_ = 0;
-  if (walkable(map, p, *heading, look)) return Action::kForward;
+  if (kept || walkable(map, p, *heading, look)) return Action::kForward;
   steer_dev_ = 0.0;
   return std::nullopt;
 }
@@ -178,6 +199,30 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
   const Vec2 to = approach_target_ - p.position();
   if (to.norm() < view.config().steps.forward) return std::nullopt;  // the estimate was off: re-estimate
   const double rel = angle_diff(std::atan2(to.y(), to.x()), p.phi);  // the AoA when just estimated
+  // No progress toward the estimate for a while: a wall stands between, and the straight walk
+  // and the short detour hand the robot to each other in front of it. Walk the planner's route
+  // to the estimate itself (round through what the map has not seen) without the straight walk.
+  if (to.norm() < best_distance_ - options_.progress_distance) {
+    best_distance_ = to.norm();
+    best_step_ = view.steps();
+  }
+  if (route_left_ == 0 && view.steps() - best_step_ > options_.progress_steps) {
+    route_left_ = options_.route_steps;
+    ++routes_;
+    ++replans_;
+    detour_.set_goal(approach_target_);
+  }
+  if (route_left_ > 0) {
+    --route_left_;
+    if ((detour_.goal() - approach_target_).norm() > 0.5) detour_.set_goal(approach_target_);
+    if (route_left_ > 0)
+      if (auto a = detour_.next(view)) return a;
+    // Reached, blocked or spent: watch the progress anew.
+    route_left_ = 0;
+    detour_.clear();
+    best_distance_ = to.norm();
+    best_step_ = view.steps();
+  }
   // A detour the planner walks keeps the robot until the line to the target itself is open (as
   // far as the map knows): swapping between it and the steered walk whenever a short stretch
   // opens turns the robot back and forth in front of the wall.
@@ -189,7 +234,10 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
     if (auto a = detour_.next(view)) return a;
   }
   detour_.clear();
-  if (auto a = walk_heading(view, map, rel, deg(options_.direct_max_dev_deg))) return a;
+  // Any heading whose straight line passes within approach_miss of the estimate is kept.
+  const double keep = to.norm() > options_.approach_miss ? std::asin(options_.approach_miss / to.norm()) : kPi;
+  if (auto a = walk_heading(view, map, rel, deg(options_.direct_max_dev_deg), std::min(keep, 0.5 * kPi)))
+    return a;
   // The line is blocked (furniture, or the wall the path crosses): the planner walks round to
   // where the target is, through what the map has not seen yet if need be.
   steer_dev_ = 0.0;
@@ -235,6 +283,33 @@ bool WanNavigator::confirm_straight(const Pose2& p, const WirelessObservation& w
   heading_error_ = wrap_angle(heading_error_ + k * e);
   heading_error_var_ *= 1.0 - k;
   return true;
+}
+
+void WanNavigator::fuse_target(const Vec2& from, const Vec2& measured, int step) {
+  // The mean of the last target_window confirmations (in the odometry frame, where the target
+  // stands still): one measurement's AoA and SNR noise swing the bearing by a few degrees, and
+  // every swing past the turn band is a turn. A confirmation far off the mean (another path, a
+  // held approach that expired) starts a new mean.
+  const double off = (approach_target_ - measured).norm();
+  const double gate = options_.target_gate_base + options_.target_gate_share * (measured - from).norm();
+  const bool restart = (step >= approach_until_ && route_left_ == 0) || target_samples_ == 0;
+  if (restart || off > gate) {
+    approach_target_ = measured;
+    target_samples_ = 1;
+    // A new approach watches its progress from here; a new estimate within one keeps the clock
+    // (measurements that jump about in front of a wall are no progress).
+    const double now = (measured - from).norm();
+    if (restart) {
+      best_distance_ = now;
+      best_step_ = step;
+      route_left_ = 0;
+    } else {
+      best_distance_ = std::min(best_distance_, now);
+    }
+    return;
+  }
+  target_samples_ = std::min(target_samples_ + 1, options_.target_window);
+  approach_target_ += (measured - approach_target_) / static_cast<double>(target_samples_);
 }
 
 Vec2 WanNavigator::detour_goal(const Pose2& p, const GridSpec& spec) const {
@@ -311,7 +386,7 @@ Action WanNavigator::decide(RobotView& view) {
   std::erase_if(dead_ends_, [&](const auto& d) { return d.second < view.steps(); });
   if (confirm_straight(p, w)) {
     const MapView map = robot_map_view(view);
-    approach_target_ = direct_target(p, w, map.spec);
+    fuse_target(p.position(), direct_target(p, w, map.spec), view.steps());
     approach_until_ = view.steps() + options_.approach_hold;
     const double aod = static_cast<double>(w.features[obs::kAod]);
     if (!followed_aod_ || std::abs(angle_diff(aod, *followed_aod_)) > deg(options_.same_path_deg))
@@ -320,7 +395,8 @@ Action WanNavigator::decide(RobotView& view) {
   }
   // A confirmation holds for a few actions: an unconfirmed measurement in between (noise, a
   // misclassified step) must not hand the robot to a mode that turns it elsewhere.
-  if (view.steps() < approach_until_) {
+  // A no-progress route holds the approach while the path that confirmed it is out of sight.
+  if (view.steps() < approach_until_ || route_left_ > 0) {
     if (auto a = approach(view)) {
       if (mode_ == NavMode::kExplore) explorer_.clear();  // a new frontier choice when exploring again
       mode_ = NavMode::kApproach;

@@ -13,6 +13,7 @@
 #include <set>
 #include <span>
 
+#include "wdt/mapping/scan_matcher.hpp"
 #include "wdt/nn/model.hpp"
 #include "wdt/policy/explorer.hpp"
 #include "wdt/policy/snr_explorer.hpp"
@@ -56,6 +57,28 @@ struct WanOptions {
   double direct_max_distance = 12.0;  ///< m, cap of the target estimate's distance
   double direct_max_dev_deg = 60.0;   ///< steering round an obstacle on the way to the target
   double follow_max_dev_deg = 30.0;   ///< steering along a reflected path
+  /// The target estimate is the mean of the last confirmations (each: 2 deg of AoA and ~1.4 dB of
+  /// SNR noise, i.e. ~16 % of the distance); a confirmation farther than target_gate_base +
+  /// target_gate_share x distance from the mean starts a new one (the path changed).
+  int target_window = 8;
+  double target_gate_base = 0.5;
+  double target_gate_share = 0.5;
+  /// m: the approach keeps a heading whose straight line passes this near the target estimate
+  /// (success radius - robot radius, as the oracle's tracker): every correction is a whole turn.
+  double approach_miss = 0.35;
+  /// No progress: an approach that has not come progress_distance nearer the target estimate in
+  /// progress_steps actions (a wall between, the straight walk and the short detour swapping in
+  /// front of it) plans a route to the estimate itself, through unexplored cells, and walks it
+  /// without the straight walk for up to route_steps actions (40: turning to face a target behind
+  /// takes up to 18 turns, going round furniture ~20 more).
+  int progress_steps = 40;
+  double progress_distance = 0.5;
+  int route_steps = 200;
+  /// Correct the odometry by matching each depth fan against the fans before it (the scan
+  /// matcher V-SLAM uses): turning in place piles up 1.5 deg of heading noise per action, and a
+  /// smeared map closes the way round a wall.
+  bool localize = true;
+  ScanMatcherOptions matcher;
   SnrExplorerOptions explore;
 };
 
@@ -76,6 +99,10 @@ class WanNavigator final : public Navigator {
   int escapes() const { return escapes_; }
   /// Forwards replaced by a turn this episode because the map held the way ahead as occupied.
   int guarded_forwards() const { return guarded_forwards_; }
+  /// Estimates the scan matcher moved this episode.
+  int corrections() const { return matcher_.corrections(); }
+  /// No-progress routes started this episode.
+  int routes() const { return routes_; }
 
  private:
   /// The next primitive before the guard against known obstacles (act() applies it).
@@ -88,7 +115,11 @@ class WanNavigator final : public Navigator {
   std::optional<Action> follow_paths(RobotView& view);
   /// One primitive toward a relative AoA: turn, or forward while the map shows the way free,
   /// steering by up to max_dev round what blocks it; nullopt when every such heading is blocked.
-  std::optional<Action> walk_heading(RobotView& view, const MapView& map, double aoa, double max_dev);
+  /// keep: heading error (rad) left alone, at least 3/4 of a turn step.
+  std::optional<Action> walk_heading(RobotView& view, const MapView& map, double aoa, double max_dev,
+                                     double keep = 0.0);
+  /// Adds a confirmation's target position (odometry frame) to the running estimate.
+  void fuse_target(const Vec2& from, const Vec2& measured, int step);
   /// Index of the path to follow: the one followed so far (matched by AoD) unless the strongest is
   /// much stronger, else the strongest walkable one; -1 when none is.
   int choose_path(RobotView& view, const MapView& map);
@@ -111,6 +142,7 @@ class WanNavigator final : public Navigator {
   std::vector<float*> output_ptrs_;
   GoalWalker detour_;  ///< approach: the planner's way to the target round what blocks the AoA
   SnrExplorer explorer_;
+  ScanMatcher matcher_;
   std::map<std::pair<int, int>, int> visits_;      ///< entries per 0.25 m cell (odometry frame)
   CellSet bumped_cells_;                           ///< map cells a forward move bumped into
   std::vector<std::pair<double, int>> dead_ends_;  ///< AoD of a path that ran into a wall, until step
@@ -118,6 +150,11 @@ class WanNavigator final : public Navigator {
   int detour_steps_ = 0;                           ///< actions of the current detour
   Vec2 approach_target_{0.0, 0.0};                 ///< odometry frame: the target estimate of the approach
   int approach_until_ = 0;                         ///< step until which the approach holds
+  int target_samples_ = 0;                         ///< confirmations in the running target estimate
+  double best_distance_ = 0.0;                     ///< nearest the approach came to the estimate ...
+  int best_step_ = 0;                              ///< ... at this step
+  int route_left_ = 0;                             ///< actions left on the no-progress route
+  int routes_ = 0;
   double heading_error_ = 0.0;                     ///< rad, estimated minus true heading, from confirmed LOS
   double heading_error_var_ = 0.0;                 ///< its variance, rad^2
   double steer_dev_ = 0.0;  ///< rad off the followed AoA the robot steers (round an obstacle)
