@@ -31,6 +31,11 @@ WanNavigator::WanNavigator(std::shared_ptr<const LinkStateClassifier> classifier
       options_(options),
       evaluator_(classifier_->model, 1),
       state_(*classifier_->model, 1),
+      route_([&] {
+        LocalPlannerOptions o = navigator_planner_options();
+        o.unknown_cost = options.route_unknown_cost;
+        return o;
+      }()),
       explorer_(options.explore),
       matcher_(options.matcher) {
   for (const NnOutput& o : classifier_->model->outputs()) outputs_.emplace_back(static_cast<std::size_t>(o.size));
@@ -55,6 +60,7 @@ std::span<const float> WanNavigator::last_logits() const {
 
 void WanNavigator::reset(const TaskContext& context, RobotView& view) {
   detour_.reset();
+  route_.reset();
   explorer_.reset(derive_seed({"wan-explore", static_cast<std::int64_t>(context.seed)}));
   visits_.clear();
   bumped_cells_.clear();
@@ -197,7 +203,10 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
   const Pose2& p = view.estimated_pose();
   const MapView map = robot_map_view(view);
   const Vec2 to = approach_target_ - p.position();
-  if (to.norm() < view.config().steps.forward) return std::nullopt;  // the estimate was off: re-estimate
+  if (to.norm() < view.config().steps.forward) {  // the estimate was off: re-estimate
+    route_left_ = 0;
+    return std::nullopt;
+  }
   const double rel = angle_diff(std::atan2(to.y(), to.x()), p.phi);  // the AoA when just estimated
   // No progress toward the estimate for a while: a wall stands between, and the straight walk
   // and the short detour hand the robot to each other in front of it. Walk the planner's route
@@ -210,16 +219,17 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
     route_left_ = options_.route_steps;
     ++routes_;
     ++replans_;
-    detour_.set_goal(approach_target_);
+    detour_.clear();
+    route_.set_goal(approach_target_);
   }
   if (route_left_ > 0) {
     --route_left_;
-    if ((detour_.goal() - approach_target_).norm() > 0.5) detour_.set_goal(approach_target_);
+    if (!route_.has_goal() || (route_.goal() - approach_target_).norm() > 0.5) route_.set_goal(approach_target_);
     if (route_left_ > 0)
-      if (auto a = detour_.next(view)) return a;
+      if (auto a = route_.next(view)) return a;
     // Reached, blocked or spent: watch the progress anew.
     route_left_ = 0;
-    detour_.clear();
+    route_.clear();
     best_distance_ = to.norm();
     best_step_ = view.steps();
   }

@@ -475,6 +475,148 @@ TEST(Wan, NeverDrivesIntoWhatItsMapHoldsOccupied) {
   EXPECT_GT(forwards, 100);
 }
 
+// In LOS with the wireless noise on (2 deg of AoA, 1 dB of SNR per observation) but exact motion,
+// the target estimate is the mean of the confirmations and a heading whose line passes within
+// approach_miss of it is kept: the steering does not rock on the noise. Every seed stays within
+// 1.15 x the fewest actions; re-deciding a 10 deg turn on every single measurement (window 1, no
+// miss deadband) takes more turns over the same seeds.
+TEST(Wan, SteeringDoesNotOscillateOnAoaNoise) {
+  auto plan = std::make_shared<FloorPlan>(*room().plan);
+  plan->spec.start.phi = 0.0;
+  const double fewest = static_cast<double>(fewest_count(*plan, 1));
+  ASSERT_GT(fewest, 0.0);
+  SimConfig cfg = noise_free();
+  cfg.wireless = SimConfig{}.wireless;
+  WanOptions jittery;
+  jittery.target_window = 1;
+  jittery.approach_miss = 0.0;
+  int turns_kept = 0, turns_jittery = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    for (const bool steady : {true, false}) {
+      int& turns = steady ? turns_kept : turns_jittery;
+      const WanCheck count = [&](const WanNavigator&, const RobotView&, const NavCommand& c) {
+        turns += c.action != Action::kForward ? 1 : 0;
+      };
+      const auto [w, modes] =
+          run_wan("always_los.wdtm", steady ? WanOptions{} : jittery, 1, cfg, seed, count, plan);
+      ASSERT_TRUE(w->success()) << "seed " << seed;
+      if (steady) {
+        EXPECT_LE(static_cast<double>(w->steps()), 1.15 * fewest)
+            << "seed " << seed << ": " << w->steps() << " actions, fewest " << fewest;
+      }
+    }
+  }
+  EXPECT_LT(turns_kept, turns_jittery);
+}
+
+/// An 8 x 5 m room with a pocket of plasterboard partitions: its west side x = 3.0 .. 3.1 and its
+/// north side y = 3.1 .. 3.2 (x 3.0 .. 6.5), open to the east. The start faces the target (in the
+/// pocket) straight through the west side; the way in leads north, east past the pocket and back
+/// west (as the room next to a target's with its door on the far side). Written to a test folder
+/// as a mesh and a map file, its field traced once.
+struct WallRoom {
+  std::shared_ptr<const FloorPlan> plan;
+  std::shared_ptr<const WirelessField> field;
+  WallRoom() {
+    const fs::path dir = fs::path(WDT_BINARY_DIR) / "test_cache" / "wall_room";
+    fs::create_directories(dir);
+    struct Box {
+      Vec3 lo, hi;
+      const char* material;
+    };
+    const std::vector<Box> boxes = {
+        {{-0.2, -0.2, -0.1}, {8.2, 5.2, 0.0}, "floor_tile"}, {{-0.2, -0.2, 2.5}, {8.2, 5.2, 2.6}, "ceiling_tile"},
+        {{-0.2, -0.2, 0.0}, {0.0, 5.2, 2.5}, "wall_paint"},  {{8.0, -0.2, 0.0}, {8.2, 5.2, 2.5}, "wall_paint"},
+        {{0.0, -0.2, 0.0}, {8.0, 0.0, 2.5}, "wall_paint"},   {{0.0, 5.0, 0.0}, {8.0, 5.2, 2.5}, "wall_paint"},
+        {{3.0, 0.0, 0.0}, {3.1, 3.2, 2.5}, "partition"},     {{3.1, 3.1, 0.0}, {6.5, 3.2, 2.5}, "partition"},
+    };
+    std::string obj = "mtllib wall_room.mtl\n", mtl;
+    for (const char* m : {"floor_tile", "ceiling_tile", "wall_paint", "partition"})
+      mtl += std::string("newmtl ") + m + "\nKd 0.8 0.8 0.8\n";
+    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    int base = 1;
+    for (const Box& b : boxes) {
+      for (int i = 0; i < 8; ++i)
+        obj += "v " + std::to_string((i & 1) ? b.hi.x() : b.lo.x()) + " " +
+               std::to_string((i & 2) ? b.hi.y() : b.lo.y()) + " " + std::to_string((i & 4) ? b.hi.z() : b.lo.z()) +
+               "\n";
+      obj += std::string("usemtl ") + b.material + "\n";
+      for (const auto& q : quads) {
+        obj += "f " + std::to_string(base + q[0]) + " " + std::to_string(base + q[1]) + " " +
+               std::to_string(base + q[2]) + "\n";
+        obj += "f " + std::to_string(base + q[0]) + " " + std::to_string(base + q[2]) + " " +
+               std::to_string(base + q[3]) + "\n";
+      }
+      base += 8;
+    }
+    write_file_atomic(dir / "wall_room.obj", obj);
+    write_file_atomic(dir / "wall_room.mtl", mtl);
+    write_file_atomic(dir / "wall_room.yaml",
+                      "wdt_map: 1\nname: wall_room\nmesh: wall_room.obj\nunits: m\nup_axis: z\n"
+                      "materials: {floor_tile: concrete, ceiling_tile: ceiling_board, wall_paint: concrete, "
+                      "partition: drywall_partition}\n"
+                      "start: {x: 1.125, y: 1.125, heading_deg: 0}\ntargets:\n  - {id: 1, x: 4.625, y: 1.375}\n");
+    plan = std::make_shared<FloorPlan>(load_floor_plan(dir / "wall_room.yaml"));
+    ThreadPool pool(2);
+    field = std::make_shared<WirelessField>(load_or_trace_field(
+        *plan, plan->spec.targets[0].position, TracerConfig{}, fs::path(WDT_BINARY_DIR) / "test_cache" / "fields", pool));
+  }
+};
+const WallRoom& wall_room() {
+  static const WallRoom r;
+  return r;
+}
+
+// Behind a partition the strongest path still arrives straight (a slab keeps a ray's direction),
+// so WAN approaches the target through the wall and gets stuck in front of it. The no-progress
+// watch notices (no 0.5 m nearer in 40 actions) and walks the planner's route to the estimate,
+// which leads round the pocket: the target is reached on every seed within the benchmark's
+// horizon. (On this room the plain 5 m detour alone also gets there, and sooner: the watch's
+// route runs along the pocket's north side until the map shows its end; docs/planning.md.)
+TEST(Wan, NoProgressLeadsRoundAWallToATargetBehindIt) {
+  const WallRoom& room = wall_room();
+  auto c = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(kPolicyData / "always_nlos2.wdtm"));
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    World world{SimConfig{}};
+    const Task task{room.plan, room.field, 0, seed};
+    world.reset(task);
+    WanNavigator wan(c);
+    RobotView view(world);
+    wan.reset(TaskContext{seed}, view);
+    std::optional<Vec2> first_route;  // where the robot (true pose) stood when the watch triggered
+    while (!world.done()) {
+      world.step(wan.act(view).action);
+      if (!first_route && wan.routes() > 0) first_route = world.true_pose().position();
+    }
+    EXPECT_TRUE(world.success()) << "seed " << seed << ": " << world.steps() << " actions";
+    ASSERT_TRUE(first_route.has_value()) << "seed " << seed << ": the watch never triggered";
+    // In front of the wall: west of the pocket, or along its north side, not inside it.
+    EXPECT_TRUE(first_route->x() < 3.0 || first_route->y() > 3.2)
+        << "seed " << seed << ": first route at " << first_route->transpose();
+  }
+}
+
+// Scan matching against its own depth fans keeps WAN's heading estimate nearer the truth than
+// dead reckoning on the same noise (paired seeds): turning in front of the pillar piles up the
+// heading noise of every action.
+TEST(Wan, LocalizationKeepsTheHeadingEstimateNearTheTruth) {
+  double err_matched = 0.0, err_dead = 0.0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    for (const bool localize : {true, false}) {
+      WanOptions o;
+      o.localize = localize;
+      SimConfig cfg;
+      cfg.horizon = 300;
+      const auto [w, modes] = run_wan("always_nlos2.wdtm", o, 0, cfg, seed);
+      const double e = std::abs(angle_diff(w->estimated_pose().phi, w->true_pose().phi));
+      (localize ? err_matched : err_dead) += e / 10.0;
+    }
+  }
+  EXPECT_LT(err_matched, err_dead);
+  // Dead reckoning's error after n actions is ~2.1 deg x sqrt(n); matched, it stays within a few.
+  EXPECT_LT(err_matched, deg2rad(5.0)) << "mean error " << err_matched * 180.0 / kPi << " deg";
+}
+
 // The SNR gradient: a plane fitted to samples recovers its slope; samples along a line give none
 // across it, and outages are no samples.
 TEST(SnrGradient, FitsThePlaneOfTheSamplesAndNeedsTheirSpread) {

@@ -74,6 +74,7 @@ struct WanOptions {
   int progress_steps = 40;
   double progress_distance = 0.5;
   int route_steps = 200;
+  double route_unknown_cost = 4.0;  ///< the route's cost per metre of unexplored cells (detour: 2)
   /// Correct the odometry by matching each depth fan against the fans before it (the scan
   /// matcher V-SLAM uses): turning in place piles up 1.5 deg of heading noise per action, and a
   /// smeared map closes the way round a wall.
@@ -141,6 +142,7 @@ class WanNavigator final : public Navigator {
   std::vector<std::vector<float>> outputs_;
   std::vector<float*> output_ptrs_;
   GoalWalker detour_;  ///< approach: the planner's way to the target round what blocks the AoA
+  GoalWalker route_;   ///< no progress: the planner's way to the estimate, unexplored cells dearer
   SnrExplorer explorer_;
   ScanMatcher matcher_;
   std::map<std::pair<int, int>, int> visits_;      ///< entries per 0.25 m cell (odometry frame)
