@@ -72,6 +72,8 @@ void WanNavigator::reset(const TaskContext& context, RobotView& view) {
   best_distance_ = 0.0;
   best_step_ = 0;
   route_left_ = 0;
+  approach_pause_until_ = 0;
+  follow_pause_until_ = 0;
   routes_ = 0;
   heading_error_ = 0.0;  // the odometry starts at the known start pose
   heading_error_var_ = 0.0;
@@ -406,13 +408,19 @@ Action WanNavigator::decide(RobotView& view) {
   // A confirmation holds for a few actions: an unconfirmed measurement in between (noise, a
   // misclassified step) must not hand the robot to a mode that turns it elsewhere.
   // A no-progress route holds the approach while the path that confirmed it is out of sight.
-  if (view.steps() < approach_until_ || route_left_ > 0) {
+  if ((view.steps() < approach_until_ || route_left_ > 0) && view.steps() >= approach_pause_until_) {
     if (auto a = approach(view)) {
       if (mode_ == NavMode::kExplore) explorer_.clear();  // a new frontier choice when exploring again
       mode_ = NavMode::kApproach;
       return *a;
     }
+    // Neither the straight walk nor the planner can go on: the next confirmation would hand the
+    // robot straight back here, one step each way. The other modes get a while first.
+    // (At the estimate without success it is only off: the next confirmation re-estimates.)
+    const bool at_estimate = (approach_target_ - p.position()).norm() < view.config().steps.forward;
     approach_until_ = 0;
+    route_left_ = 0;
+    if (!at_estimate) approach_pause_until_ = view.steps() + options_.approach_pause;
   }
   if (mode_ == NavMode::kApproach) detour_.clear();
   const bool follow_now = link_state <= 1 && w.mask[0] > 0;
@@ -427,13 +435,15 @@ Action WanNavigator::decide(RobotView& view) {
     streak_ = 0;
     explorer_.clear();
   }
-  if (following_ && w.mask[0] > 0) {
+  if (following_ && w.mask[0] > 0 && view.steps() >= follow_pause_until_) {
     if (auto a = follow_paths(view)) {
       if (mode_ == NavMode::kExplore) explorer_.clear();  // a new frontier choice when exploring again
       mode_ = NavMode::kFollowAoa;
       return *a;
     }
-    // No path's AoA can be walked from here: explore this step instead.
+    // No path's AoA can be walked from here: explore instead, for a while (one step each way
+    // turned the robot left and right on the spot).
+    follow_pause_until_ = view.steps() + options_.approach_pause;
   }
   mode_ = NavMode::kExplore;
   return explorer_.next(view, bumped_cells_);

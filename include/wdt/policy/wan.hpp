@@ -75,6 +75,9 @@ struct WanOptions {
   double progress_distance = 0.5;
   int route_steps = 200;
   double route_unknown_cost = 4.0;  ///< the route's cost per metre of unexplored cells (detour: 2)
+  /// Actions the approach (the AoA following) stays off after it could not act: the other modes
+  /// get that long, instead of one step each way (turning back and forth).
+  int approach_pause = 20;
   /// Correct the odometry by matching each depth fan against the fans before it (the scan
   /// matcher V-SLAM uses): turning in place piles up 1.5 deg of heading noise per action, and a
   /// smeared map closes the way round a wall.
@@ -156,6 +159,8 @@ class WanNavigator final : public Navigator {
   double best_distance_ = 0.0;                     ///< nearest the approach came to the estimate ...
   int best_step_ = 0;                              ///< ... at this step
   int route_left_ = 0;                             ///< actions left on the no-progress route
+  int approach_pause_until_ = 0;                   ///< the approach is off until this step
+  int follow_pause_until_ = 0;                     ///< the AoA following is off until this step
   int routes_ = 0;
   double heading_error_ = 0.0;                     ///< rad, estimated minus true heading, from confirmed LOS
   double heading_error_var_ = 0.0;                 ///< its variance, rad^2
