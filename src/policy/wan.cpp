@@ -24,6 +24,17 @@ LinkStateClassifier load_link_state_classifier(const std::filesystem::path& file
 
 namespace {
 double deg(double d) { return d * kPi / 180.0; }
+
+// The planner walkers of the approach: the farthest path point in line of sight within
+// walker_lookahead, a heading error left alone while the line still passes within
+// walker_miss of it (each correction is a whole turn; V-SLAM's walkers, docs/planning.md).
+LocalPlannerOptions walker_options(const WanOptions& o, double unknown_cost) {
+  LocalPlannerOptions p = navigator_planner_options();
+  p.lookahead = o.walker_lookahead;
+  p.miss_tolerance = o.walker_miss;
+  p.unknown_cost = unknown_cost;
+  return p;
+}
 }  // namespace
 
 WanNavigator::WanNavigator(std::shared_ptr<const LinkStateClassifier> classifier, WanOptions options)
@@ -31,11 +42,8 @@ WanNavigator::WanNavigator(std::shared_ptr<const LinkStateClassifier> classifier
       options_(options),
       evaluator_(classifier_->model, 1),
       state_(*classifier_->model, 1),
-      route_([&] {
-        LocalPlannerOptions o = navigator_planner_options();
-        o.unknown_cost = options.route_unknown_cost;
-        return o;
-      }()),
+      detour_(walker_options(options, 2.0)),
+      route_(walker_options(options, options.route_unknown_cost)),
       explorer_(options.explore),
       matcher_(options.matcher) {
   for (const NnOutput& o : classifier_->model->outputs()) outputs_.emplace_back(static_cast<std::size_t>(o.size));

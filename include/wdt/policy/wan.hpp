@@ -75,6 +75,10 @@ struct WanOptions {
   double progress_distance = 0.5;
   int route_steps = 200;
   double route_unknown_cost = 4.0;  ///< the route's cost per metre of unexplored cells (detour: 2)
+  /// The detour's and the route's planner walkers (LocalPlannerOptions lookahead and
+  /// miss_tolerance, as V-SLAM's): with the defaults (1 m, 0) 3 of 4 of their actions were turns.
+  double walker_lookahead = 2.5;
+  double walker_miss = 0.12;
   /// Actions the approach (the AoA following) stays off after it could not act: the other modes
   /// get that long, instead of one step each way (turning back and forth).
   int approach_pause = 20;
