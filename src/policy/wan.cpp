@@ -82,6 +82,7 @@ void WanNavigator::reset(const TaskContext& context, RobotView& view) {
   route_left_ = 0;
   approach_pause_until_ = 0;
   follow_pause_until_ = 0;
+  last_confirm_step_ = 0;
   routes_ = 0;
   heading_error_ = 0.0;  // the odometry starts at the known start pose
   heading_error_var_ = 0.0;
@@ -215,6 +216,7 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
   const Vec2 to = approach_target_ - p.position();
   if (to.norm() < view.config().steps.forward) {  // the estimate was off: re-estimate
     route_left_ = 0;
+    target_samples_ = 0;
     return std::nullopt;
   }
   const double rel = angle_diff(std::atan2(to.y(), to.x()), p.phi);  // the AoA when just estimated
@@ -308,24 +310,30 @@ bool WanNavigator::confirm_straight(const Pose2& p, const WirelessObservation& w
 void WanNavigator::fuse_target(const Vec2& from, const Vec2& measured, int step) {
   // The mean of the last target_window confirmations (in the odometry frame, where the target
   // stands still): one measurement's AoA and SNR noise swing the bearing by a few degrees, and
-  // every swing past the turn band is a turn. A confirmation far off the mean (another path, a
-  // held approach that expired) starts a new mean.
+  // every swing past the turn band is a turn. A confirmation far off the mean (another path)
+  // starts a new one.
   const double off = (approach_target_ - measured).norm();
   const double gate = options_.target_gate_base + options_.target_gate_share * (measured - from).norm();
-  const bool restart = (step >= approach_until_ && route_left_ == 0) || target_samples_ == 0;
-  if (restart || off > gate) {
+  const double now = (measured - from).norm();
+  // A new approach (none for route_steps actions, or an expired one that confirms elsewhere)
+  // watches its progress from here. One that resumes on the same estimate keeps the clock: in
+  // front of a wall the approach comes and goes (its pauses, the other modes' turns in between),
+  // and restarting the watch each time kept it from ever firing.
+  const bool stale = target_samples_ == 0 || step - last_confirm_step_ > options_.route_steps;
+  const bool expired = step >= approach_until_ && route_left_ == 0;
+  last_confirm_step_ = step;
+  if (stale || (expired && off > gate)) {
     approach_target_ = measured;
     target_samples_ = 1;
-    // A new approach watches its progress from here; a new estimate within one keeps the clock
-    // (measurements that jump about in front of a wall are no progress).
-    const double now = (measured - from).norm();
-    if (restart) {
-      best_distance_ = now;
-      best_step_ = step;
-      route_left_ = 0;
-    } else {
-      best_distance_ = std::min(best_distance_, now);
-    }
+    best_distance_ = now;
+    best_step_ = step;
+    route_left_ = 0;
+    return;
+  }
+  if (off > gate) {  // within an approach: a new mean, the same clock
+    approach_target_ = measured;
+    target_samples_ = 1;
+    best_distance_ = std::min(best_distance_, now);
     return;
   }
   target_samples_ = std::min(target_samples_ + 1, options_.target_window);

@@ -165,6 +165,7 @@ class WanNavigator final : public Navigator {
   int route_left_ = 0;                             ///< actions left on the no-progress route
   int approach_pause_until_ = 0;                   ///< the approach is off until this step
   int follow_pause_until_ = 0;                     ///< the AoA following is off until this step
+  int last_confirm_step_ = 0;                      ///< step of the last straight confirmation
   int routes_ = 0;
   double heading_error_ = 0.0;                     ///< rad, estimated minus true heading, from confirmed LOS
   double heading_error_var_ = 0.0;                 ///< its variance, rad^2
