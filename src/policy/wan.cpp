@@ -236,7 +236,8 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
   }
   if (route_left_ > 0) {
     --route_left_;
-    if (!route_.has_goal() || (route_.goal() - approach_target_).norm() > 0.5) route_.set_goal(approach_target_);
+    if (!route_.has_goal() || (route_.goal() - approach_target_).norm() > 0.5)
+      route_.set_goal(approach_target_);
     if (route_left_ > 0)
       if (auto a = route_.next(view)) return a;
     // Reached, blocked or spent: watch the progress anew.
@@ -257,7 +258,8 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
   }
   detour_.clear();
   // Any heading whose straight line passes within approach_miss of the estimate is kept.
-  const double keep = to.norm() > options_.approach_miss ? std::asin(options_.approach_miss / to.norm()) : kPi;
+  const double keep =
+      to.norm() > options_.approach_miss ? std::asin(options_.approach_miss / to.norm()) : kPi;
   if (auto a = walk_heading(view, map, rel, deg(options_.direct_max_dev_deg), std::min(keep, 0.5 * kPi)))
     return a;
   // The line is blocked (furniture, or the wall the path crosses): the planner walks round to

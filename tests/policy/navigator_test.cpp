@@ -525,21 +525,26 @@ struct WallRoom {
       const char* material;
     };
     const std::vector<Box> boxes = {
-        {{-0.2, -0.2, -0.1}, {8.2, 5.2, 0.0}, "floor_tile"}, {{-0.2, -0.2, 2.5}, {8.2, 5.2, 2.6}, "ceiling_tile"},
-        {{-0.2, -0.2, 0.0}, {0.0, 5.2, 2.5}, "wall_paint"},  {{8.0, -0.2, 0.0}, {8.2, 5.2, 2.5}, "wall_paint"},
-        {{0.0, -0.2, 0.0}, {8.0, 0.0, 2.5}, "wall_paint"},   {{0.0, 5.0, 0.0}, {8.0, 5.2, 2.5}, "wall_paint"},
-        {{3.0, 0.0, 0.0}, {3.1, 3.2, 2.5}, "partition"},     {{3.1, 3.1, 0.0}, {6.5, 3.2, 2.5}, "partition"},
+        {{-0.2, -0.2, -0.1}, {8.2, 5.2, 0.0}, "floor_tile"},
+        {{-0.2, -0.2, 2.5}, {8.2, 5.2, 2.6}, "ceiling_tile"},
+        {{-0.2, -0.2, 0.0}, {0.0, 5.2, 2.5}, "wall_paint"},
+        {{8.0, -0.2, 0.0}, {8.2, 5.2, 2.5}, "wall_paint"},
+        {{0.0, -0.2, 0.0}, {8.0, 0.0, 2.5}, "wall_paint"},
+        {{0.0, 5.0, 0.0}, {8.0, 5.2, 2.5}, "wall_paint"},
+        {{3.0, 0.0, 0.0}, {3.1, 3.2, 2.5}, "partition"},
+        {{3.1, 3.1, 0.0}, {6.5, 3.2, 2.5}, "partition"},
     };
     std::string obj = "mtllib wall_room.mtl\n", mtl;
     for (const char* m : {"floor_tile", "ceiling_tile", "wall_paint", "partition"})
       mtl += std::string("newmtl ") + m + "\nKd 0.8 0.8 0.8\n";
-    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                             {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
     int base = 1;
     for (const Box& b : boxes) {
       for (int i = 0; i < 8; ++i)
         obj += "v " + std::to_string((i & 1) ? b.hi.x() : b.lo.x()) + " " +
-               std::to_string((i & 2) ? b.hi.y() : b.lo.y()) + " " + std::to_string((i & 4) ? b.hi.z() : b.lo.z()) +
-               "\n";
+               std::to_string((i & 2) ? b.hi.y() : b.lo.y()) + " " +
+               std::to_string((i & 4) ? b.hi.z() : b.lo.z()) + "\n";
       obj += std::string("usemtl ") + b.material + "\n";
       for (const auto& q : quads) {
         obj += "f " + std::to_string(base + q[0]) + " " + std::to_string(base + q[1]) + " " +
@@ -551,15 +556,17 @@ struct WallRoom {
     }
     write_file_atomic(dir / "wall_room.obj", obj);
     write_file_atomic(dir / "wall_room.mtl", mtl);
-    write_file_atomic(dir / "wall_room.yaml",
-                      "wdt_map: 1\nname: wall_room\nmesh: wall_room.obj\nunits: m\nup_axis: z\n"
-                      "materials: {floor_tile: concrete, ceiling_tile: ceiling_board, wall_paint: concrete, "
-                      "partition: drywall_partition}\n"
-                      "start: {x: 1.125, y: 1.125, heading_deg: 0}\ntargets:\n  - {id: 1, x: 4.625, y: 1.375}\n");
+    write_file_atomic(
+        dir / "wall_room.yaml",
+        "wdt_map: 1\nname: wall_room\nmesh: wall_room.obj\nunits: m\nup_axis: z\n"
+        "materials: {floor_tile: concrete, ceiling_tile: ceiling_board, wall_paint: concrete, "
+        "partition: drywall_partition}\n"
+        "start: {x: 1.125, y: 1.125, heading_deg: 0}\ntargets:\n  - {id: 1, x: 4.625, y: 1.375}\n");
     plan = std::make_shared<FloorPlan>(load_floor_plan(dir / "wall_room.yaml"));
     ThreadPool pool(2);
-    field = std::make_shared<WirelessField>(load_or_trace_field(
-        *plan, plan->spec.targets[0].position, TracerConfig{}, fs::path(WDT_BINARY_DIR) / "test_cache" / "fields", pool));
+    field = std::make_shared<WirelessField>(
+        load_or_trace_field(*plan, plan->spec.targets[0].position, TracerConfig{},
+                            fs::path(WDT_BINARY_DIR) / "test_cache" / "fields", pool));
   }
 };
 const WallRoom& wall_room() {
@@ -575,7 +582,8 @@ const WallRoom& wall_room() {
 // route runs along the pocket's north side until the map shows its end; docs/planning.md.)
 TEST(Wan, NoProgressLeadsRoundAWallToATargetBehindIt) {
   const WallRoom& room = wall_room();
-  auto c = std::make_shared<const LinkStateClassifier>(load_link_state_classifier(kPolicyData / "always_nlos2.wdtm"));
+  auto c = std::make_shared<const LinkStateClassifier>(
+      load_link_state_classifier(kPolicyData / "always_nlos2.wdtm"));
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     World world{SimConfig{}};
     const Task task{room.plan, room.field, 0, seed};
