@@ -33,6 +33,7 @@
 #include "wdt/eval/runner.hpp"
 #include "wdt/eval/shards.hpp"
 #include "wdt/floorgen/generated_floors.hpp"
+#include "wdt/nn/kernels.hpp"
 #ifdef WDT_HAVE_TELEMETRY
 #include "wdt/telemetry/publisher.hpp"
 #endif
@@ -255,6 +256,11 @@ int run(int argc, char** argv) {
   if (const auto rc = wdt::parse_command_line(app, "wdt_bench", argc, argv)) return *rc;
   return wdt::run_tool("wdt_bench", [&] {
     configure(o);
+    // The learned models' kernels at the x86-64-v2 baseline unless WDT_NN_ISA asks for another
+    // level, so that the records are the same on every machine (docs/wdtm_format.md "Kernels by
+    // ISA"); a bad WDT_NN_ISA is refused here, before any work.
+    wdt::set_default_nn_isa("v2");
+    wdt::default_nn_kernels();
     if (app.count("--explain") > 0) return explain_one(app, o);
     resolve_methods(app, o);
     const bool sharded = !o.shard.empty();

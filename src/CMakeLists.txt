@@ -12,6 +12,7 @@ wdt_add_module(floorgen DEPS wdt::rf wdt::mapgen)
 wdt_add_module(mapping DEPS wdt::geometry PRIVATE_DEPS wdt::octomap)
 wdt_add_module(planning DEPS wdt::scene)
 wdt_add_module(nn DEPS wdt::core Eigen3::Eigen PRIVATE_DEPS nlohmann_json::nlohmann_json)
+include(nn/kernels.cmake)  # the per-ISA kernel objects wdt_nn loads
 wdt_add_module(sim DEPS wdt::rf wdt::mapping wdt::planning PRIVATE_DEPS embree wdt::opencv)
 wdt_add_module(policy DEPS wdt::sim wdt::nn PRIVATE_DEPS nlohmann_json::nlohmann_json)
 wdt_add_module(eval DEPS wdt::policy PRIVATE_DEPS wdt::opencv nlohmann_json::nlohmann_json)

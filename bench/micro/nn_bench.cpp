@@ -1,15 +1,19 @@
-// One learned-policy step in the C++ runtime (bench/: >= 10x PyTorch at batch 1).
+// One learned-policy step in the C++ runtime (bench/: >= 10x PyTorch at batch 1), in the kernels
+// WDT_NN_ISA selects (include/wdt/nn/kernels.hpp; bench/nn_isa.py runs every level against PyTorch).
 // The policy is the standard recurrent actor-critic: obs (15 wireless + 3 pose, normalised) ->
 // concat -> Linear 64 tanh -> Linear 64 tanh -> GRUCell 64 -> actor 3, critic 1.
 // With WDT_NN_BENCH_MODEL=<file.wdtm> the given file is timed instead (bench_nn.py does this so
 // both sides run the same weights); otherwise the same architecture with random weights.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "wdt/core/error.hpp"
 #include "wdt/core/rng.hpp"
+#include "wdt/nn/kernels.hpp"
 #include "wdt/nn/model.hpp"
 #include "wdt/nn/wdtm_file.hpp"
 
@@ -79,4 +83,18 @@ BENCHMARK(BM_PolicyStep)->Arg(1)->Arg(64);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  try {
+    const wdt::NnKernelSet& kernels = wdt::default_nn_kernels();
+    benchmark::AddCustomContext("nn_kernels", std::string(wdt::nn_isa_name(kernels.isa)) + " (" + kernels.simd() +
+                                                  ") from " + kernels.origin);
+  } catch (const wdt::Error& e) {
+    std::fprintf(stderr, "nn_bench: error: %s\n", e.what());
+    return 2;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -32,6 +32,7 @@ constexpr double kTol = 1e-5;
 class Parity : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Parity, MatchesPyTorchBatchedAndPerAgent) {
+  WDT_SKIP_UNLESS_FORCED_ISA_RUNS();
   const std::string arch = GetParam();
   auto model = load_model(nn_data(arch + ".wdtm"));
   const Json g = golden(arch);
@@ -44,6 +45,7 @@ TEST_P(Parity, MatchesPyTorchBatchedAndPerAgent) {
 }
 
 TEST_P(Parity, OneChangedWeightByteBreaksParity) {
+  WDT_SKIP_UNLESS_FORCED_ISA_RUNS();
   const std::string arch = GetParam();
   const std::string bytes = read_file(nn_data(arch + ".wdtm"));
   WdtmContainer c = parse_wdtm_container(bytes, arch);
@@ -116,6 +118,7 @@ std::string f32_bytes(std::initializer_list<float> v) {
 }
 
 TEST(NnOps, GruCellFollowsPyTorchEquations) {
+  WDT_SKIP_UNLESS_FORCED_ISA_RUNS();
   // One unit; weights chosen so every gate is away from saturation.
   const float wi[3] = {0.5f, -0.3f, 0.8f}, wh[3] = {0.2f, 0.4f, -0.6f};
   const float bi[3] = {0.1f, 0.05f, -0.2f}, bh[3] = {-0.1f, 0.3f, 0.25f};
@@ -143,6 +146,7 @@ TEST(NnOps, GruCellFollowsPyTorchEquations) {
 }
 
 TEST(NnOps, LinearEluSoftmaxSigmoidTanhByHand) {
+  WDT_SKIP_UNLESS_FORCED_ISA_RUNS();
   // y = W x + b = [1*1 + 2*(-2) + 0.5, 3*1 + 4*(-2) - 0.5] = [-2.5, -5.5]
   const std::string manifest = R"({"format":"wdtm","inputs":[{"name":"x","shape":[2],"offset":"o","scale":"s"}],
     "ops":[{"op":"Linear","inputs":["x"],"outputs":["y"],"weight":"w","bias":"b"},
@@ -173,6 +177,7 @@ TEST(NnOps, LinearEluSoftmaxSigmoidTanhByHand) {
 }
 
 TEST(NnOps, Conv2dStridePaddingAndFlattenOrderByHand) {
+  WDT_SKIP_UNLESS_FORCED_ISA_RUNS();
   // Input 1x3x3 = 1..9, kernel 2x2 of [1, 10; 100, 1000], stride 2, padding 1 -> output 1x2x2.
   // Output (oy, ox) sees input rows 2oy-1..2oy, cols 2ox-1..2ox (zero outside).
   const std::string manifest = R"({"format":"wdtm","inputs":[{"name":"m","shape":[1,3,3]}],

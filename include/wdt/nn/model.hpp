@@ -19,6 +19,8 @@
 #include <string_view>
 #include <vector>
 
+#include "wdt/nn/kernels.hpp"
+
 namespace wdt {
 
 /// The operations a `.wdtm` manifest may use (docs/wdtm_format.md lists their exact semantics).
@@ -160,8 +162,11 @@ class ModelState {
 /// step() allocates no memory. Not thread-safe; use one Evaluator per thread.
 class Evaluator {
  public:
-  /// Preallocates workspaces for batches of 1..max_batch agents.
+  /// Preallocates workspaces for batches of 1..max_batch agents; the numeric work runs in the
+  /// process-wide kernels (default_nn_kernels: the best ISA the CPU has, or WDT_NN_ISA's).
   explicit Evaluator(std::shared_ptr<const Model> model, int max_batch = 1);
+  /// The same with the given kernels (e.g. one ISA level after another in a test).
+  Evaluator(std::shared_ptr<const Model> model, int max_batch, const NnKernelSet& kernels);
 
   /// One step for state.batch() agents (<= max_batch). inputs[i]: agent-major raw (not
   /// normalised) data of model.inputs()[i]; outputs[o]: room for batch x model.outputs()[o].size
@@ -177,10 +182,13 @@ class Evaluator {
   const Model& model() const { return *model_; }
   /// Largest batch step() accepts.
   int max_batch() const { return max_batch_; }
+  /// The kernels step() runs in.
+  const NnKernelSet& kernels() const { return kernels_; }
 
  private:
   std::shared_ptr<const Model> model_;
   int max_batch_;
+  NnKernelSet kernels_;
   std::vector<std::vector<float>> values_;   // per value: max_batch x size
   std::vector<std::vector<float>> scratch_;  // per op: GRU gates / conv im2col
 };
