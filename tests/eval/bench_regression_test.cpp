@@ -12,6 +12,7 @@
 
 #include "wdt/core/file_io.hpp"
 #include "wdt/eval/runner.hpp"
+#include "wdt/nn/kernels.hpp"
 
 namespace wdt {
 namespace {
@@ -19,6 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 
 BenchConfig slice_config(std::size_t threads) {
+  // The stored records hold on every machine: the learned models' kernels at the x86-64-v2
+  // baseline, as wdt_bench runs them (docs/wdtm_format.md "Kernels by ISA").
+  set_default_nn_isa("v2");
   BenchConfig c;
   c.maps_dir = fs::path(WDT_SOURCE_DIR) / "maps";
   c.models_dir = fs::path(WDT_SOURCE_DIR) / "models";

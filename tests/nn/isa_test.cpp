@@ -81,6 +81,7 @@ TEST(NnIsa, LevelsAgreeWithEachOtherAndV2IsTheBaselineExactly) {
     for (std::size_t a = 0; a < sets.size(); ++a)
       for (std::size_t b = a + 1; b < sets.size(); ++b) {
         const double d = test::max_abs_diff(outs[a], outs[b]);
+        std::printf("%s: %s vs %s: max |diff| %.3g\n", arch, nn_isa_name(sets[a].isa), nn_isa_name(sets[b].isa), d);
         EXPECT_LT(d, kTol) << arch << ": " << nn_isa_name(sets[a].isa) << " vs " << nn_isa_name(sets[b].isa);
         // The v2 object is the release baseline's code and flags in a shared object: bit for bit
         // the same (a debug build's baseline has no -march, so may differ).
