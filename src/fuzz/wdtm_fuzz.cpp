@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wdt/core/error.hpp"
+#include "wdt/nn/kernels.hpp"
 #include "wdt/nn/model.hpp"
 #include "wdt/nn/wdtm_file.hpp"
 
@@ -25,7 +26,8 @@ void try_load_and_run(const std::string& bytes) {
   for (const auto& v : model->values()) total += static_cast<std::size_t>(v.size);
   if (total > (std::size_t{1} << 20)) return;
   constexpr int kBatch = 2;
-  wdt::Evaluator ev(model, kBatch);
+  // The built-in kernels: they are inside wdt_nn, which is instrumented (the kernel objects are not).
+  wdt::Evaluator ev(model, kBatch, wdt::builtin_nn_kernels());
   wdt::ModelState st(*model, kBatch);
   std::vector<std::vector<float>> in, out;
   std::vector<const float*> in_p;
