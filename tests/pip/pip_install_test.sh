@@ -4,7 +4,8 @@
 # The fresh venv has no pip of its own: a .pth file lends it the project venv's site-packages
 # (pip, scikit-build-core, numpy), so nothing is fetched (--no-index, --no-build-isolation) and
 # what lands in the fresh venv's site-packages is only the `wdt` wheel. Checks:
-#  - the wheel installs with the package's files, and `wdt` imports from the fresh venv;
+#  - the wheel installs with the package's files (the nn kernel objects beside the module), and
+#    `wdt` imports from the fresh venv;
 #  - a seeded tiny episode (tiny_episode.py) gives bit for bit the numbers of the build tree's
 #    module (BUILD_DIR/python) (same seed, same numbers, whichever way the module was built);
 #  - a second `pip install .` reuses its build folder.
@@ -49,6 +50,8 @@ printf 'pip install .: %.1f s with a fresh build folder, %.1f s again (launcher:
 
 for f in wdt/__init__.py wdt/gym.py; do [[ -f $site/$f ]] || fail "$f is not installed"; done
 ls "$site"/wdt/_native*.so >/dev/null 2>&1 || fail "the native module wdt/_native*.so is not installed"
+ls "$site"/wdt/wdt_nn_kernels_v2.so >/dev/null 2>&1 ||
+  fail "the nn kernel objects wdt/wdt_nn_kernels_v*.so are not installed beside the module"
 "$venv/bin/python" -m pip show wdt >"$work/show.txt" 2>&1 || fail "pip show wdt: $(cat "$work/show.txt")"
 grep -q "^Location: $site" "$work/show.txt" || fail "wdt is not installed in the fresh venv: $(cat "$work/show.txt")"
 grep -q "^Requires: numpy" "$work/show.txt" || fail "the wheel does not declare numpy: $(cat "$work/show.txt")"
