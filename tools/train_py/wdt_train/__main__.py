@@ -79,6 +79,11 @@ def main(argv=None) -> int:
     f.add_argument("--out", default="models/fig4.png")
     f.add_argument("--maps", default="A,I")
 
+    cu = sub.add_parser("curves", help="learning curves of multitask runs (training success per stage vs decisions)")
+    cu.add_argument("runs", nargs="+", help="LABEL=<out>.tasks.csv")
+    cu.add_argument("--out", default="models/curves.png")
+    cu.add_argument("--window", type=int, default=5, help="moving mean over this many stages")
+
     k = sub.add_parser("classifier", help="train the WAN link-state classifier, export models/link_state.wdtm")
     k.add_argument("--train-maps", default="A..O")
     k.add_argument("--test-maps", default="P..U")
@@ -152,6 +157,10 @@ def main(argv=None) -> int:
         from wdt_train import fig4
 
         print(fig4.plot(a.pirl, a.nprl, a.out, maps=tuple(m.strip() for m in a.maps.split(","))))
+    elif a.cmd == "curves":
+        from wdt_train import curves
+
+        print(curves.plot(curves.parse_runs(a.runs), a.out, window=a.window))
     elif a.cmd == "interpret":
         import math
 
