@@ -184,3 +184,26 @@ def test_gru_sequence_float32_matches_the_loop_to_rounding():
     h0 = torch.randn(8, 64)
     torch.testing.assert_close(gru_sequence(cell, x, h0, starts), _gru_cell_loop(cell, x, h0, starts),
                                rtol=0, atol=1e-5)
+
+
+def test_primitive_discount_is_gamma_to_the_primitives_of_each_decision():
+    from wdt_train.ppo import PpoConfig, gae, step_discounts
+
+    cfg = PpoConfig(gamma=0.9, discount="primitive")
+    prims = np.array([[2.0], [0.0], [3.0]])
+    g = step_discounts(cfg, prims)
+    np.testing.assert_allclose(g[:, 0], [0.81, 0.9, 0.729])  # a decision that could not act counts 1
+    # Hand-computed GAE (lambda 1, no dones): A_t = r_t + g_t V_{t+1} - V_t + g_t A_{t+1}.
+    r = np.array([[1.0], [0.0], [2.0]])
+    v = np.array([[0.5], [0.2], [0.1]])
+    last = np.array([1.0])
+    adv, ret = gae(r, v, np.zeros_like(r), last, g, 1.0)
+    a2 = 2.0 + 0.729 * 1.0 - 0.1
+    a1 = 0.0 + 0.9 * 0.1 - 0.2 + 0.9 * a2
+    a0 = 1.0 + 0.81 * 0.2 - 0.5 + 0.81 * a1
+    np.testing.assert_allclose(adv[:, 0], [a0, a1, a2])
+    # Per decision, the same call is the scalar gamma.
+    d = PpoConfig(gamma=0.9)
+    assert step_discounts(d, prims) == 0.9
+    with pytest.raises(ValueError, match="discount: 'step'"):
+        step_discounts(PpoConfig(discount="step"), prims)

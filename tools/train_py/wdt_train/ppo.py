@@ -31,6 +31,10 @@ class PpoConfig:
     rollout: int = 32             # decisions per env per update (BPTT length)
     reward_scale: float = 0.1     # rewards are multiplied by this before GAE (keeps the value loss from
                                   # dominating the clipped gradient: returns reach ~100 unscaled)
+    discount: str = "decision"    # "decision": gamma per decision; "primitive": gamma^k for a decision of
+                                  # k primitives (the semi-MDP form: the time cost is per primitive, and
+                                  # per-decision discounting makes many one-primitive decisions cheaper
+                                  # than one long one)
 
     def to_json(self) -> dict:
         return asdict(self)
@@ -43,9 +47,22 @@ def make_optimizer(net: nn.Module, cfg: PpoConfig) -> torch.optim.Optimizer:
     return torch.optim.Adam(net.parameters(), lr=cfg.lr, eps=1e-5, fused=True)
 
 
+DISCOUNTS = ("decision", "primitive")
+
+
+def step_discounts(cfg: PpoConfig, primitives: np.ndarray) -> float | np.ndarray:
+    """gamma per decision, or gamma^k per decision of k primitives (k >= 1: a decision that could
+    not act still passes one step of time)."""
+    if cfg.discount == "decision":
+        return cfg.gamma
+    if cfg.discount == "primitive":
+        return cfg.gamma ** np.maximum(np.asarray(primitives, np.float64), 1.0)
+    raise ValueError(f"discount: {cfg.discount!r}: expected one of {', '.join(DISCOUNTS)}")
+
+
 def gae(rewards: np.ndarray, values: np.ndarray, dones: np.ndarray, last_value: np.ndarray,
-        gamma: float, lam: float) -> tuple[np.ndarray, np.ndarray]:
-    """Generalised advantage estimation over [T, N] arrays.
+        gamma: float | np.ndarray, lam: float) -> tuple[np.ndarray, np.ndarray]:
+    """Generalised advantage estimation over [T, N] arrays; gamma a scalar or per step [T, N].
 
     dones[t] = 1 if the episode ended with step t (no bootstrap across it); last_value [N] is
     V(s_T), the state after the last step. Returns (advantages, returns), both [T, N]:
@@ -58,10 +75,11 @@ def gae(rewards: np.ndarray, values: np.ndarray, dones: np.ndarray, last_value: 
     adv = np.zeros_like(rewards)
     next_v = np.asarray(last_value, np.float64)
     acc = np.zeros_like(next_v)
+    gammas = np.broadcast_to(np.asarray(gamma, np.float64), rewards.shape)
     for t in range(T - 1, -1, -1):
         nd = 1.0 - dones[t]
-        delta = rewards[t] + gamma * next_v * nd - values[t]
-        acc = delta + gamma * lam * nd * acc
+        delta = rewards[t] + gammas[t] * next_v * nd - values[t]
+        acc = delta + gammas[t] * lam * nd * acc
         adv[t] = acc
         next_v = values[t]
     return adv, adv + values
@@ -81,11 +99,14 @@ class Rollout:
         self.rewards = np.zeros((T, N), np.float32)
         self.dones = np.zeros((T, N), np.float32)
         self.starts = np.zeros((T, N), np.float32)
+        self.primitives = np.zeros((T, N), np.float32)
         self.h0 = np.zeros((N, hidden), np.float32)
         self.t = 0
 
-    def add(self, obs: Mapping[str, np.ndarray], start: np.ndarray, action, logp, value, reward, done) -> None:
+    def add(self, obs: Mapping[str, np.ndarray], start: np.ndarray, action, logp, value, reward, done,
+            primitives=0) -> None:
         t = self.t
+        self.primitives[t] = primitives
         for g, n in self.groups.items():
             self.obs[g][t] = np.asarray(obs[g], np.float32).reshape(self.N, n)
         self.starts[t] = start
@@ -106,7 +127,8 @@ def ppo_update(net: GruActorCritic, opt: torch.optim.Optimizer, ro: Rollout, las
     """PPO epochs over the chunk (first ro.t steps); minibatches are groups of envs. Returns the
     mean losses, entropy, approximate KL and clip fraction."""
     T = ro.t
-    adv, ret = gae(ro.rewards[:T] * cfg.reward_scale, ro.values[:T], ro.dones[:T], last_value, cfg.gamma, cfg.gae_lambda)
+    adv, ret = gae(ro.rewards[:T] * cfg.reward_scale, ro.values[:T], ro.dones[:T], last_value,
+                   step_discounts(cfg, ro.primitives[:T]), cfg.gae_lambda)
     adv_t = torch.as_tensor(adv, dtype=torch.float32, device=device)
     ret_t = torch.as_tensor(ret, dtype=torch.float32, device=device)
     obs = {g: torch.as_tensor(a[:T], device=device) for g, a in ro.obs.items()}

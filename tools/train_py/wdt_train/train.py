@@ -45,7 +45,7 @@ from wdt_train import envs as envs_mod
 from wdt_train.contract import ING
 from wdt_train.curriculum import SuccessWindow, TaskRef, parse_tasks
 from wdt_train.policy import GruActorCritic, export_policy, heading_of_bin, obs_to_torch, policy_groups
-from wdt_train.ppo import Actor, PpoConfig, Rollout, make_optimizer
+from wdt_train.ppo import DISCOUNTS, Actor, PpoConfig, Rollout, make_optimizer
 from wdt_train.rewards import POLICIES, RewardWeights, compose, load_weights
 from wdt_train.update_runner import UpdateRunner
 
@@ -176,7 +176,7 @@ def collect_rollout(env, actor: Actor, obs: dict, net: GruActorCritic, cfg: Trai
         start = actor.start.copy()
         ing, done, success = env.step(heading_of_bin(a))
         r = compose(ing, cfg.policy, weights)
-        ro.add(obs, start, a, lp, v, r, done)
+        ro.add(obs, start, a, lp, v, r, done, primitives=ing[:, ING["primitives"]])
         actor.episode_done(done)
         counts.decisions += cfg.envs
         counts.primitives += int(ing[:, ING["primitives"]].sum())
@@ -210,6 +210,8 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
     torch.manual_seed(cfg.seed)
     device = _device(cfg.device)
     ppo_cfg = PpoConfig(**cfg.ppo)
+    if ppo_cfg.discount not in DISCOUNTS:
+        raise ValueError(f"--discount: {ppo_cfg.discount!r}: expected one of {', '.join(DISCOUNTS)}")
     if cfg.weights and (Path(cfg.weights).exists() or cfg.policy != "nprl"):
         weights = load_weights(cfg.weights)
     else:
