@@ -51,17 +51,6 @@ void digest_path(Digest& d, const wdt::TracedPath& p) {
   d.add(p.aoa), d.add(p.aod);
 }
 
-/// Order by interaction sequence (kinds and ids identify a path within a cell).
-bool sequence_less(const wdt::TracedPath& a, const wdt::TracedPath& b) {
-  if (a.n_interactions != b.n_interactions) return a.n_interactions < b.n_interactions;
-  for (int i = 0; i < a.n_interactions; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    if (a.kinds[k] != b.kinds[k]) return a.kinds[k] < b.kinds[k];
-    if (a.ids[k] != b.ids[k]) return a.ids[k] < b.ids[k];
-  }
-  return false;
-}
-
 void digest_field(Digest& d, const wdt::WirelessField& f) {
   for (const wdt::Channel& c : f.channels()) {
     d.add(c.n_paths), d.add(c.link_state), d.add(c.outage), d.add(c.total_snr_db), d.add(c.n_detected);
@@ -85,7 +74,7 @@ std::vector<std::vector<wdt::TracedPath>> detected_paths(const wdt::Tracer& trac
       tx, spec, rx_z, mask, pool,
       [&](std::size_t cell, std::span<wdt::TracedPath> p) { out[cell].assign(p.begin(), p.end()); }, nullptr,
       nullptr, true);
-  for (auto& cell : out) std::sort(cell.begin(), cell.end(), sequence_less);
+  for (auto& cell : out) std::sort(cell.begin(), cell.end(), wdt::interaction_sequence_less);
   return out;
 }
 
@@ -116,9 +105,9 @@ int tolerance(const wdt::FloorPlan& plan, const std::vector<std::uint8_t>& mask,
     for (std::size_t c = 0; c < a.size(); ++c) {
       std::size_t i = 0, j = 0;
       while (i < a[c].size() || j < b[c].size()) {
-        if (j == b[c].size() || (i < a[c].size() && sequence_less(a[c][i], b[c][j]))) {
+        if (j == b[c].size() || (i < a[c].size() && wdt::interaction_sequence_less(a[c][i], b[c][j]))) {
           unmatched(a[c][i++]);
-        } else if (i == a[c].size() || sequence_less(b[c][j], a[c][i])) {
+        } else if (i == a[c].size() || wdt::interaction_sequence_less(b[c][j], a[c][i])) {
           unmatched(b[c][j++]);
         } else {
           const wdt::TracedPath &p = a[c][i++], &q = b[c][j++];

@@ -1434,13 +1434,7 @@ Channel make_channel_in_place(std::span<TracedPath> paths, const RadioConfig& ra
   auto key_less = [](const TracedPath& a, const TracedPath& b) {
     if (a.snr_db != b.snr_db) return a.snr_db > b.snr_db;
     if (a.length_m != b.length_m) return a.length_m < b.length_m;
-    if (a.n_interactions != b.n_interactions) return a.n_interactions < b.n_interactions;
-    for (int i = 0; i < a.n_interactions; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      if (a.kinds[k] != b.kinds[k]) return a.kinds[k] < b.kinds[k];
-      if (a.ids[k] != b.ids[k]) return a.ids[k] < b.ids[k];
-    }
-    return false;
+    return interaction_sequence_less(a, b);
   };
   std::sort(paths.begin(), paths.end(), key_less);
   Channel ch;

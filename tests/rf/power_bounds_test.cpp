@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "support/material_tables.hpp"
 #include "wdt/core/error.hpp"
 
 namespace wdt {
@@ -17,27 +18,9 @@ constexpr double kF = 28e9;
 
 double pruning_power(const TeTm& c) { return std::max(std::norm(c.te), std::norm(c.tm)); }
 
-struct Case {
-  std::string name;
-  std::function<TeTm(double)> coefficients;
-};
+using Case = test::CoefficientCase;
 
-std::vector<Case> every_table() {
-  std::vector<Case> out;
-  for (int m = 0; m < kMaterialCount; ++m) {
-    const auto mat = static_cast<Material>(m);
-    const Assembly as = material_assembly(mat, kF);
-    const Complex eta = relative_permittivity(mat, kF);
-    const std::string name = "material " + std::to_string(m);
-    if (as.kind == AssemblyKind::kSolid) {
-      out.push_back({name + " R", [eta](double t) { return fresnel_coefficients(eta, t); }});
-    } else {
-      out.push_back({name + " R", [as](double t) { return stack_reflection(as.layers, t, kF); }});
-      out.push_back({name + " T", [as](double t) { return stack_coefficients(as.layers, t, kF).t; }});
-    }
-  }
-  return out;
-}
+std::vector<Case> every_table() { return test::every_coefficient_table(kF); }
 
 TEST(PowerBounds, ExactValuesInsideEveryCell) {
   constexpr int kCells = 2048, kPerCell = 37;

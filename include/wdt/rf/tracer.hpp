@@ -107,6 +107,18 @@ struct TracedPath {
   double aod = 0.0;               ///< azimuth of the first segment leaving the Tx, rad
 };
 
+/// Orders paths by their interaction sequence (count, then kind and id of each interaction), which
+/// identifies a path within a cell; the tie-break of make_channel's order and rf_digest's matching.
+inline bool interaction_sequence_less(const TracedPath& a, const TracedPath& b) {
+  if (a.n_interactions != b.n_interactions) return a.n_interactions < b.n_interactions;
+  for (int i = 0; i < a.n_interactions; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (a.kinds[k] != b.kinds[k]) return a.kinds[k] < b.kinds[k];
+    if (a.ids[k] != b.ids[k]) return a.ids[k] < b.ids[k];
+  }
+  return false;
+}
+
 /// Channel from a set of paths: the max_paths strongest detected (SNR >= detection threshold),
 /// total SNR as the power sum of all detected paths, link state from the fewest interactions
 /// among detected paths (outage: no detected path, reads as kNlos2). Deterministic ordering
