@@ -29,7 +29,7 @@ struct DepthConfig {
   int beams = 64;
   double fov = deg2rad(90.0);      ///< rad
   double max_range = 3.2;          ///< m
-  double height = 0.5;             ///< m above the floor
+  double height = 0.25;            ///< m above the floor, below every furniture top (0.5 m lowest)
 };
 
 /// Pinhole RGB camera rendered by Embree primary rays, looking along the robot's true heading,
