@@ -34,6 +34,26 @@ TEST(DepthScanTest, FacingTheWestWallGivesOneOverCosine) {
   EXPECT_EQ(scan.ranges[0], 0.05);
 }
 
+TEST(DepthScanTest, DefaultFanSeesTheLowestFurniture) {
+  // The map generator's lowest furniture (benches, beds, coffee tables) is 0.5 m high, and the robot
+  // (0.05-1.2 m) collides with it. The default fan must lie below its top: a fan at 0.5 m only
+  // grazes the top face, and such a box never entered the map.
+  TriangleMesh mesh;
+  mesh.add_box(Vec3(-1, -1, -0.1), Vec3(5, 5, 0.0), Material::kConcrete);
+  mesh.add_box(Vec3(2.0, 0.5, 0.0), Vec3(2.6, 3.5, 0.5), Material::kWoodShell);  // a 0.5 m bench
+  const Scene scene(std::move(mesh));
+  DepthConfig cfg;
+  ASSERT_LT(cfg.height, 0.5);
+  DepthScan scan;
+  cast_depth_scan(scene, Pose2{1.0, 2.0, 0.0}, 0.0, cfg, scan);
+  ASSERT_EQ(scan.size(), static_cast<std::size_t>(cfg.beams));
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    // Beams within +-45 deg of east meet the bench's west face x = 2 inside y in [1, 3].
+    ASSERT_EQ(scan.hit[i], 1) << i;
+    EXPECT_NEAR(scan.ranges[i], 1.0 / std::cos(scan.angles[i]), 1e-4) << i;
+  }
+}
+
 class RoomCamera : public ::testing::Test {
  protected:
   void SetUp() override {
