@@ -1,5 +1,6 @@
 #include "wdt/policy/vslam.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wdt {
@@ -32,6 +33,11 @@ void VslamNavigator::reset(const TaskContext& context, RobotView& view) {
   since_look_ = 0;
   last_look_phi_ = 0.0;
   last_turn_ = 0;
+  approach_escapes_ = 0;
+  walked_straight_ = false;
+  bumped_at_.reset();
+  escape_bumps_.clear();
+  escape_turn_ = 0;
   if (options_.localize && view.occupancy_map() != nullptr) {
     // The first fan (taken at the known start) anchors the field; every later one is matched.
     matcher_.reset(view.occupancy_map()->spec());
@@ -133,22 +139,40 @@ Action VslamNavigator::escape(RobotView& view, std::optional<double> toward) {
     if (std::abs(scan.angles[i]) <= deg2rad(12.0)) ahead = std::min(ahead, scan.ranges[i]);
     (scan.angles[i] > 0.0 ? left : right) += scan.ranges[i];
   }
-  if (ahead >= options_.escape_room && !view.collided()) return Action::kForward;
-  return left >= right ? Action::kLeft : Action::kRight;
+  // A forward that bumped is not tried again from the same spot within 30 deg of its heading
+  // (BumpMemory): alternating one turn and that forward bumped hundreds of times.
+  const Pose2& p = view.estimated_pose();
+  if (view.collided() && view.last_action() == static_cast<int>(Action::kForward)) escape_bumps_.add(p);
+  escape_bumps_.forget_far_from(p);
+  const bool bumped_here = escape_bumps_.blocks(p);
+  if (ahead >= options_.escape_room && !bumped_here) {
+    escape_turn_ = 0;
+    return Action::kForward;
+  }
+  // Keep turning the way the escape began: the side sums change as the robot turns, and
+  // re-choosing every step rocks it on the spot.
+  if (escape_turn_ == 0) escape_turn_ = left >= right ? 1 : -1;
+  return escape_turn_ > 0 ? Action::kLeft : Action::kRight;
 }
 
 std::optional<Action> VslamNavigator::approach(RobotView& view) {
   const Pose2& p = view.estimated_pose();
   // A failed forward of the straight walk goes into the planner's overlay (the walker reports
-  // its own).
-  if (view.collided() && walked_straight_) goto_.planner().report_collision(p);
+  // its own). The straight walk then hands over to the planner until the robot has moved: the
+  // bumped cell can lie just off the sampled line (a corner the line clips), and the same forward
+  // from the same pose would bump again, hundreds of times.
+  if (view.collided() && walked_straight_) {
+    goto_.planner().report_collision(p);
+    bumped_at_ = p.position();
+  }
   walked_straight_ = false;
+  if (bumped_at_ && (p.position() - *bumped_at_).norm() > 0.5 * view.config().steps.forward) bumped_at_.reset();
   // At the estimate without success: it was wrong (the caller looks again).
   if ((*target_ - p.position()).norm() <= goto_.planner().options().goal_tolerance) return std::nullopt;
   const double err = angle_diff(std::atan2(target_->y() - p.y, target_->x() - p.x), p.phi);
   // Straight at it while the map holds nothing on the line: the camera saw the target, so the
   // line is free at camera height, and the planner's cell path would only add turns.
-  if (line_clear(view, p.position(), *target_)) {
+  if (!bumped_at_ && line_clear(view, p.position(), *target_)) {
     approach_escapes_ = 0;
     walked_straight_ = true;
     const double turn = view.config().steps.turn;
@@ -231,6 +255,9 @@ Action VslamNavigator::explore(RobotView& view) {
 
 NavCommand VslamNavigator::act(RobotView& view) {
   const Pose2& p = view.estimated_pose();
+  // A new escape chooses its turn direction afresh.
+  if (!escaping_) escape_turn_ = 0;
+  escaping_ = false;
   if (spin_left_ > 0) {
     // Looking around on the spot: a frame every look_around_every turns, until the target is seen.
     mode_ = NavMode::kLookAround;

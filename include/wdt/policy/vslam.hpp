@@ -10,6 +10,7 @@
 
 #include "wdt/mapping/scan_matcher.hpp"
 #include "wdt/planning/global_goal.hpp"
+#include "wdt/policy/bump_memory.hpp"
 #include "wdt/policy/explorer.hpp"
 
 namespace wdt {
@@ -100,6 +101,9 @@ class VslamNavigator final : public Navigator {
   int last_turn_ = 0;           ///< +1 the last direct-approach action was kLeft, -1 kRight, 0 else
   int approach_escapes_ = 0;    ///< escape steps in a row while approaching
   bool walked_straight_ = false;  ///< the last approach action was the straight walk's
+  std::optional<Vec2> bumped_at_;  ///< where the straight walk last bumped, until the robot moves on
+  BumpMemory escape_bumps_{0.125, deg2rad(30.0)};  ///< the escape's forwards that bumped here
+  int escape_turn_ = 0;              ///< +1 / -1: the escape's current turn direction, 0 none
   bool escaping_ = false;         ///< the last action came from escape()
 };
 
