@@ -8,9 +8,18 @@ DecisionExecutor::DecisionExecutor(const SimConfig& config, const LocalPlannerOp
     : steps_(config.steps),
       subgoal_distance_(config.subgoal_distance),
       max_primitives_(config.decision_max_primitives),
-      planner_(planner) {}
+      planner_(planner),
+      bumps_(0.5 * config.steps.forward, deg2rad(30.0)) {}
 
-void DecisionExecutor::reset() { planner_.reset(); }
+void DecisionExecutor::reset() {
+  planner_.reset();
+  bumps_.clear();
+}
+
+bool DecisionExecutor::forward_allowed(const Pose2& estimate) {
+  bumps_.forget_far_from(estimate);
+  return !bumps_.blocks(estimate);
+}
 
 SubgoalChoice DecisionExecutor::choose_subgoal(const Pose2& estimate, const MapView& map, double relative_heading) {
   planner_.bind(map);
@@ -59,7 +68,7 @@ bool DecisionExecutor::forward_free(const Pose2& estimate, const MapView& map) c
 }
 
 void DecisionExecutor::walk_straight(Pose2 estimate, const MapView* map, DecisionOutcome& out,
-                                     const PrimitiveFn& primitive, bool& done) const {
+                                     const PrimitiveFn& primitive, bool& done) {
   const Vec2 goal = out.choice.subgoal;
   while (out.primitives < max_primitives_ && !done) {
     const Vec2 d = goal - estimate.position();
@@ -68,12 +77,15 @@ void DecisionExecutor::walk_straight(Pose2 estimate, const MapView* map, Decisio
     Action act = Action::kForward;
     if (std::abs(diff) > 0.5 * steps_.turn) act = diff > 0 ? Action::kLeft : Action::kRight;
     if (act == Action::kForward && map != nullptr && !forward_free(estimate, *map)) break;  // known obstacle
+    if (act == Action::kForward && map != nullptr && !forward_allowed(estimate)) break;    // bumped here
+    const Pose2 before = estimate;
     const PrimitiveFeedback fb = primitive(act);
     ++out.primitives;
     estimate = fb.estimate;
     done = fb.done;
     if (fb.collided) {
       out.collided = true;
+      if (map != nullptr) bumps_.add(before);
       break;  // blocked
     }
   }
@@ -95,6 +107,8 @@ DecisionOutcome DecisionExecutor::execute(const Pose2& estimate, const MapView* 
       while (out.primitives < max_primitives_ && !done) {
         const PlannerDecision dec = planner_.next_action(est, *map, out.choice.subgoal, steps_);
         if (dec.status != PlannerStatus::kAct) break;  // reached or blocked
+        if (dec.action == Action::kForward && !forward_allowed(est)) break;  // bumped here before
+        const Pose2 before = est;
         const PrimitiveFeedback fb = primitive(dec.action);
         ++out.primitives;
         est = fb.estimate;
@@ -102,6 +116,7 @@ DecisionOutcome DecisionExecutor::execute(const Pose2& estimate, const MapView* 
         if (fb.collided) {
           out.collided = true;
           planner_.report_collision(est);  // an obstacle the map did not hold yet
+          bumps_.add(before);
         }
       }
       // No A* path from where the robot stands (e.g. inside an obstacle's inflation): the line

@@ -104,6 +104,41 @@ TEST(DecisionExecutor, ABlockedHeadingTakesOneTurnTowardItAndNoForwardStep) {
   EXPECT_EQ(taken[0], Action::kRight);
 }
 
+TEST(DecisionExecutor, AForwardThatBumpedIsNotRepeatedFromTheSameSpot) {
+  // The robot's map is free everywhere, but every forward bumps (what the robot hits is not where
+  // its drifting estimate puts it: a learned policy pushed into a door jamb 892 times so, map R).
+  // After max_collisions bumps toward one subgoal the planner gives the subgoal up, and the
+  // straight-line fallback used to take the same forward again, decision after decision. A
+  // forward that bumped is not repeated from the same spot within 30 deg of its heading.
+  GridSpec spec;
+  spec.cell = 0.25;
+  spec.width = spec.height = 100;
+  spec.origin = Vec2(-2.0, -0.75);
+  std::vector<float> data(2 * spec.size(), 0.0f);
+  for (std::size_t i = 0; i < spec.size(); ++i) data[spec.size() + i] = 1.0f;  // explored, free
+  const MapView v = MapView::from_buffer(spec, data.data());
+  DecisionExecutor ex(test::noiseless());
+  Pose2 est{2.508, 17.265, 1.775};  // the estimate of that episode
+  std::vector<double> bumped_headings;
+  int forwards = 0;
+  const auto run = [&](Action a) {
+    if (a == Action::kLeft) est.phi = wrap_angle(est.phi + deg2rad(10.0));
+    if (a == Action::kRight) est.phi = wrap_angle(est.phi - deg2rad(10.0));
+    if (a != Action::kForward) return PrimitiveFeedback{est, false, false};
+    ++forwards;
+    for (const double h : bumped_headings)
+      EXPECT_GE(std::abs(angle_diff(est.phi, h)), deg2rad(30.0) - 1e-9) << "forward " << forwards;
+    bumped_headings.push_back(est.phi);
+    return PrimitiveFeedback{est, true, false};  // bumped: the robot and its estimate stay
+  };
+  // A policy that keeps asking for the same absolute heading, for 100 decisions.
+  const double goal_heading = 1.775;
+  for (int k = 0; k < 100; ++k) ex.execute(est, &v, angle_diff(goal_heading, est.phi), run);
+  // Each bump closes a 60 deg cone of the spot: at most 6 forwards over the whole circle.
+  EXPECT_LE(forwards, 6);
+  EXPECT_GE(forwards, 1);
+}
+
 // ---- World and VecEnv on the box room (real mesh, depth fan, OctoMap) --------------------------
 
 std::shared_ptr<const FloorPlan> box_room() {

@@ -10,7 +10,7 @@
 
 #include "wdt/mapping/scan_matcher.hpp"
 #include "wdt/planning/global_goal.hpp"
-#include "wdt/policy/bump_memory.hpp"
+#include "wdt/planning/bump_memory.hpp"
 #include "wdt/policy/explorer.hpp"
 
 namespace wdt {

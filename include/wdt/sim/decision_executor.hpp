@@ -11,6 +11,7 @@
 /// map (mapping off) the walk is the plain straight line that stops at the first collision.
 #include <functional>
 
+#include "wdt/planning/bump_memory.hpp"
 #include "wdt/planning/local_planner.hpp"
 #include "wdt/sim/config.hpp"
 
@@ -47,7 +48,7 @@ class DecisionExecutor {
 
   /// Uses config.steps, subgoal_distance and decision_max_primitives.
   explicit DecisionExecutor(const SimConfig& config, const LocalPlannerOptions& planner = {});
-  /// New episode: forgets the planner's collision overlay.
+  /// New episode: forgets the planner's collision overlay and the bumps.
   void reset();
 
   /// The subgoal of a heading relative to estimate.phi on the map: the farthest point (at most
@@ -61,7 +62,7 @@ class DecisionExecutor {
   /// (null: mapping off). With a map: the planner's A* walk to choose_subgoal's subgoal, then,
   /// if it took no action, a straight walk that refuses any forward whose segment crosses an
   /// obstacle cell, then, if still nothing ran (blocked), one turn toward the heading (left for 0
-  /// and pi). Stops at reached, success/horizon (feedback.done) or decision_max_primitives.
+  /// and pi). Neither walk repeats a forward that bumped from the same spot (bumps_). Stops at reached, success/horizon (feedback.done) or decision_max_primitives.
   DecisionOutcome execute(const Pose2& estimate, const MapView* map, double relative_heading,
                           const PrimitiveFn& primitive);
 
@@ -69,13 +70,21 @@ class DecisionExecutor {
 
  private:
   void walk_straight(Pose2 estimate, const MapView* map, DecisionOutcome& out, const PrimitiveFn& primitive,
-                     bool& done) const;
+                     bool& done);
   bool forward_free(const Pose2& estimate, const MapView& map) const;
+
+  /// Takes the forward unless a bump from the same spot forbids it (see bumps_).
+  bool forward_allowed(const Pose2& estimate);
 
   ActionSteps steps_;
   double subgoal_distance_;
   int max_primitives_;
   LocalPlanner planner_;
+  /// Forwards that bumped, by estimated pose: a forward from the same spot within 30 deg of one is
+  /// not taken again. The overlay cell the planner marks can miss what the robot hit (the odometry
+  /// estimate drifts by tens of cm; a corner the line only clips), and a policy that keeps its
+  /// heading then bumped hundreds of times in one spot.
+  BumpMemory bumps_;
 };
 
 }  // namespace wdt

@@ -1,4 +1,4 @@
-#include "wdt/policy/bump_memory.hpp"
+#include "wdt/planning/bump_memory.hpp"
 
 #include <algorithm>
 #include <cmath>

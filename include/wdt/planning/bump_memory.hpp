@@ -1,5 +1,5 @@
 #pragma once
-/// Forwards that bumped, remembered where they happened (docs/planning.md, "V-SLAM").
+/// Forwards that bumped, remembered where they happened (docs/planning.md, "Bumps").
 ///
 /// The robot's depth fan can show room where the floor is too tight for the robot (a door jamb's
 /// corner inside a floor-grid cell that keeps the robot's radius, an obstacle below the fan), so a

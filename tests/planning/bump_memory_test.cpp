@@ -1,7 +1,7 @@
 // BumpMemory: a bump blocks forwards from the same spot within its cone, and only there.
 #include <gtest/gtest.h>
 
-#include "wdt/policy/bump_memory.hpp"
+#include "wdt/planning/bump_memory.hpp"
 
 namespace wdt {
 namespace {
