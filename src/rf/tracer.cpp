@@ -1,6 +1,7 @@
 #include "wdt/rf/tracer.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -238,6 +239,13 @@ struct Tracer::Impl {
   /// detectable_power(1 m): detectable_power(l) is this times l^2 (free space) up to rounding, for
   /// decisions with margins far above it (may_be_detected()).
   double detectable_power_1m = 0.0;
+  /// At most detectable_power(length), without its logarithm and power: the l^2 law is exact up
+  /// to rounding (~1e-15 relative), 1e-9 of margin below it. For early rejections only (bounds
+  /// and path_field()'s early stop), each followed by the exact test on what it keeps, so a
+  /// lower threshold keeps more candidates but the same paths.
+  double detectable_power_floor(double length) const {
+    return detectable_power_1m * length * length * (1.0 - 1e-9);
+  }
   bool hits_face_at(const Vec3& from, const Vec3& p, std::uint32_t face, std::uint64_t& checks) const;
   bool diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_id, TracedPath& path,
                 std::uint64_t& checks) const;
@@ -885,7 +893,7 @@ double Tracer::Impl::stop_power(const TracedPath& p, bool detected_only) const {
   double len = 0.0;  // finish()'s length
   for (int i = 0; i <= p.n_interactions; ++i)
     len += (p.points[static_cast<std::size_t>(i + 1)] - p.points[static_cast<std::size_t>(i)]).norm();
-  return detectable_power(len) * (1.0 - 1e-6);
+  return detectable_power_floor(len) * (1.0 - 1e-6);
 }
 
 bool Tracer::Impl::may_be_detected(const Vec3& tx, const Vec3& rx, SeqKey key, int n,
@@ -1118,7 +1126,7 @@ bool Tracer::Impl::diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_i
   const bool utd = config.diffraction_model == DiffractionModel::kUtd;
   const double len = (q - tx).norm() + (rx - q).norm();
   const Vec3c e_in = vertical_polarisation(k_in).cast<Complex>();
-  if (!edge_may_reach(edge_id, tx, q, rx, e_in, utd ? detectable_power(len) : 0.0)) return false;
+  if (!edge_may_reach(edge_id, tx, q, rx, e_in, utd ? detectable_power_floor(len) : 0.0)) return false;
   const Vec3 q_air = q + edge_push[edge_id];
   checks += 1;
   if (blocked(tx, q_air)) return false;
@@ -1165,13 +1173,14 @@ bool Tracer::Impl::reflect_diffract(const Vec3& tx, const Vec3& rx, EdgeFace ef,
   const Vec3c e1 = reflect_field(vertical_polarisation(k0).cast<Complex>(), k0, pf.normal,
                                  eta[static_cast<std::size_t>(pf.material)]);
   const double len = (q - img).norm() + (rx - q).norm();
-  if (!edge_may_reach(ef.edge, img, q, rx, e1, detectable_power(len))) return false;
+  if (!edge_may_reach(ef.edge, img, q, rx, e1, detectable_power_floor(len))) return false;
+  // The three legs, the one most often blocked first (edge -> Rx: ~2/3 on map P).
   const Vec3 q_air = q + edge_push[ef.edge];
+  ++checks;
+  if (blocked(q_air, rx)) return false;
   if (!hits_face_at(tx, p, ef.face, checks)) return false;
   ++checks;
   if (blocked(p, q_air)) return false;
-  ++checks;
-  if (blocked(q_air, rx)) return false;
   Vec3c e2;
   if (!edge_field(ef.edge, img, q, rx, e1, e2)) return false;
   const double power = e2.squaredNorm();
@@ -1210,13 +1219,14 @@ bool Tracer::Impl::diffract_reflect(const Vec3& tx, const Vec3& rx, EdgeFace ef,
   const double len = (q - tx).norm() + (img - q).norm();
   // The reflection after the edge loses power (|R| <= 1): the edge's bound holds for the path.
   const Vec3c e_in = vertical_polarisation(k_in).cast<Complex>();
-  if (!edge_may_reach(ef.edge, tx, q, img, e_in, detectable_power(len))) return false;
+  if (!edge_may_reach(ef.edge, tx, q, img, e_in, detectable_power_floor(len))) return false;
+  // The three legs, the one most often blocked first (face -> Rx: ~3/4 on map P).
   const Vec3 q_air = q + edge_push[ef.edge];
   ++checks;
-  if (blocked(tx, q_air)) return false;
+  if (blocked(p, rx)) return false;
   if (!hits_face_at(q_air, p, ef.face, checks)) return false;
   ++checks;
-  if (blocked(p, rx)) return false;
+  if (blocked(tx, q_air)) return false;
   Vec3c e1;
   if (!edge_field(ef.edge, tx, q, img, e_in, e1)) return false;
   const Vec3c e2 = reflect_field(e1, (img - q).normalized(), pf.normal,
@@ -1356,9 +1366,11 @@ void Tracer::trace_grid_visit(const Vec3& tx, const GridSpec& grid, double rx_z,
   if (mask.size() != grid.size()) throw Error("trace_grid: mask size does not match the grid");
   if (!tx.allFinite()) throw Error("trace_grid: transmitter position is not finite");
 
-  // 1. Shoot and bounce, in fixed chunks of rays (results independent of the thread count).
+  // 1. Shoot and bounce, in fixed chunks of rays (results independent of the thread count); each
+  // chunk counts its deposits per cell as it finishes.
   std::vector<std::vector<Deposit>> chunks;
   std::vector<std::uint64_t> sbr_counts;
+  std::vector<std::atomic<std::uint32_t>> per_cell(grid.size());
   if (im.config.max_depth > 0) {  // transmission-only sequences need no SBR
     constexpr int kChunk = 512;
     const int n_chunks = (im.config.rays + kChunk - 1) / kChunk;
@@ -1367,22 +1379,24 @@ void Tracer::trace_grid_visit(const Vec3& tx, const GridSpec& grid, double rx_z,
     pool.parallel_for(static_cast<std::size_t>(n_chunks), [&](std::size_t c) {
       const int b = static_cast<int>(c) * kChunk;
       im.shoot(tx, grid, rx_z, mask, b, std::min(im.config.rays, b + kChunk), chunks[c], sbr_counts[c]);
+      for (const Deposit& d : chunks[c]) per_cell[d.cell].fetch_add(1, std::memory_order_relaxed);
     });
   }
-  // 2. Bucket candidates per cell (counting sort, chunk order), sorted and unique per cell later.
+  // 2. Bucket candidates per cell (counting sort), in parallel over the chunks: the order within
+  // a cell depends on the threads' timing, but each cell's keys are sorted (a total order) and
+  // made unique before use, so the candidates are the same.
   std::vector<std::size_t> offset(grid.size() + 1, 0);
-  for (const auto& ch : chunks)
-    for (const Deposit& d : ch) ++offset[d.cell + 1];
-  for (std::size_t i = 1; i < offset.size(); ++i) offset[i] += offset[i - 1];
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    offset[i + 1] = offset[i] + per_cell[i].load(std::memory_order_relaxed);
   const std::size_t n_keys = offset[grid.size()];
   std::vector<SeqKey> keys(n_keys);
-  {
-    std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
-    for (const auto& ch : chunks)
-      for (const Deposit& d : ch) keys[fill[d.cell]++] = d.key;
-  }
+  for (std::size_t i = 0; i < grid.size(); ++i) per_cell[i].store(0, std::memory_order_relaxed);
+  pool.parallel_for(chunks.size(), [&](std::size_t c) {
+    for (const Deposit& d : chunks[c])
+      keys[offset[d.cell] + per_cell[d.cell].fetch_add(1, std::memory_order_relaxed)] = d.key;
+    std::vector<Deposit>().swap(chunks[c]);  // freed in parallel too
+  });
   chunks.clear();
-  chunks.shrink_to_fit();
 
   // 3. Refine per receiver cell.
   std::uint64_t vis_edge_checks = 0;
