@@ -88,6 +88,22 @@ double cot_term_bound(double n, int sign, double b, double kl) {
   return std::abs(std::cos(arg) / std::sin(arg)) * std::min(1.0, std::sqrt(kPi * kl * 2.0 * c * c));
 }
 
+/// cot_term_bound() without trigonometry, at least as large: with eps as there (|eps| <= n pi),
+/// cot((pi + sign b)/2n) = cot(x), x = eps/2n in [-pi/2, pi/2], and the transition function's
+/// argument is 2 kL sin^2(eps/2). On (0, pi/2] cot x <= 1/x - x/3 - x^3/45 (every later term of
+/// its Laurent series is negative) and sin y <= y - y^3/6 + y^5/120 (alternating, decreasing).
+double cot_term_coarse_bound(double n, int sign, double b, double kl, double sqrt_2pi_kl) {
+  const double s = sign;
+  const double big_n = std::round((b + s * kPi) / (2.0 * kPi * n));
+  const double eps = kPi + s * (b - 2.0 * kPi * n * big_n);
+  if (std::abs(eps) < 1e-9) return n * (std::sqrt(2.0 * kPi * kl) + 2.0 * kl * std::abs(eps));
+  const double x = std::abs(eps) / (2.0 * n), y = 0.5 * std::abs(eps);
+  const double x2 = x * x, y2 = y * y;
+  const double cot_hi = 1.0 / x - x * (1.0 / 3.0 + x2 / 45.0);
+  const double sin_hi = y * (1.0 - y2 * (1.0 / 6.0 - y2 / 120.0));
+  return cot_hi * std::min(1.0, sqrt_2pi_kl * sin_hi);
+}
+
 /// Luebbers' reflection factors of a face at grazing angle psi: fresnel_te (soft) and fresnel_tm
 /// (hard) at the incidence angle theta = |pi/2 - psi| from the normal (folded into [0, pi/2] for
 /// rays that do not illuminate the face's front). The same formulas as materials.hpp, sharing
@@ -159,6 +175,17 @@ double utd_coefficient_bound(double n, double phi, double phi_p, double beta0, d
   return sum / (2.0 * n * std::sqrt(2.0 * kPi * k) * std::sin(beta0));
 }
 
+double utd_coefficient_coarse_bound(double n, double phi, double phi_p, double sin_beta0,
+                                    double distance_param, double k) {
+  const double kl = k * distance_param;
+  const double root = std::sqrt(2.0 * kPi * kl);
+  const double bm = phi - phi_p, bp = phi + phi_p;
+  const double sum = cot_term_coarse_bound(n, +1, bm, kl, root) + cot_term_coarse_bound(n, -1, bm, kl, root) +
+                     cot_term_coarse_bound(n, -1, bp, kl, root) + cot_term_coarse_bound(n, +1, bp, kl, root);
+  // 1e-9: the rounding of both bounds (sin(asin(s)) included) is ~1e-15 of them.
+  return (1.0 + 1e-9) * sum / (2.0 * n * std::sqrt(2.0 * kPi * k) * sin_beta0);
+}
+
 double WedgeFrame::angle(const Vec3& d) const {
   double a = std::atan2(d.dot(normal0), d.dot(face0_dir));
   if (a < 0.0) a += 2.0 * kPi;
@@ -199,7 +226,7 @@ namespace {
 /// diffracted ray (an end inside the wedge, a caustic, grazing incidence along the edge).
 struct EdgeGeometry {
   Vec3 k_in, k_out;
-  double beta0, l, ph, php, spread2;
+  double sin_b0, beta0, l, ph, php, spread2;
 };
 bool edge_geometry(const WedgeFrame& frame, const Vec3& source, const Vec3& q, const Vec3& observer,
                    EdgeGeometry& g) {
@@ -213,7 +240,8 @@ bool edge_geometry(const WedgeFrame& frame, const Vec3& source, const Vec3& q, c
   const double limit = frame.n * kPi + 1e-9;
   const double phi_p = frame.angle(-g.k_in), phi = frame.angle(g.k_out);
   if (phi_p > limit || phi > limit) return false;
-  g.beta0 = std::asin(std::min(1.0, sin_b0));
+  g.sin_b0 = std::min(1.0, sin_b0);
+  g.beta0 = std::asin(g.sin_b0);
   g.l = s * sp * sin_b0 * sin_b0 / (s + sp);
   g.ph = std::min(phi, frame.n * kPi);
   g.php = std::min(phi_p, frame.n * kPi);
@@ -222,6 +250,9 @@ bool edge_geometry(const WedgeFrame& frame, const Vec3& source, const Vec3& q, c
 }
 bool below_power(const UtdWedge& wedge, const EdgeGeometry& g, double e_in_power, double k, double min_power) {
   if (!(min_power > 0.0)) return false;
+  // The coarse bound first (no trigonometry): where it is below, so is the exact bound.
+  const double c = utd_coefficient_coarse_bound(wedge.n, g.ph, g.php, g.sin_b0, g.l, k);
+  if (c * c * g.spread2 * e_in_power < min_power) return true;
   const double b = utd_coefficient_bound(wedge.n, g.ph, g.php, g.beta0, g.l, k);
   return b * b * g.spread2 * e_in_power < min_power;
 }

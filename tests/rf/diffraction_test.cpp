@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "wdt/core/error.hpp"
 #include "wdt/rf/materials.hpp"
@@ -252,6 +254,39 @@ TEST(Utd, CoefficientBoundHoldsEverywhere) {
           const double b = utd_coefficient_bound(w.n, phi, phip, 0.4 * kPi, l, kK);
           EXPECT_LE(std::max(std::abs(d.soft), std::abs(d.hard)), b * (1.0 + 1e-9)) << phi << " " << phip;
         }
+}
+
+TEST(Utd, CoarseBoundIsAtLeastTheBound) {
+  // The coarse bound (polynomial cotangent and sine bounds) decides rejections before the exact
+  // bound: it must never be below it, near shadow and reflection boundaries included (the
+  // cotangents' poles: angles on a fine grid plus offsets of 1e-12 .. 1e-2 around each
+  // boundary). Also tight enough to reject: away from the boundaries each term within 2 % or
+  // 0.03 (the cotangent bound's value at pi/2, where cot is 0) of its own.
+  int far_from_boundary = 0, tight = 0;
+  for (const double n : {1.0, 1.25, 1.5, 1.75, 2.0}) {
+    std::vector<double> angles;
+    for (int i = 0; i <= 90; ++i) angles.push_back(n * kPi * i / 90.0);
+    for (const double b : {kPi, 2.0 * kPi * n - kPi, kPi - 0.0, n * kPi - kPi})
+      for (const double d : {1e-12, 1e-9, 1e-6, 1e-3, 1e-2})
+        for (const double sg : {-1.0, 1.0}) angles.push_back(std::clamp(b + sg * d, 0.0, n * kPi));
+    for (const double phi : angles)
+      for (int j = 0; j <= 45; ++j)
+        for (const double l : {1e-4, 0.01, 1.0, 30.0})
+          for (const double beta0 : {0.05, 0.4 * kPi, 0.5 * kPi}) {
+            const double phip = n * kPi * j / 45.0;
+            const double exact = utd_coefficient_bound(n, phi, phip, beta0, l, kK);
+            const double coarse = utd_coefficient_coarse_bound(n, phi, phip, std::sin(beta0), l, kK);
+            ASSERT_GE(coarse, exact) << n << " " << phi << " " << phip << " " << l << " " << beta0;
+            // Away from every boundary (|cot| < 1 for all four terms, large kL): nearly equal.
+            const double scale = 1.0 / (2.0 * n * std::sqrt(2.0 * kPi * kK) * std::sin(beta0));
+            if (exact < 2.0 * scale && l >= 1.0) {
+              ++far_from_boundary;
+              if (coarse <= 1.02 * exact + 4 * 0.03 * scale) ++tight;
+            }
+          }
+  }
+  ASSERT_GT(far_from_boundary, 1000);
+  EXPECT_EQ(tight, far_from_boundary);
 }
 
 }  // namespace

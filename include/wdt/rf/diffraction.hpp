@@ -63,6 +63,12 @@ UtdCoefficients utd_coefficients(const UtdWedge& wedge, double phi, double phi_p
 double utd_coefficient_bound(double n, double phi, double phi_p, double beta0, double distance_param,
                              double k);
 
+/// At least utd_coefficient_bound(n, phi, phi_p, asin(sin_beta0), distance_param, k), cheaper:
+/// polynomial bounds of the cotangents and of the transition function's sine, no trigonometric
+/// call; a test it decides needs no exact bound.
+double utd_coefficient_coarse_bound(double n, double phi, double phi_p, double sin_beta0,
+                                    double distance_param, double k);
+
 /// Orientation of a wedge: the unit edge direction, the unit direction along face 0 away from
 /// the edge and face 0's outward normal (angles run from face0_dir towards normal0).
 struct WedgeFrame {
