@@ -1378,8 +1378,14 @@ void Tracer::trace_grid_visit(const Vec3& tx, const GridSpec& grid, double rx_z,
     sbr_counts.assign(static_cast<std::size_t>(n_chunks), 0);
     pool.parallel_for(static_cast<std::size_t>(n_chunks), [&](std::size_t c) {
       const int b = static_cast<int>(c) * kChunk;
-      im.shoot(tx, grid, rx_z, mask, b, std::min(im.config.rays, b + kChunk), chunks[c], sbr_counts[c]);
-      for (const Deposit& d : chunks[c]) per_cell[d.cell].fetch_add(1, std::memory_order_relaxed);
+      // The deposits and the ray count of a chunk grow in this thread's own memory: neighbouring
+      // elements of chunks and sbr_counts share cache lines with the chunk another thread runs.
+      std::vector<Deposit> deposits;
+      std::uint64_t rays = 0;
+      im.shoot(tx, grid, rx_z, mask, b, std::min(im.config.rays, b + kChunk), deposits, rays);
+      for (const Deposit& d : deposits) per_cell[d.cell].fetch_add(1, std::memory_order_relaxed);
+      sbr_counts[c] = rays;
+      chunks[c] = std::move(deposits);
     });
   }
   // 2. Bucket candidates per cell (counting sort), in parallel over the chunks: the order within
@@ -1415,8 +1421,10 @@ void Tracer::trace_grid_visit(const Vec3& tx, const GridSpec& grid, double rx_z,
     // Paths gather in a per-thread buffer, reused from cell to cell.
     thread_local std::vector<TracedPath> cell_paths;
     cell_paths.clear();
+    std::uint64_t n_checks = 0;  // counted locally, stored once (checks[j] shares cache lines)
     im.trace_cell(tx, Vec3(c.x(), c.y(), rx_z), kb, static_cast<std::size_t>(ke - kb), vis,
-                  refl_edges, detected_only, cell_paths, checks[j]);
+                  refl_edges, detected_only, cell_paths, n_checks);
+    checks[j] = n_checks;
     visit(lin, std::span<TracedPath>(cell_paths));
     if (progress != nullptr) progress->tick();
   }, 16);
