@@ -1127,11 +1127,13 @@ bool Tracer::Impl::diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_i
   const double len = (q - tx).norm() + (rx - q).norm();
   const Vec3c e_in = vertical_polarisation(k_in).cast<Complex>();
   if (!edge_may_reach(edge_id, tx, q, rx, e_in, utd ? detectable_power_floor(len) : 0.0)) return false;
+  // The Rx leg first: it is the one blocked (~4/5 of the candidates here on map P); the Tx leg
+  // almost never is (the edge is visible from the Tx at some height).
   const Vec3 q_air = q + edge_push[edge_id];
   checks += 1;
-  if (blocked(tx, q_air)) return false;
-  checks += 1;
   if (blocked(q_air, rx)) return false;
+  checks += 1;
+  if (blocked(tx, q_air)) return false;
   Vec3c e;
   if (!edge_field(edge_id, tx, q, rx, e_in, e)) return false;
   const double power = e.squaredNorm();
