@@ -35,6 +35,19 @@ LocalPlannerOptions walker_options(const WanOptions& o, double unknown_cost) {
   p.unknown_cost = unknown_cost;
   return p;
 }
+
+// Length of the line from `from` along `heading` (at most max) before its first cell the map has
+// not explored (or off the map).
+double explored_line_length(const MapView& map, const Vec2& from, double heading, double max) {
+  const GridSpec& s = map.spec;
+  const Vec2 dir(std::cos(heading), std::sin(heading));
+  const double step = 0.25 * s.cell;  // a quarter cell: the line cannot hop over a cell
+  for (double t = step; t <= max + 1e-9; t += step) {
+    const GridIndex c = s.cell_of(from + t * dir);
+    if (!s.contains(c) || !map.is_explored(s.linear(c))) return t - step;
+  }
+  return max;
+}
 }  // namespace
 
 WanNavigator::WanNavigator(std::shared_ptr<const LinkStateClassifier> classifier, WanOptions options)
@@ -246,11 +259,15 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
     best_distance_ = to.norm();
     best_step_ = view.steps();
   }
-  // A detour the planner walks keeps the robot until the line to the target itself is open (as
-  // far as the map knows): swapping between it and the steered walk whenever a short stretch
-  // opens turns the robot back and forth in front of the wall.
+  // A detour the planner walks keeps the robot until the line to the target itself is open and
+  // seen: swapping between it and the steered walk whenever a short stretch opens turns the
+  // robot back and forth in front of the wall. Unexplored cells count as free for the walks, and
+  // round a box the detour has shown only one face of, the line through its unseen side looked
+  // open: the straight walk turned back into the box (8 turns) and the detour away again.
   const double open_line = std::min(to.norm(), options_.direct_max_distance);
-  if (detour_.has_goal() && detour_steps_ < options_.max_detour_steps && !walkable(map, p, rel, open_line)) {
+  const bool line_open = walkable(map, p, rel, open_line) &&
+                         explored_line_length(map, p.position(), p.phi + rel, open_line) >= open_line - 1e-9;
+  if (detour_.has_goal() && detour_steps_ < options_.max_detour_steps && !line_open) {
     ++detour_steps_;
     const Vec2 goal = detour_goal(p, map.spec);
     if ((detour_.goal() - goal).norm() > 0.5) detour_.set_goal(goal);
