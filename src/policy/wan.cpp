@@ -218,7 +218,14 @@ std::optional<Action> WanNavigator::walk_heading(RobotView& view, const MapView&
     return *heading > 0 ? Action::kLeft : Action::kRight;
   }
   last_turn_ = 0;
-  if (kept || walkable(map, p, *heading, look)) return Action::kForward;
+  if (kept) return Action::kForward;
+  // Within the band but the driven line is blocked (a bumped cell) while the steered one slips
+  // past it: turn onto the steered heading. A forward would run into the bump again, and did, 34
+  // times in a row at a door jamb.
+  if (walkable(map, p, *heading, look)) {
+    last_turn_ = *heading > 0 ? 1 : -1;
+    return *heading > 0 ? Action::kLeft : Action::kRight;
+  }
   steer_dev_ = 0.0;
   return std::nullopt;
 }

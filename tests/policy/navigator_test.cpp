@@ -509,33 +509,29 @@ TEST(Wan, SteeringDoesNotOscillateOnAoaNoise) {
   EXPECT_LT(turns_kept, turns_jittery);
 }
 
-/// An 8 x 5 m room with a pocket of plasterboard partitions: its west side x = 3.0 .. 3.1 and its
-/// north side y = 3.1 .. 3.2 (x 3.0 .. 6.5), open to the east. The start faces the target (in the
-/// pocket) straight through the west side; the way in leads north, east past the pocket and back
-/// west (as the room next to a target's with its door on the far side). Written to a test folder
-/// as a mesh and a map file, its field traced once.
-struct WallRoom {
+/// An 8 x 5 m room of concrete walls with the given boxes in it, written to a test folder as a
+/// mesh and a map file (start and target as given), its field traced once.
+struct BoxRoom {
+  struct Box {
+    Vec3 lo, hi;
+    const char* material;
+  };
   std::shared_ptr<const FloorPlan> plan;
   std::shared_ptr<const WirelessField> field;
-  WallRoom() {
-    const fs::path dir = fs::path(WDT_BINARY_DIR) / "test_cache" / "wall_room";
+  BoxRoom(const std::string& name, const std::vector<Box>& inside, const std::string& start_and_target) {
+    const fs::path dir = fs::path(WDT_BINARY_DIR) / "test_cache" / name;
     fs::create_directories(dir);
-    struct Box {
-      Vec3 lo, hi;
-      const char* material;
-    };
-    const std::vector<Box> boxes = {
+    std::vector<Box> boxes = {
         {{-0.2, -0.2, -0.1}, {8.2, 5.2, 0.0}, "floor_tile"},
         {{-0.2, -0.2, 2.5}, {8.2, 5.2, 2.6}, "ceiling_tile"},
         {{-0.2, -0.2, 0.0}, {0.0, 5.2, 2.5}, "wall_paint"},
         {{8.0, -0.2, 0.0}, {8.2, 5.2, 2.5}, "wall_paint"},
         {{0.0, -0.2, 0.0}, {8.0, 0.0, 2.5}, "wall_paint"},
         {{0.0, 5.0, 0.0}, {8.0, 5.2, 2.5}, "wall_paint"},
-        {{3.0, 0.0, 0.0}, {3.1, 3.2, 2.5}, "partition"},
-        {{3.1, 3.1, 0.0}, {6.5, 3.2, 2.5}, "partition"},
     };
-    std::string obj = "mtllib wall_room.mtl\n", mtl;
-    for (const char* m : {"floor_tile", "ceiling_tile", "wall_paint", "partition"})
+    boxes.insert(boxes.end(), inside.begin(), inside.end());
+    std::string obj = "mtllib " + name + ".mtl\n", mtl;
+    for (const char* m : {"floor_tile", "ceiling_tile", "wall_paint", "partition", "cabinet"})
       mtl += std::string("newmtl ") + m + "\nKd 0.8 0.8 0.8\n";
     const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                              {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
@@ -554,23 +550,32 @@ struct WallRoom {
       }
       base += 8;
     }
-    write_file_atomic(dir / "wall_room.obj", obj);
-    write_file_atomic(dir / "wall_room.mtl", mtl);
+    write_file_atomic(dir / (name + ".obj"), obj);
+    write_file_atomic(dir / (name + ".mtl"), mtl);
     write_file_atomic(
-        dir / "wall_room.yaml",
-        "wdt_map: 1\nname: wall_room\nmesh: wall_room.obj\nunits: m\nup_axis: z\n"
-        "materials: {floor_tile: concrete, ceiling_tile: ceiling_board, wall_paint: concrete, "
-        "partition: drywall_partition}\n"
-        "start: {x: 1.125, y: 1.125, heading_deg: 0}\ntargets:\n  - {id: 1, x: 4.625, y: 1.375}\n");
-    plan = std::make_shared<FloorPlan>(load_floor_plan(dir / "wall_room.yaml"));
+        dir / (name + ".yaml"),
+        "wdt_map: 1\nname: " + name + "\nmesh: " + name +
+            ".obj\nunits: m\nup_axis: z\n"
+            "materials: {floor_tile: concrete, ceiling_tile: ceiling_board, wall_paint: concrete, "
+            "partition: drywall_partition, cabinet: wood_shell}\n" +
+            start_and_target);
+    plan = std::make_shared<FloorPlan>(load_floor_plan(dir / (name + ".yaml")));
     ThreadPool pool(2);
     field = std::make_shared<WirelessField>(
         load_or_trace_field(*plan, plan->spec.targets[0].position, TracerConfig{},
                             fs::path(WDT_BINARY_DIR) / "test_cache" / "fields", pool));
   }
 };
-const WallRoom& wall_room() {
-  static const WallRoom r;
+
+/// A pocket of plasterboard partitions: its west side x = 3.0 .. 3.1 and its north side y = 3.1 ..
+/// 3.2 (x 3.0 .. 6.5), open to the east. The start faces the target (in the pocket) straight
+/// through the west side; the way in leads north, east past the pocket and back west (as the room
+/// next to a target's with its door on the far side).
+const BoxRoom& wall_room() {
+  static const BoxRoom r(
+      "wall_room",
+      {{{3.0, 0.0, 0.0}, {3.1, 3.2, 2.5}, "partition"}, {{3.1, 3.1, 0.0}, {6.5, 3.2, 2.5}, "partition"}},
+      "start: {x: 1.125, y: 1.125, heading_deg: 0}\ntargets:\n  - {id: 1, x: 4.625, y: 1.375}\n");
   return r;
 }
 
@@ -581,7 +586,7 @@ const WallRoom& wall_room() {
 // horizon. (On this room the plain 5 m detour alone also gets there, and sooner: the watch's
 // route runs along the pocket's north side until the map shows its end; docs/planning.md.)
 TEST(Wan, NoProgressLeadsRoundAWallToATargetBehindIt) {
-  const WallRoom& room = wall_room();
+  const BoxRoom& room = wall_room();
   auto c = std::make_shared<const LinkStateClassifier>(
       load_link_state_classifier(kPolicyData / "always_nlos2.wdtm"));
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
@@ -602,6 +607,67 @@ TEST(Wan, NoProgressLeadsRoundAWallToATargetBehindIt) {
     EXPECT_TRUE(first_route->x() < 3.0 || first_route->y() > 3.2)
         << "seed " << seed << ": first route at " << first_route->transpose();
   }
+}
+
+/// A cabinet 0.2 m high (below the depth fan's 0.25 m: the map never shows it) across the line
+/// from the start to the target, x 3.0 .. 3.5, y 1.5 .. 3.25.
+const BoxRoom& low_box_room() {
+  static const BoxRoom r(
+      "low_box_room", {{{3.0, 1.5, 0.0}, {3.5, 3.25, 0.2}, "cabinet"}},
+      "start: {x: 1.125, y: 2.375, heading_deg: 0}\ntargets:\n  - {id: 1, x: 6.125, y: 2.375}\n");
+  return r;
+}
+
+// What the fan misses WAN learns by bumping into it: the bumped cells block its straight walks.
+// The straight walk does not repeat a forward that bumped (from the same estimated pose and
+// heading): its steered heading can lie within the turn band of the driven one, its line slipping
+// past the bumped cell while the driven line runs into it; it then turns onto the steered heading
+// (before, it drove the blocked line again, one P..U episode 34 times in a row). Left out: the
+// first action of a new planner detour (the planner hears of a bump only once it walks).
+TEST(Wan, StraightWalkNeverRepeatsAForwardThatBumped) {
+  const BoxRoom& room = low_box_room();
+  auto c = std::make_shared<const LinkStateClassifier>(
+      load_link_state_classifier(kPolicyData / "always_los.wdtm"));
+  int bumps = 0, repeats = 0;
+  // Starts across the room's width, turned up to 60 deg off the target (oblique approaches).
+  for (const double start_y : {1.125, 1.625, 2.375, 3.125, 3.875}) {
+    for (const double start_deg : {-60.0, -30.0, 0.0, 30.0, 60.0}) {
+      for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+        auto plan = std::make_shared<FloorPlan>(*room.plan);
+        plan->spec.start.y = start_y;
+        plan->spec.start.phi = start_deg * kPi / 180.0;
+        SimConfig cfg;
+        cfg.horizon = 400;
+        World world{cfg};
+        world.reset(Task{plan, room.field, 0, seed});
+        WanNavigator wan(c);
+        RobotView view(world);
+        wan.reset(TaskContext{seed}, view);
+        std::optional<Pose2> bumped_from;  // estimated pose of the last forward that bumped
+        while (!world.done()) {
+          const int replans = wan.replans();
+          const Action a = wan.act(view).action;
+          const Pose2 p = view.estimated_pose();
+          if (a == Action::kForward && wan.replans() == replans && bumped_from &&
+              (p.position() - bumped_from->position()).norm() < 1e-9 &&
+              std::abs(angle_diff(p.phi, bumped_from->phi)) < 1e-9) {
+            ++repeats;
+            ADD_FAILURE() << "start y " << start_y << " heading " << start_deg << " seed " << seed
+                          << ": the forward that bumped repeated at step " << world.steps();
+          }
+          world.step(a);
+          if (a == Action::kForward && world.collided()) {
+            ++bumps;
+            bumped_from = p;
+          }
+        }
+        EXPECT_TRUE(world.success()) << "start y " << start_y << " heading " << start_deg << " seed " << seed
+                                     << ": " << world.steps() << " actions";
+      }
+    }
+  }
+  EXPECT_GT(bumps, 0) << "the cabinet is never bumped into: the room tests nothing";
+  EXPECT_EQ(repeats, 0) << "of " << bumps << " bumps";
 }
 
 // Scan matching against its own depth fans keeps WAN's heading estimate nearer the truth than
