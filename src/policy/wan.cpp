@@ -1,6 +1,7 @@
 #include "wdt/policy/wan.hpp"
 
 #include <algorithm>
+#include <Eigen/Dense>
 #include <cmath>
 
 #include "wdt/core/error.hpp"
@@ -90,6 +91,7 @@ void WanNavigator::reset(const TaskContext& context, RobotView& view) {
   steer_dev_ = 0.0;
   approach_until_ = 0;
   target_samples_ = 0;
+  bearings_.clear();
   best_distance_ = 0.0;
   best_step_ = 0;
   route_left_ = 0;
@@ -366,6 +368,46 @@ void WanNavigator::fuse_target(const Vec2& from, const Vec2& measured, int step)
   approach_target_ += (measured - approach_target_) / static_cast<double>(target_samples_);
 }
 
+std::optional<Vec2> intersect_bearings(std::span<const std::pair<Vec2, double>> lines, double rotation,
+                                       double min_spread) {
+  // Minimise the squared perpendicular distances to the lines: sum (I - d d^T) (x - p) = 0. Its
+  // smaller eigenvalue per line is the mean squared sine of the lines' angles about their mean
+  // direction: sin^2 of their rms spread.
+  const auto direction = [&](std::size_t i) {
+    return Vec2(std::cos(lines[i].second + rotation), std::sin(lines[i].second + rotation));
+  };
+  const auto solve = [&](const std::vector<bool>& use) -> std::optional<Vec2> {
+    Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d b = Eigen::Vector2d::Zero();
+    int n = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      if (!use[i]) continue;
+      const Vec2 d = direction(i);
+      const Eigen::Matrix2d m = Eigen::Matrix2d::Identity() - d * d.transpose();
+      a += m;
+      b += m * lines[i].first;
+      ++n;
+    }
+    if (n < 2) return std::nullopt;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(a);
+    if (eig.eigenvalues()(0) / n < std::pow(std::sin(min_spread), 2)) return std::nullopt;
+    return Vec2(a.ldlt().solve(b));
+  };
+  std::vector<bool> use(lines.size(), true);
+  const std::optional<Vec2> first = solve(use);
+  if (!first) return std::nullopt;
+  // Once more without the lines far off the first point or pointing away from it (a grazing
+  // reflection that passed the straightness test, a line taken before the estimate drifted).
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const Vec2 r = *first - lines[i].first;
+    const Vec2 d = direction(i);
+    const double along = r.dot(d);
+    const double across = std::abs(r.x() * d.y() - r.y() * d.x());
+    use[i] = along > 0.0 && across < 0.5 + 0.1 * along;
+  }
+  return solve(use);
+}
+
 Vec2 WanNavigator::detour_goal(const Pose2& p, const GridSpec& spec) const {
   // Not beyond detour_distance: behind a wall the planner then looks for the nearest way through
   // (a far goal through unexplored cells leads it round whole rooms).
@@ -440,7 +482,24 @@ Action WanNavigator::decide(RobotView& view) {
   std::erase_if(dead_ends_, [&](const auto& d) { return d.second < view.steps(); });
   if (confirm_straight(p, w)) {
     const MapView map = robot_map_view(view);
-    fuse_target(p.position(), direct_target(p, w, map.spec), view.steps());
+    Vec2 measured = direct_target(p, w, map.spec);
+    // Stored as world directions (the AoD's reverse: no heading in it), turned into the map's
+    // frame by the heading error of the moment when solved: the estimated heading drifts by
+    // 10 deg within a window, and lines taken with each moment's heading missed each other.
+    const double bearing = p.phi + static_cast<double>(w.features[obs::kAoa]);
+    bearings_.emplace_back(p.position(), wrap_angle(static_cast<double>(w.features[obs::kAod]) + kPi));
+    if (static_cast<int>(bearings_.size()) > options_.bearing_window) bearings_.erase(bearings_.begin());
+    if (const std::optional<Vec2> fix =
+            intersect_bearings(bearings_, heading_error_, deg(options_.bearing_spread_deg))) {
+      // Ahead along this bearing, and no farther than the SNR's distance allows (its noise
+      // ~16 %): else the lines met behind (the estimate drifted) and the SNR is kept.
+      const Vec2 r = *fix - p.position();
+      const double snr_d = std::pow(10.0, (options_.los_snr_at_1m_db - w.features[obs::kSnr]) / 20.0);
+      const double along = r.x() * std::cos(bearing) + r.y() * std::sin(bearing);
+      if (along > 0.0 && r.norm() < 1.3 * snr_d + 0.5 && map.spec.contains(map.spec.cell_of(*fix)))
+        measured = *fix;
+    }
+    fuse_target(p.position(), measured, view.steps());
     approach_until_ = view.steps() + options_.approach_hold;
     const double aod = static_cast<double>(w.features[obs::kAod]);
     if (!followed_aod_ || std::abs(angle_diff(aod, *followed_aod_)) > deg(options_.same_path_deg))

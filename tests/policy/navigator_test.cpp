@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <random>
 
 #include "wdt/core/error.hpp"
 #include "wdt/core/file_io.hpp"
@@ -593,7 +594,11 @@ TEST(Wan, NoProgressLeadsRoundAWallToATargetBehindIt) {
     World world{SimConfig{}};
     const Task task{room.plan, room.field, 0, seed};
     world.reset(task);
-    WanNavigator wan(c);
+    // The route alone: the bearing fix (wan.hpp, bearing_window) puts the estimate behind the
+    // partition well enough that on seed 2 the detour reaches the target before the watch fires.
+    WanOptions options;
+    options.bearing_window = 0;
+    WanNavigator wan(c, options);
     RobotView view(world);
     wan.reset(TaskContext{seed}, view);
     std::optional<Vec2> first_route;  // where the robot (true pose) stood when the watch triggered
@@ -711,6 +716,45 @@ TEST(SnrGradient, FitsThePlaneOfTheSamplesAndNeedsTheirSpread) {
   SnrGradient line;
   for (int i = 0; i < 20; ++i) line.add(Vec2(0.1 * i, 0.0), static_cast<float>(i), false);
   EXPECT_FALSE(line.at(Vec2(1.0, 0.0)).has_value());
+}
+
+// Through walls the SNR only bounds the target's distance: the approach intersects the bearing
+// lines of its confirmations instead (wan.hpp, bearing_window). Lines from a walk across the
+// bearings meet at the Tx (stored as world directions, turned by the heading error); a walk along
+// the bearing fixes no distance; lines far off (a grazing reflection) are left out of the fit.
+TEST(Wan, BearingsFromAWalkAcrossThemMeetAtTheTx) {
+  const Vec2 tx(2.0, 3.0);
+  const double rotation = 0.15;  // the heading error that turns world directions into the map's
+  std::mt19937 rng(17);
+  std::normal_distribution<double> aoa_noise(0.0, 2.0 * kPi / 180.0);
+  std::vector<std::pair<Vec2, double>> exact, noisy;
+  for (int i = 0; i < 40; ++i) {
+    const Vec2 p(0.1 * i, 0.0);  // 4 m across, 3 m off: the bearings span 56..124 deg (rms ~20)
+    const double world = std::atan2(tx.y() - p.y(), tx.x() - p.x()) - rotation;
+    exact.emplace_back(p, world);
+    noisy.emplace_back(p, world + aoa_noise(rng));
+  }
+  const double spread = 14.2 * kPi / 180.0;
+  const auto at = intersect_bearings(exact, rotation, spread);
+  ASSERT_TRUE(at.has_value());
+  EXPECT_NEAR((*at - tx).norm(), 0.0, 1e-9);
+  const auto unturned = intersect_bearings(exact, 0.0, spread);
+  ASSERT_TRUE(unturned.has_value());
+  EXPECT_GT((*unturned - tx).norm(), 0.5) << "the heading error must be applied";
+  const auto rough = intersect_bearings(noisy, rotation, spread);
+  ASSERT_TRUE(rough.has_value());
+  EXPECT_LT((*rough - tx).norm(), 0.4) << "2 deg of AoA noise over 40 lines";
+  // Too little spread: an rms of 30 deg asks more than this walk gives.
+  EXPECT_FALSE(intersect_bearings(exact, rotation, 30.0 * kPi / 180.0).has_value());
+  std::vector<std::pair<Vec2, double>> along;
+  for (int i = 0; i < 40; ++i) along.emplace_back(Vec2(0.05 * i, 0.075 * i), std::atan2(3.0, 2.0));
+  EXPECT_FALSE(intersect_bearings(along, 0.0, spread).has_value()) << "a walk along the bearing";
+  // Ten lines of a reflection 40 deg off: without leaving them out the fit lands metres away.
+  std::vector<std::pair<Vec2, double>> mixed = exact;
+  for (int i = 0; i < 10; ++i) mixed.emplace_back(Vec2(0.4 * i, 0.0), exact[4 * i].second + 0.7);
+  const auto robust = intersect_bearings(mixed, rotation, spread);
+  ASSERT_TRUE(robust.has_value());
+  EXPECT_LT((*robust - tx).norm(), 0.05);
 }
 
 // A recurrent classifier (models/link_state.wdtm, the shipped GRU) gets the observation groups as the

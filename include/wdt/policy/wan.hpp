@@ -10,8 +10,11 @@
 /// mode() tells which of these produced the last command (kFollowAoa, kApproach, kExplore, kEscape).
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <span>
+#include <utility>
+#include <vector>
 
 #include "wdt/mapping/scan_matcher.hpp"
 #include "wdt/nn/model.hpp"
@@ -63,6 +66,14 @@ struct WanOptions {
   int target_window = 8;
   double target_gate_base = 0.5;
   double target_gate_share = 0.5;
+  /// Through walls the SNR's distance is only an upper bound (each wall takes dB off), and it
+  /// swings with the walls between: the estimate slid 5 m along the bearing as the robot walked
+  /// and the route chased it. A straight path's bearing keeps pointing at the Tx, so the last
+  /// bearing_window confirmations' bearing lines, once their rms angle about their mean direction
+  /// reaches bearing_spread_deg, meet at it (least squares); that point replaces the SNR's
+  /// distance where it lies ahead and within the SNR's bound. bearing_window 0: off.
+  int bearing_window = 80;
+  double bearing_spread_deg = 14.2;
   /// m: the approach keeps a heading whose straight line passes this near the target estimate
   /// (success radius - robot radius, as the oracle's tracker): every correction is a whole turn.
   double approach_miss = 0.35;
@@ -89,6 +100,13 @@ struct WanOptions {
   ScanMatcherOptions matcher;
   SnrExplorerOptions explore;
 };
+
+/// The point nearest (least squares) to the lines through each position along its bearing (rad)
+/// + rotation, once more without the lines far off or pointing away from the first solution;
+/// nullopt while the lines' rms angle about their mean direction is below min_spread (rad): a
+/// walk along the bearing does not fix the distance.
+std::optional<Vec2> intersect_bearings(std::span<const std::pair<Vec2, double>> lines, double rotation,
+                                       double min_spread);
 
 class WanNavigator final : public Navigator {
  public:
@@ -159,6 +177,7 @@ class WanNavigator final : public Navigator {
   int detour_steps_ = 0;                           ///< actions of the current detour
   Vec2 approach_target_{0.0, 0.0};                 ///< odometry frame: the target estimate of the approach
   int approach_until_ = 0;                         ///< step until which the approach holds
+  std::vector<std::pair<Vec2, double>> bearings_;  ///< confirmations: position and bearing (odometry frame)
   int target_samples_ = 0;                         ///< confirmations in the running target estimate
   double best_distance_ = 0.0;                     ///< nearest the approach came to the estimate ...
   int best_step_ = 0;                              ///< ... at this step
