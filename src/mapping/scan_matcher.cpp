@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Eigenvalues>
+
 namespace wdt {
 
 void ScanMatcher::reset(const GridSpec& area) {
@@ -35,19 +37,35 @@ void hit_points(const DepthScan& scan, std::vector<Vec2>& out) {
 }
 }  // namespace
 
-void ScanMatcher::add(const Pose2& pose, const DepthScan& scan) {
-  hit_points(scan, local_);
-  const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+void ScanMatcher::splat(const Vec2& point) {
+  const GridIndex g = spec_.cell_of(point);
   const int n = 2 * radius_ + 1;
-  for (const Vec2& q : local_) {
-    const GridIndex g = spec_.cell_of(Vec2(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y()));
-    for (int dy = -radius_; dy <= radius_; ++dy)
-      for (int dx = -radius_; dx <= radius_; ++dx) {
-        const GridIndex k{g.ix + dx, g.iy + dy};
-        if (!spec_.contains(k)) continue;
-        float& f = field_[spec_.linear(k)];
-        f = std::max(f, kernel_[static_cast<std::size_t>((dy + radius_) * n + dx + radius_)]);
-      }
+  for (int dy = -radius_; dy <= radius_; ++dy)
+    for (int dx = -radius_; dx <= radius_; ++dx) {
+      const GridIndex k{g.ix + dx, g.iy + dy};
+      if (!spec_.contains(k)) continue;
+      float& f = field_[spec_.linear(k)];
+      f = std::max(f, kernel_[static_cast<std::size_t>((dy + radius_) * n + dx + radius_)]);
+    }
+}
+
+void ScanMatcher::add(const Pose2& pose, const DepthScan& scan) {
+  const auto world = [&](std::size_t i) {
+    const double r = scan.ranges[i], a = scan.angles[i];
+    return Vec2(pose.x + r * std::cos(pose.phi + a), pose.y + r * std::sin(pose.phi + a));
+  };
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (scan.hit[i] == 0) continue;
+    const Vec2 p = world(i);
+    splat(p);
+    // Neighbouring hits on one surface are joined: a wall is a line in the field, not a row of
+    // dots a later fan can slide along to fall onto (the drift along an open hall's side walls).
+    if (options_.join_gap <= 0.0 || i + 1 >= scan.size() || scan.hit[i + 1] == 0) continue;
+    const Vec2 q = world(i + 1);
+    const double gap = (q - p).norm();
+    if (gap > options_.join_gap) continue;
+    const int steps = static_cast<int>(std::ceil(gap / (0.5 * options_.cell)));
+    for (int k = 1; k < steps; ++k) splat(p + (q - p) * (static_cast<double>(k) / steps));
   }
 }
 
@@ -63,6 +81,32 @@ double ScanMatcher::score(const Pose2& pose, const DepthScan& scan) const {
   return sum;
 }
 
+Eigen::Matrix3d ScanMatcher::constraint(const Pose2& pose, const DepthScan& scan) const {
+  // Each hit with a neighbour on its surface constrains the pose along its normal n: the offset
+  // (dx, dy, dphi) moves it by n . (dx, dy) + dphi * n . perp(r) (r: robot to hit). Heading in
+  // metres at 1 m so the three axes compare.
+  Eigen::Matrix3d info = Eigen::Matrix3d::Zero();
+  const auto world = [&](std::size_t i) {
+    const double r = scan.ranges[i], a = scan.angles[i];
+    return Vec2(pose.x + r * std::cos(pose.phi + a), pose.y + r * std::sin(pose.phi + a));
+  };
+  const double gap = options_.join_gap > 0.0 ? options_.join_gap : 0.25;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (scan.hit[i] == 0) continue;
+    const Vec2 p = world(i);
+    Vec2 lo = p, hi = p;
+    if (i > 0 && scan.hit[i - 1] != 0 && (world(i - 1) - p).norm() <= gap) lo = world(i - 1);
+    if (i + 1 < scan.size() && scan.hit[i + 1] != 0 && (world(i + 1) - p).norm() <= gap) hi = world(i + 1);
+    const Vec2 t = hi - lo;
+    if (t.norm() < 1e-9) continue;  // an isolated hit: no surface direction
+    const Vec2 n = Vec2(-t.y(), t.x()).normalized();
+    const Vec2 r = p - pose.position();
+    const Eigen::Vector3d g(n.x(), n.y(), n.dot(Vec2(-r.y(), r.x())));
+    info += g * g.transpose();
+  }
+  return info;
+}
+
 Pose2 ScanMatcher::correct(const Pose2& estimate, const DepthScan& scan) {
   hit_points(scan, local_);
   Pose2 best = estimate;
@@ -75,7 +119,7 @@ Pose2 ScanMatcher::correct(const Pose2& estimate, const DepthScan& scan) {
     // Every hit must keep r cells of margin for the shifted look-ups; points nearer the edge (or
     // outside) are left out of every candidate alike.
     std::vector<std::int64_t> base(local_.size());
-    double best_score = -1.0, zero_score = 0.0, best_cost = 0.0;
+    double best_score = -std::numeric_limits<double>::infinity(), zero_score = 0.0, best_cost = 0.0;
     int best_dt = 0, best_dx = 0, best_dy = 0;
     for (int dt = -turns; dt <= turns; ++dt) {
       const double phi = estimate.phi + dt * options_.turn_step;
@@ -94,6 +138,10 @@ Pose2 ScanMatcher::correct(const Pose2& estimate, const DepthScan& scan) {
           double sum = 0.0;
           for (const std::int64_t b : base)
             if (b >= 0) sum += field_[static_cast<std::size_t>(b + off)];
+          // The motion prior: an offset costs its square against the per-action odometry noise.
+          const double turn = dt * options_.turn_step / options_.prior_turn_sigma;
+          const double shift = std::hypot(dx, dy) * spec_.cell / options_.prior_shift_sigma;
+          sum -= options_.prior_weight * (turn * turn + shift * shift);
           // Ties go to the least offset (in turn steps and cells).
           const double cost = std::abs(dt) + std::abs(dx) + std::abs(dy);
           if (dt == 0 && dx == 0 && dy == 0) zero_score = sum;
@@ -108,9 +156,24 @@ Pose2 ScanMatcher::correct(const Pose2& estimate, const DepthScan& scan) {
     }
     const bool matched = best_score >= options_.min_mean * static_cast<double>(local_.size());
     if (matched && best_score >= zero_score + options_.min_gain && best_cost > 0.0) {
-      best = {estimate.x + best_dx * spec_.cell, estimate.y + best_dy * spec_.cell,
-              wrap_angle(estimate.phi + best_dt * options_.turn_step)};
-      ++corrections_;
+      Eigen::Vector3d offset(best_dx * spec_.cell, best_dy * spec_.cell, best_dt * options_.turn_step);
+      if (options_.min_constraint > 0.0 && moved) {  // (a standing robot is only turned anyway)
+        // Degeneracy: the offset keeps only its parts along directions the hits' normals
+        // constrain (a fan on one straight wall does not slide along it).
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(constraint(estimate, scan));
+        const double floor = options_.min_constraint * static_cast<double>(local_.size());
+        Eigen::Vector3d kept = Eigen::Vector3d::Zero();
+        for (int k = 0; k < 3; ++k)
+          if (eig.eigenvalues()(k) >= floor) {
+            const Eigen::Vector3d v = eig.eigenvectors().col(k);
+            kept += v * v.dot(offset);
+          }
+        offset = kept;
+      }
+      if (offset.norm() > 1e-12) {
+        best = {estimate.x + offset.x(), estimate.y + offset.y(), wrap_angle(estimate.phi + offset.z())};
+        ++corrections_;
+      }
     }
   }
   add(best, scan);

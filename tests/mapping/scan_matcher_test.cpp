@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace wdt {
 namespace {
@@ -43,6 +44,75 @@ GridSpec room_area() {
   s.width = 32;
   s.height = 24;
   return s;
+}
+
+// The fan of the same sensor along one straight wall y = 0 (infinite, nothing else in range).
+DepthScan wall_scan(const Pose2& pose) {
+  DepthScan scan;
+  scan.max_range = 3.2;
+  for (int i = 0; i < 64; ++i) {
+    const double rel = -0.25 * kPi + i * 0.5 * kPi / 63;
+    const double dy = std::sin(pose.phi + rel);
+    const double t = dy < 0.0 ? -pose.y / dy : std::numeric_limits<double>::infinity();
+    scan.add(rel, std::min(t, scan.max_range), t <= scan.max_range);
+  }
+  return scan;
+}
+
+// Walks 40 forwards of 0.25 m along the wall, 1 m from it, with exact odometry (dead reckoning has
+// no error here); returns the estimate's final offset from the truth (position, heading).
+std::pair<double, double> walk_along_wall(const ScanMatcherOptions& options) {
+  ScanMatcher m(options);
+  GridSpec area;
+  area.origin = Vec2(-1.0, -2.0);
+  area.cell = 0.25;
+  area.width = 60;
+  area.height = 16;
+  m.reset(area);
+  Pose2 truth{0.0, 1.0, 0.0};
+  m.add(truth, wall_scan(truth));
+  Pose2 estimate = truth;
+  for (int k = 0; k < 40; ++k) {
+    truth.x += 0.25;
+    estimate = m.correct(Pose2{estimate.x + 0.25 * std::cos(estimate.phi),
+                               estimate.y + 0.25 * std::sin(estimate.phi), estimate.phi},
+                         wall_scan(truth));
+  }
+  return {(estimate.position() - truth.position()).norm(), std::abs(angle_diff(estimate.phi, truth.phi))};
+}
+
+TEST(ScanMatcher, DoesNotSlideAlongOneStraightWall) {
+  // The plain matcher (hits as dots, no prior, no degeneracy test: the defaults) pulls each fan
+  // back onto the dots of the one before: it slides along the wall.
+  const auto [old_pos, old_phi] = walk_along_wall(ScanMatcherOptions{});
+  EXPECT_GT(old_pos, 0.5);
+  // Joined hits and the degeneracy test: within 2 cm and 0.5 deg of dead reckoning.
+  ScanMatcherOptions joined;
+  joined.join_gap = 0.25;
+  joined.min_constraint = 0.1;
+  const auto [pos, phi] = walk_along_wall(joined);
+  EXPECT_LT(pos, 0.02);
+  EXPECT_LT(phi, deg2rad(0.5));
+  // The motion prior alone (dots) slides less than half as far.
+  ScanMatcherOptions prior;
+  prior.prior_weight = 1.0;
+  EXPECT_LT(walk_along_wall(prior).first, 0.5 * old_pos);
+}
+
+TEST(ScanMatcher, OneWallLeavesOnlyTheDirectionAlongItUnconstrained) {
+  const ScanMatcher m;
+  const Eigen::Matrix3d info = m.constraint(Pose2{2.0, 1.0, 0.3}, wall_scan(Pose2{2.0, 1.0, 0.3}));
+  // Every normal is (0, +-1): no information along x, none coupling x with the others.
+  EXPECT_NEAR(info(0, 0), 0.0, 1e-9);
+  EXPECT_NEAR(info(0, 1), 0.0, 1e-9);
+  EXPECT_NEAR(info(0, 2), 0.0, 1e-9);
+  // Across the wall: one unit per hit with a neighbour (all hits here).
+  int hits = 0;
+  const DepthScan scan = wall_scan(Pose2{2.0, 1.0, 0.3});
+  for (std::size_t i = 0; i < scan.size(); ++i) hits += scan.hit[i] != 0;
+  EXPECT_NEAR(info(1, 1), hits, 1e-9);
+  // Heading: a hit at x along the wall moves by dphi * (x - 2) across it.
+  EXPECT_GT(info(2, 2), 1.0);
 }
 
 TEST(ScanMatcher, PullsADriftedEstimateBackOntoTheMap) {

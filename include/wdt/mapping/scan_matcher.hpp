@@ -27,6 +27,16 @@ struct ScanMatcherOptions {
   double min_mean = 0.35;            ///< mean field at the hits of the best pose below this: new
                                      ///< ground, no correction
   double min_gain = 0.5;             ///< the best pose must beat the estimate by this (field units)
+  /// Motion prior: a candidate's score loses prior_weight * ((turn / prior_turn_sigma)^2 +
+  /// (shift / prior_shift_sigma)^2), field units; the sigmas are the per-action noise of actuation
+  /// and odometry together (sqrt(2) x 1.5 deg; sqrt(2) x the 0.025 / 0.015 m forward / lateral).
+  double prior_weight = 0.0;
+  double prior_turn_sigma = deg2rad(2.1);  ///< rad
+  double prior_shift_sigma = 0.041;        ///< m
+  /// Degeneracy: offset directions whose constraint (eigenvalue of the sum of the hits' normal
+  /// Jacobians, per hit) is below this are not corrected (0: off).
+  double min_constraint = 0.0;
+  double join_gap = 0.0;  ///< m; neighbouring hits closer than this are joined by a line (0: dots)
 };
 
 class ScanMatcher {
@@ -44,6 +54,8 @@ class ScanMatcher {
   /// Fans whose estimate was moved since reset.
   int corrections() const { return corrections_; }
   const GridSpec& spec() const { return spec_; }
+  /// The 3 x 3 information of the fan's hit normals at pose over (x, y, heading x 1 m).
+  Eigen::Matrix3d constraint(const Pose2& pose, const DepthScan& scan) const;
 
  private:
   ScanMatcherOptions options_;
@@ -55,6 +67,7 @@ class ScanMatcher {
   Pose2 last_;  ///< the last pose returned by correct()
   bool have_last_ = false;
   std::vector<Vec2> local_;  ///< scratch: hit points in the robot frame
+  void splat(const Vec2& point);  ///< max-splats the kernel around a point
 };
 
 }  // namespace wdt
