@@ -50,9 +50,10 @@ void ScanMatcher::splat(const Vec2& point) {
 }
 
 void ScanMatcher::add(const Pose2& pose, const DepthScan& scan) {
+  const double c = std::cos(pose.phi), s = std::sin(pose.phi);
   const auto world = [&](std::size_t i) {
-    const double r = scan.ranges[i], a = scan.angles[i];
-    return Vec2(pose.x + r * std::cos(pose.phi + a), pose.y + r * std::sin(pose.phi + a));
+    const Vec2 q(scan.ranges[i] * std::cos(scan.angles[i]), scan.ranges[i] * std::sin(scan.angles[i]));
+    return Vec2(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y());
   };
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (scan.hit[i] == 0) continue;
