@@ -1,10 +1,9 @@
 #include "wdt/mapping/scan_matcher.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Eigenvalues>
 
 namespace wdt {
 

@@ -66,7 +66,7 @@ class ScanMatcher {
   int corrections_ = 0;
   Pose2 last_;  ///< the last pose returned by correct()
   bool have_last_ = false;
-  std::vector<Vec2> local_;  ///< scratch: hit points in the robot frame
+  std::vector<Vec2> local_;       ///< scratch: hit points in the robot frame
   void splat(const Vec2& point);  ///< max-splats the kernel around a point
 };
 
