@@ -36,7 +36,7 @@ void VslamNavigator::reset(const TaskContext& context, RobotView& view) {
   approach_escapes_ = 0;
   walked_straight_ = false;
   bumped_at_.reset();
-  escape_bumps_.clear();
+  escape_bumps_ = BumpMemory::for_steps(view.config().steps);
   escape_turn_ = 0;
   if (options_.localize && view.occupancy_map() != nullptr) {
     // The first fan (taken at the known start) anchors the field; every later one is matched.

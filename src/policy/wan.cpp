@@ -419,10 +419,13 @@ Vec2 WanNavigator::detour_goal(const Pose2& p, const GridSpec& spec) const {
   return goal;
 }
 
+double WanNavigator::snr_distance(const WirelessObservation& w) const {
+  return std::pow(10.0, (options_.los_snr_at_1m_db - w.features[obs::kSnr]) / 20.0);
+}
+
 Vec2 WanNavigator::direct_target(const Pose2& p, const WirelessObservation& w, const GridSpec& spec) const {
   // Free space loses 20 log10 d; walls crossed lose more, so the distance is an upper bound there.
-  double d = std::min(options_.direct_max_distance,
-                      std::pow(10.0, (options_.los_snr_at_1m_db - w.features[obs::kSnr]) / 20.0));
+  double d = std::min(options_.direct_max_distance, snr_distance(w));
   const double bearing = p.phi + static_cast<double>(w.features[obs::kAoa]);
   const Vec2 dir(std::cos(bearing), std::sin(bearing));
   // Inside the map (the planner calls a goal off it blocked).
@@ -494,7 +497,7 @@ Action WanNavigator::decide(RobotView& view) {
       // Ahead along this bearing, and no farther than the SNR's distance allows (its noise
       // ~16 %): else the lines met behind (the estimate drifted) and the SNR is kept.
       const Vec2 r = *fix - p.position();
-      const double snr_d = std::pow(10.0, (options_.los_snr_at_1m_db - w.features[obs::kSnr]) / 20.0);
+      const double snr_d = snr_distance(w);
       const double along = r.x() * std::cos(bearing) + r.y() * std::sin(bearing);
       if (along > 0.0 && r.norm() < 1.3 * snr_d + 0.5 && map.spec.contains(map.spec.cell_of(*fix)))
         measured = *fix;

@@ -9,7 +9,7 @@ DecisionExecutor::DecisionExecutor(const SimConfig& config, const LocalPlannerOp
       subgoal_distance_(config.subgoal_distance),
       max_primitives_(config.decision_max_primitives),
       planner_(planner),
-      bumps_(0.5 * config.steps.forward, deg2rad(30.0)) {}
+      bumps_(BumpMemory::for_steps(config.steps)) {}
 
 void DecisionExecutor::reset() {
   planner_.reset();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "wdt/geometry/types.hpp"
+#include "wdt/planning/actions.hpp"
 
 namespace wdt {
 
@@ -18,6 +19,8 @@ class BumpMemory {
   /// radius: m, how near the bump's estimated position a pose counts as the same spot;
   /// cone: rad, half-angle around the bumped heading within which forwards stay blocked.
   BumpMemory(double radius, double cone) : radius_(radius), cone_(cone) {}
+  /// The navigators' setting: the same spot is within half a forward step, the cone 30 deg.
+  static BumpMemory for_steps(const ActionSteps& steps) { return BumpMemory(0.5 * steps.forward, deg2rad(30.0)); }
 
   void clear() { bumps_.clear(); }
   /// A forward from `pose` (estimated) bumped.

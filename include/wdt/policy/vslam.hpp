@@ -102,7 +102,7 @@ class VslamNavigator final : public Navigator {
   int approach_escapes_ = 0;    ///< escape steps in a row while approaching
   bool walked_straight_ = false;  ///< the last approach action was the straight walk's
   std::optional<Vec2> bumped_at_;  ///< where the straight walk last bumped, until the robot moves on
-  BumpMemory escape_bumps_{0.125, deg2rad(30.0)};  ///< the escape's forwards that bumped here
+  BumpMemory escape_bumps_ = BumpMemory::for_steps(ActionSteps{});  ///< the escape's bumped forwards
   int escape_turn_ = 0;              ///< +1 / -1: the escape's current turn direction, 0 none
   bool escaping_ = false;         ///< the last action came from escape()
 };

@@ -154,6 +154,8 @@ class WanNavigator final : public Navigator {
   std::optional<double> steer(const MapView& map, const Pose2& pose, double aoa, double max_dev, double look);
   /// Where the target is when the strongest path comes straight: along its AoA, at the distance
   /// its SNR gives (at most direct_max_distance), inside the map.
+  /// m: the distance free space gives the strongest path's SNR (an upper bound through walls).
+  double snr_distance(const WirelessObservation& w) const;
   Vec2 direct_target(const Pose2& pose, const WirelessObservation& w, const GridSpec& spec) const;
   /// The planner's goal round what blocks the line to the target: toward it, detour_distance away.
   Vec2 detour_goal(const Pose2& pose, const GridSpec& spec) const;
