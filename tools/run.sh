@@ -2,6 +2,7 @@
 # WDT's one entry point: installs what is missing, builds, then runs a job.
 #   tools/run.sh bench [wdt_bench args]   build, then wdt_bench --maps P..U --seeds 20
 #   tools/run.sh test                     build, then ctest and pytest (the CI command)
+#   tools/run.sh train [OUT_DIR]          build, then train the eight shipped learned models (tools/train_shipped.sh)
 #   tools/run.sh setup                    install + build only
 # Re-running is fast: apt is asked only for missing packages, pip only when the pinned
 # requirements change, and CMake/Ninja rebuild only what changed.
@@ -81,6 +82,8 @@ case "$JOB" in
       say "wdt_bench is not built yet; showing the maps instead"
       exec "$BUILD/src/apps/wdt_mapgen" --check maps
     fi ;;
+  train)
+    exec tools/train_shipped.sh "$@" ;;
   test)
     say "ctest"
     ctest --test-dir "$BUILD" --output-on-failure -j 2
@@ -88,5 +91,5 @@ case "$JOB" in
     (cd tools/train_py && "$VENV/bin/python" -m pytest -q)
     say "fuzzing the .wdtm reader for ${WDT_FUZZ_SECONDS:-15} s (libFuzzer)"
     tools/fuzz_wdtm.sh "${WDT_FUZZ_SECONDS:-15}" 2>&1 | tail -n 3 ;;
-  *) say "unknown job '$JOB' (bench, test, setup)"; exit 2 ;;
+  *) say "unknown job '$JOB' (bench, train, test, setup)"; exit 2 ;;
 esac
