@@ -113,6 +113,10 @@ struct SeqKey {
   }
 };
 
+bool in_box(const Aabb3& b, const Vec3& p, double tol) {
+  return (p.array() >= b.lo.array() - tol).all() && (p.array() <= b.hi.array() + tol).all();
+}
+
 /// One transmission on a straight leg: the point where the ray meets the face, the face, and the
 /// thickness (solid: the box's along the normal; assembly: its stack's).
 struct SlabHit {
@@ -991,6 +995,15 @@ bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath
     target = target + t * (im - target);
     rpt[static_cast<std::size_t>(r - 1)] = target;
   }
+  // A reflection point off its face's bounding box fails its leg's hit test in walk_leg(): the
+  // hit lies on the face and within kHitTol + 1e-5 leg lengths of the point along the leg (the
+  // float rays' rounding, ~1e-5 m, is far inside the further kHitTol). Rejected here without
+  // the walk's Embree queries: the same candidates fail, the same paths pass.
+  for (int r = 0; r < m; ++r) {
+    const auto rr = static_cast<std::size_t>(r);
+    const double leg = (rpt[rr] - (r == 0 ? tx : rpt[rr - 1])).norm();
+    if (!in_box(face_boxes[key.get(refl[rr])], rpt[rr], 2.0 * kHitTol + 1e-5 * leg)) return false;
+  }
   if (detected_only && !may_be_detected(tx, rx, key, n, rpt.data())) return false;
   path.n_interactions = n;
   path.points[0] = tx;
@@ -1150,12 +1163,6 @@ bool Tracer::Impl::diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_i
   finish(path);
   return true;
 }
-
-namespace {
-bool in_box(const Aabb3& b, const Vec3& p, double tol) {
-  return (p.array() >= b.lo.array() - tol).all() && (p.array() <= b.hi.array() + tol).all();
-}
-}  // namespace
 
 bool Tracer::Impl::reflect_diffract(const Vec3& tx, const Vec3& rx, EdgeFace ef, TracedPath& path,
                                     std::uint64_t& checks) const {
