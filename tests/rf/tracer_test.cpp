@@ -111,6 +111,30 @@ TEST_P(OneWall, ReflectionEqualsImageMethodAndFresnel) {
 }
 INSTANTIATE_TEST_SUITE_P(RxHeights, OneWall, ::testing::Values(1.0, 1.5));
 
+// A finite plate reflects only where the image method's point lies on it: receivers whose
+// specular point is just inside its edge get the reflection, those just outside (candidates the
+// SBR still deposits, its reception spheres being generous) do not, whether the walk rejects
+// them (1 mm off: inside the pre-walk bounding-box test's tolerance) or that test does.
+TEST(Tracer, FinitePlateReflectsOnlyOnThePlate) {
+  const Scene scene = make_scene({{Vec3(5, -1, 0), Vec3(5.2, 1, 3)}}, Material::kConcrete);
+  const Tracer tracer(scene, TracerConfig{});
+  const Vec3 tx(0, 0, 1.5);
+  const std::uint32_t plate = face_at(scene, tracer, tx, Vec3(1, 0, 0));
+  // Rx at x = 1: the point crosses x = 5 at 4/9 of the way to the image (10, 0, 1.5), so its
+  // y is 5/9 of the Rx's.
+  for (const double y_point : {0.9, 0.999, 1.001, 1.01, 1.05}) {
+    const Vec3 rx(1, y_point * 9.0 / 5.0, 1.0);
+    const auto paths = tracer.trace(tx, rx);
+    const TracedPath* p = find_path(paths, {plate});
+    if (y_point < 1.0) {
+      ASSERT_NE(p, nullptr) << "y " << y_point;
+      EXPECT_NEAR(p->points[1].y(), y_point, 1e-9);
+    } else {
+      EXPECT_EQ(p, nullptr) << "y " << y_point;
+    }
+  }
+}
+
 TEST(Tracer, CornerDoubleReflection) {
   const Scene scene = make_scene({{Vec3(5, -1, 0), Vec3(5.2, 5.2, 3)},    // wall A: x = 5
                                   {Vec3(-10, 5, 0), Vec3(5, 5.2, 3)}},   // wall B: y = 5
