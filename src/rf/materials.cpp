@@ -109,8 +109,10 @@ bool modulus_below(Complex c, double limit) {
 /// index w (w[0] and w[n+1] the air half-spaces) and each layer's round-trip and one-way phase
 /// factors e2[i] = e^{-j2 delta_i}, e1[i] = e^{-j delta_i}, delta_i = k0 d_i sqrt(eta_i - sin^2 t)
 /// (index 0 unused; shared by both polarisations, so computed once per call). Without
-/// kTransmission only the reflection is computed (e1 unused, t returned as 0).
-template <bool kTransmission>
+/// kTransmission only the reflection is computed (e1 unused, t returned as 0); without
+/// kReflection the recursion stops short of its last step Gamma_1 = R, which the transmission
+/// does not use (the first value returned is then not R).
+template <bool kReflection, bool kTransmission>
 std::pair<Complex, Complex> stack_one_polarisation(std::span<const Complex> w,
                                                    std::span<const Complex> e2,
                                                    std::span<const Complex> e1) {
@@ -126,13 +128,14 @@ std::pair<Complex, Complex> stack_one_polarisation(std::span<const Complex> w,
     if (modulus_below(den, 1e-300)) return {gamma, 0.0};  // lossless resonance at grazing incidence
     // Forward amplitude into layer i over the one arriving at interface i, times the crossing.
     if constexpr (kTransmission) t *= (1.0 + r) * e1[i] / den;
-    gamma = (r + gz) / den;
+    if (kReflection || i > 1) gamma = (r + gz) / den;
   }
   return {gamma, kTransmission ? t : Complex(0.0)};
 }
 
-/// The stack recursion of both polarisations; kTransmission as stack_one_polarisation.
-template <bool kTransmission>
+/// The stack recursion of both polarisations; kReflection, kTransmission as
+/// stack_one_polarisation.
+template <bool kReflection, bool kTransmission>
 StackCoefficients stack_recursion(std::span<const Layer> layers, double theta, double frequency_hz) {
   const double k0 = 2.0 * kPi * frequency_hz / 299792458.0;
   const double cos_t = std::cos(theta);
@@ -180,21 +183,29 @@ StackCoefficients stack_recursion(std::span<const Layer> layers, double theta, d
     e2[i + 1] = std::exp(Complex(0.0, -2.0) * delta);
     if constexpr (kTransmission) e1[i + 1] = std::exp(Complex(0.0, -1.0) * delta);
   }
-  const auto [r_te, t_te] = stack_one_polarisation<kTransmission>(w_te, e2, e1);
-  const auto [r_tm, t_tm] = stack_one_polarisation<kTransmission>(w_tm, e2, e1);
+  const auto [r_te, t_te] = stack_one_polarisation<kReflection, kTransmission>(w_te, e2, e1);
+  const auto [r_tm, t_tm] = stack_one_polarisation<kReflection, kTransmission>(w_tm, e2, e1);
   if constexpr (!kTransmission) return StackCoefficients{TeTm{r_te, r_tm}, TeTm{}};
-  // Refer the phase to the straight free-space crossing of the stack, as slab_transmission().
-  const Complex free = std::exp(Complex(0.0, k0 * total * cos_t));
-  return StackCoefficients{TeTm{r_te, r_tm}, TeTm{t_te * free, t_tm * free}};
+  // Refer the phase to the straight free-space crossing of the stack, as slab_transmission():
+  // exp(+0 + jb) is cos b + j sin b bit for bit (as the air gaps above), without cexp's call.
+  const double b_free = k0 * total * cos_t;
+  const Complex free(std::cos(b_free), std::sin(b_free));
+  const TeTm t{t_te * free, t_tm * free};
+  if constexpr (!kReflection) return StackCoefficients{TeTm{}, t};
+  return StackCoefficients{TeTm{r_te, r_tm}, t};
 }
 }  // namespace
 
 StackCoefficients stack_coefficients(std::span<const Layer> layers, double theta, double frequency_hz) {
-  return stack_recursion<true>(layers, theta, frequency_hz);
+  return stack_recursion<true, true>(layers, theta, frequency_hz);
 }
 
 TeTm stack_reflection(std::span<const Layer> layers, double theta, double frequency_hz) {
-  return stack_recursion<false>(layers, theta, frequency_hz).r;
+  return stack_recursion<true, false>(layers, theta, frequency_hz).r;
+}
+
+TeTm stack_transmission(std::span<const Layer> layers, double theta, double frequency_hz) {
+  return stack_recursion<false, true>(layers, theta, frequency_hz).t;
 }
 
 double Assembly::thickness_m() const {

@@ -550,7 +550,7 @@ TeTm Tracer::Impl::reflection(std::uint32_t face, double theta) const {
 TeTm Tracer::Impl::transmission(std::uint32_t face, double theta, double thickness_m) const {
   const Assembly& a = assembly_of(face);
   const double f = config.radio.frequency_hz;
-  if (a.kind != AssemblyKind::kSolid) return stack_coefficients(a.layers, theta, f).t;
+  if (a.kind != AssemblyKind::kSolid) return stack_transmission(a.layers, theta, f);
   return slab_transmission_coefficients(eta[static_cast<std::size_t>(faces[face].material)], theta,
                                         thickness_m, f);
 }
@@ -603,14 +603,14 @@ Tracer::Impl::SbrLoss::SbrLoss(const Impl& im) {
       reflection[static_cast<std::size_t>(m)] =
           PowerBoundTable([&](double theta) { return stack_reflection(as.layers, theta, f); });
       transmission[static_cast<std::size_t>(m)] =
-          PowerBoundTable([&](double theta) { return stack_coefficients(as.layers, theta, f).t; });
+          PowerBoundTable([&](double theta) { return stack_transmission(as.layers, theta, f); });
     }
   }
 }
 
 namespace {
-/// The exact term: the coefficients as the exact paths evaluate them (reflection(): a stack's R
-/// alone is bit for bit its stack_coefficients() R).
+/// The exact term: the coefficients as the exact paths evaluate them (reflection(),
+/// transmission(): a stack's R or T alone is bit for bit its stack_coefficients() R or T).
 double exact_term(const Tracer::Impl& im, const LossTerm& t) {
   const double theta = std::acos(t.cos_i);
   return loss_of(power_bound(t.transmission ? im.transmission(t.face, theta, 0.0) : im.reflection(t.face, theta)));
@@ -856,7 +856,7 @@ void Tracer::Impl::build_tables() {
       tables->reflection[static_cast<std::size_t>(m)] =
           get(0, [as, f](double theta) { return stack_reflection(as.layers, theta, f); });
       tables->transmission[static_cast<std::size_t>(m)] =
-          get(1, [as, f](double theta) { return stack_coefficients(as.layers, theta, f).t; });
+          get(1, [as, f](double theta) { return stack_transmission(as.layers, theta, f); });
     }
   }
 }

@@ -65,8 +65,8 @@ TEST(Stack, AirIsInvisible) {
 }
 
 // The recursion of materials.hpp with every layer, air gaps included, through the complex
-// library: the reference stack_coefficients() (which skips those calls for air) must match bit
-// for bit.
+// library: the reference stack_coefficients() (which skips those calls for air and the free
+// phase's cexp) must match bit for bit, and so must stack_reflection() and stack_transmission().
 StackCoefficients reference_stack(const std::vector<Layer>& layers, double theta) {
   const double k0 = 2.0 * kPi * kF / 299792458.0;
   const double cos_t = std::cos(theta), sin_t = std::sin(theta);
@@ -112,9 +112,10 @@ TEST(Stack, AirGapsBitForBitTheGeneralRecursion) {
   for (const auto& st : stacks) {
     for (const double t : thetas) {
       const StackCoefficients a = stack_coefficients(st, t, kF), b = reference_stack(st, t);
-      const TeTm r = stack_reflection(st, t, kF);
+      const TeTm r = stack_reflection(st, t, kF), tr = stack_transmission(st, t, kF);
       ASSERT_TRUE(same_bits(a.r.te, b.r.te) && same_bits(a.r.tm, b.r.tm) && same_bits(a.t.te, b.t.te) &&
-                  same_bits(a.t.tm, b.t.tm) && same_bits(r.te, b.r.te) && same_bits(r.tm, b.r.tm))
+                  same_bits(a.t.tm, b.t.tm) && same_bits(r.te, b.r.te) && same_bits(r.tm, b.r.tm) &&
+                  same_bits(tr.te, b.t.te) && same_bits(tr.tm, b.t.tm))
           << "stack " << &st - stacks.data() << " theta " << t;
       ++n;
     }

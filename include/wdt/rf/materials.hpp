@@ -92,6 +92,9 @@ struct StackCoefficients {
 StackCoefficients stack_coefficients(std::span<const Layer> layers, double theta, double frequency_hz);
 /// stack_coefficients(...).r alone, bit for bit, without the transmission's terms.
 TeTm stack_reflection(std::span<const Layer> layers, double theta, double frequency_hz);
+/// stack_coefficients(...).t alone, bit for bit, without the reflection's last step (the
+/// tracer's transmissions need T only).
+TeTm stack_transmission(std::span<const Layer> layers, double theta, double frequency_hz);
 
 /// How a Material's boxes interact with a ray (include/wdt/scene/material.hpp):
 enum class AssemblyKind : std::uint8_t {
