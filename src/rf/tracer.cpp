@@ -113,6 +113,10 @@ struct SeqKey {
   }
 };
 
+bool in_box(const Aabb3& b, const Vec3& p, double tol) {
+  return (p.array() >= b.lo.array() - tol).all() && (p.array() <= b.hi.array() + tol).all();
+}
+
 /// One transmission on a straight leg: the point where the ray meets the face, the face, and the
 /// thickness (solid: the box's along the normal; assembly: its stack's).
 struct SlabHit {
@@ -546,7 +550,7 @@ TeTm Tracer::Impl::reflection(std::uint32_t face, double theta) const {
 TeTm Tracer::Impl::transmission(std::uint32_t face, double theta, double thickness_m) const {
   const Assembly& a = assembly_of(face);
   const double f = config.radio.frequency_hz;
-  if (a.kind != AssemblyKind::kSolid) return stack_coefficients(a.layers, theta, f).t;
+  if (a.kind != AssemblyKind::kSolid) return stack_transmission(a.layers, theta, f);
   return slab_transmission_coefficients(eta[static_cast<std::size_t>(faces[face].material)], theta,
                                         thickness_m, f);
 }
@@ -599,14 +603,14 @@ Tracer::Impl::SbrLoss::SbrLoss(const Impl& im) {
       reflection[static_cast<std::size_t>(m)] =
           PowerBoundTable([&](double theta) { return stack_reflection(as.layers, theta, f); });
       transmission[static_cast<std::size_t>(m)] =
-          PowerBoundTable([&](double theta) { return stack_coefficients(as.layers, theta, f).t; });
+          PowerBoundTable([&](double theta) { return stack_transmission(as.layers, theta, f); });
     }
   }
 }
 
 namespace {
-/// The exact term: the coefficients as the exact paths evaluate them (reflection(): a stack's R
-/// alone is bit for bit its stack_coefficients() R).
+/// The exact term: the coefficients as the exact paths evaluate them (reflection(),
+/// transmission(): a stack's R or T alone is bit for bit its stack_coefficients() R or T).
 double exact_term(const Tracer::Impl& im, const LossTerm& t) {
   const double theta = std::acos(t.cos_i);
   return loss_of(power_bound(t.transmission ? im.transmission(t.face, theta, 0.0) : im.reflection(t.face, theta)));
@@ -852,7 +856,7 @@ void Tracer::Impl::build_tables() {
       tables->reflection[static_cast<std::size_t>(m)] =
           get(0, [as, f](double theta) { return stack_reflection(as.layers, theta, f); });
       tables->transmission[static_cast<std::size_t>(m)] =
-          get(1, [as, f](double theta) { return stack_coefficients(as.layers, theta, f).t; });
+          get(1, [as, f](double theta) { return stack_transmission(as.layers, theta, f); });
     }
   }
 }
@@ -990,6 +994,15 @@ bool Tracer::Impl::refine(const Vec3& tx, const Vec3& rx, SeqKey key, TracedPath
     const double t = da / (da - db);
     target = target + t * (im - target);
     rpt[static_cast<std::size_t>(r - 1)] = target;
+  }
+  // A reflection point off its face's bounding box fails its leg's hit test in walk_leg(): the
+  // hit lies on the face and within kHitTol + 1e-5 leg lengths of the point along the leg (the
+  // float rays' rounding, ~1e-5 m, is far inside the further kHitTol). Rejected here without
+  // the walk's Embree queries: the same candidates fail, the same paths pass.
+  for (int r = 0; r < m; ++r) {
+    const auto rr = static_cast<std::size_t>(r);
+    const double leg = (rpt[rr] - (r == 0 ? tx : rpt[rr - 1])).norm();
+    if (!in_box(face_boxes[key.get(refl[rr])], rpt[rr], 2.0 * kHitTol + 1e-5 * leg)) return false;
   }
   if (detected_only && !may_be_detected(tx, rx, key, n, rpt.data())) return false;
   path.n_interactions = n;
@@ -1150,12 +1163,6 @@ bool Tracer::Impl::diffract(const Vec3& tx, const Vec3& rx, std::uint32_t edge_i
   finish(path);
   return true;
 }
-
-namespace {
-bool in_box(const Aabb3& b, const Vec3& p, double tol) {
-  return (p.array() >= b.lo.array() - tol).all() && (p.array() <= b.hi.array() + tol).all();
-}
-}  // namespace
 
 bool Tracer::Impl::reflect_diffract(const Vec3& tx, const Vec3& rx, EdgeFace ef, TracedPath& path,
                                     std::uint64_t& checks) const {
