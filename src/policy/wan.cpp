@@ -101,6 +101,7 @@ void WanNavigator::reset(const TaskContext& context, RobotView& view) {
   routes_ = 0;
   heading_error_ = 0.0;  // the odometry starts at the known start pose
   heading_error_var_ = 0.0;
+  straight_bearing_ = 0.0;
   escape_left_ = 0;
   escapes_ = 0;
   guarded_forwards_ = 0;
@@ -329,6 +330,15 @@ bool WanNavigator::confirm_straight(const Pose2& p, const WirelessObservation& w
   const double e = angle_diff(z, heading_error_);
   const double s = heading_error_var_ + std::pow(deg(options_.los_residual_deg), 2);
   if (e * e > 9.0 * s || std::abs(e) > deg(options_.los_check_deg)) return false;
+  // The target's bearing in the map's frame is measured twice: the AoA with the estimated heading,
+  // and the AoD's reverse turned by the tracked heading error (the error's variance on top of the
+  // AoD's). Fused, the bearing's noise is 1 / sqrt 2 of the AoA's where the error is well known.
+  const double var_angle = 0.5 * std::pow(deg(options_.los_residual_deg), 2);  // AoA, AoD each
+  const double aoa_bearing = p.phi + w.features[obs::kAoa];
+  straight_bearing_ = options_.fuse_aod_bearing
+                          ? fuse_angles(aoa_bearing, var_angle, w.features[obs::kAod] + kPi + heading_error_,
+                                        var_angle + heading_error_var_)
+                          : aoa_bearing;
   const double k = heading_error_var_ / s;
   heading_error_ = wrap_angle(heading_error_ + k * e);
   heading_error_var_ *= 1.0 - k;
@@ -366,6 +376,10 @@ void WanNavigator::fuse_target(const Vec2& from, const Vec2& measured, int step)
   }
   target_samples_ = std::min(target_samples_ + 1, options_.target_window);
   approach_target_ += (measured - approach_target_) / static_cast<double>(target_samples_);
+}
+
+double fuse_angles(double a, double var_a, double b, double var_b) {
+  return wrap_angle(a + var_a / (var_a + var_b) * angle_diff(b, a));
 }
 
 std::optional<Vec2> intersect_bearings(std::span<const std::pair<Vec2, double>> lines, double rotation,
@@ -426,7 +440,7 @@ double WanNavigator::snr_distance(const WirelessObservation& w) const {
 Vec2 WanNavigator::direct_target(const Pose2& p, const WirelessObservation& w, const GridSpec& spec) const {
   // Free space loses 20 log10 d; walls crossed lose more, so the distance is an upper bound there.
   double d = std::min(options_.direct_max_distance, snr_distance(w));
-  const double bearing = p.phi + static_cast<double>(w.features[obs::kAoa]);
+  const double bearing = straight_bearing_;  // confirm_straight's
   const Vec2 dir(std::cos(bearing), std::sin(bearing));
   // Inside the map (the planner calls a goal off it blocked).
   while (d > 0.5 && !spec.contains(spec.cell_of(p.position() + d * dir))) d -= 0.25;
@@ -489,7 +503,7 @@ Action WanNavigator::decide(RobotView& view) {
     // Stored as world directions (the AoD's reverse: no heading in it), turned into the map's
     // frame by the heading error of the moment when solved: the estimated heading drifts by
     // 10 deg within a window, and lines taken with each moment's heading missed each other.
-    const double bearing = p.phi + static_cast<double>(w.features[obs::kAoa]);
+    const double bearing = straight_bearing_;
     bearings_.emplace_back(p.position(), wrap_angle(static_cast<double>(w.features[obs::kAod]) + kPi));
     if (static_cast<int>(bearings_.size()) > options_.bearing_window) bearings_.erase(bearings_.begin());
     if (const std::optional<Vec2> fix =

@@ -757,6 +757,53 @@ TEST(Wan, BearingsFromAWalkAcrossThemMeetAtTheTx) {
   EXPECT_LT((*robust - tx).norm(), 0.05);
 }
 
+// Two measurements of one angle: the inverse-variance weighted mean, across the +-pi wrap.
+TEST(Wan, FusedAnglesAreTheInverseVarianceMean) {
+  EXPECT_NEAR(fuse_angles(0.2, 1.0, 0.4, 1.0), 0.3, 1e-12);
+  EXPECT_NEAR(fuse_angles(0.0, 1.0, 0.4, 3.0), 0.1, 1e-12);  // b's variance 3 x: a quarter of its weight
+  EXPECT_NEAR(std::abs(fuse_angles(kPi - 0.1, 1.0, -kPi + 0.1, 1.0)), kPi, 1e-12) << "across the wrap";
+  EXPECT_NEAR(fuse_angles(0.0, 0.0, 1.0, 1.0), 0.0, 1e-12) << "an exact a";
+}
+
+// A straight path's bearing is measured twice: the AoA with the estimated heading, and the AoD's
+// reverse turned by the tracked heading error (heading + AoA = AoD + pi; 2 deg of noise on each).
+// Fused, the approach's target estimate lies nearer the true bearing than by the AoA alone (1 / sqrt 2
+// of its error with exact odometry; noise-free actuation, the measurement noise of the benchmark).
+TEST(Wan, TheAodSharpensTheTargetBearing) {
+  auto plan = std::make_shared<FloorPlan>(*room().plan);
+  plan->spec.start.phi = 0.0;
+  SimConfig cfg = noise_free();
+  cfg.wireless = SimConfig{}.wireless;
+  const Vec2 target = plan->spec.targets[1].position;
+  double sq_fused = 0.0, sq_aoa = 0.0;
+  int n_fused = 0, n_aoa = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    for (const bool fuse : {true, false}) {
+      WanOptions o;
+      o.fuse_aod_bearing = fuse;
+      o.target_window = 1;  // each confirmation's own bearing, not a mean of several
+      const WanCheck bearing_error = [&](const WanNavigator& wan, const RobotView& view, const NavCommand&) {
+        if (wan.mode() != NavMode::kApproach) return;
+        const Vec2 from = view.estimated_pose().position();  // exact odometry: the true position
+        if ((target - from).norm() < 1.0) return;
+        const Vec2 est = wan.target_estimate() - from, truth = target - from;
+        const double e = angle_diff(std::atan2(est.y(), est.x()), std::atan2(truth.y(), truth.x()));
+        (fuse ? sq_fused : sq_aoa) += e * e;
+        ++(fuse ? n_fused : n_aoa);
+      };
+      const auto [w, modes] = run_wan("always_los.wdtm", o, 1, cfg, seed, bearing_error, plan);
+      EXPECT_TRUE(w->success()) << "seed " << seed << (fuse ? " fused" : " AoA alone");
+    }
+  }
+  ASSERT_GT(n_fused, 50);
+  ASSERT_GT(n_aoa, 50);
+  const double rms_fused = std::sqrt(sq_fused / n_fused), rms_aoa = std::sqrt(sq_aoa / n_aoa);
+  EXPECT_LT(rms_fused, 0.85 * rms_aoa) << "rms bearing error " << rms_fused * 180.0 / kPi << " deg fused, "
+                                       << rms_aoa * 180.0 / kPi << " deg by the AoA alone";
+  EXPECT_GT(rms_fused, 0.6 * rms_aoa)
+      << "two measurements of 2 deg each halve the variance (1 / sqrt 2), no more";
+}
+
 // A recurrent classifier (models/link_state.wdtm, the shipped GRU) gets the observation groups as the
 // vector environment writes them, and its state runs over the episode: the logits after each step
 // equal the model's evaluated on VecEnv's rows of the same episode, with one state carried along.

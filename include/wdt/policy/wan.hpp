@@ -50,6 +50,9 @@ struct WanOptions {
   int dead_end_steps = 60;           ///< actions a path that ran into a wall stays excluded (by its AoD)
   double los_check_deg = 20.0;       ///< straight: heading + AoA - tracked error within this of AoD + pi
   double los_residual_deg = 3.0;     ///< std of that residual for a LOS path (AoA and AoD noise, 2 deg each)
+  /// A confirmation's target bearing: the AoA with the estimated heading fused with the AoD's
+  /// reverse turned by the tracked heading error (two measurements of one line), not the AoA alone.
+  bool fuse_aod_bearing = true;
   /// LOS path SNR at 1 m (dB): free-space 20 log10 d below it gives the target's distance. The
   /// radio's own link budget (Tx power + array gain - noise - Friis loss at 1 m = 62.6 dB at 28 GHz),
   /// a system constant the robot knows, not a fit to any map's field.
@@ -108,6 +111,10 @@ struct WanOptions {
 std::optional<Vec2> intersect_bearings(std::span<const std::pair<Vec2, double>> lines, double rotation,
                                        double min_spread);
 
+/// The inverse-variance weighted mean of two measurements a and b of one angle (rad), taken across
+/// the +-pi wrap; its variance is var_a var_b / (var_a + var_b).
+double fuse_angles(double a, double var_a, double b, double var_b);
+
 class WanNavigator final : public Navigator {
  public:
   explicit WanNavigator(std::shared_ptr<const LinkStateClassifier> classifier, WanOptions options = {});
@@ -127,6 +134,8 @@ class WanNavigator final : public Navigator {
   int guarded_forwards() const { return guarded_forwards_; }
   /// Estimates the scan matcher moved this episode.
   int corrections() const { return matcher_.corrections(); }
+  /// The approach's target estimate (odometry frame; meaningful once a path was confirmed straight).
+  const Vec2& target_estimate() const { return approach_target_; }
   /// No-progress routes started this episode.
   int routes() const { return routes_; }
 
@@ -190,6 +199,7 @@ class WanNavigator final : public Navigator {
   int routes_ = 0;
   double heading_error_ = 0.0;                     ///< rad, estimated minus true heading, from confirmed LOS
   double heading_error_var_ = 0.0;                 ///< its variance, rad^2
+  double straight_bearing_ = 0.0;  ///< rad, odometry frame: the last confirmation's target bearing
   double steer_dev_ = 0.0;  ///< rad off the followed AoA the robot steers (round an obstacle)
   std::pair<int, int> last_cell_{0, 0};
   bool have_cell_ = false;
