@@ -2,7 +2,7 @@
 # WDT's one entry point: installs what is missing, builds, then runs a job.
 #   tools/run.sh bench [wdt_bench args]   build, then wdt_bench --maps P..U --seeds 20
 #   tools/run.sh test                     build, then ctest and pytest (the CI command)
-#   tools/run.sh train [OUT_DIR]          build, then train the eight shipped learned models (tools/train_shipped.sh)
+#   tools/run.sh train [OUT_DIR]          build, then train the shipped learned models (tools/train_shipped.sh)
 #   tools/run.sh setup                    install + build only
 # Re-running is fast: apt is asked only for missing packages, pip only when the pinned
 # requirements change, and CMake/Ninja rebuild only what changed.
