@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Trains the shipped learned models with their one recipe (docs/results.md "Training"):
-# PIRL and NPRL seeds 1 and 3 (WDT_TRAIN_SEEDS), the SNR and link-state ablations seed 1; multitask regime, 5000 PPO
+# PIRL and NPRL seeds 1, 2 and 3 (WDT_TRAIN_SEEDS), the SNR and link-state ablations seed 1; multitask regime, 5000 PPO
 # updates in stages of 50, the semi-MDP discount (gamma 0.997 per primitive), the reward weights
 # of models/reward_weights.json. Two runs at a time (one per core); each is resumable: run the
 # script again and it continues every unfinished model from its last stage's checkpoint.
@@ -9,7 +9,7 @@
 #
 # Environment: PYTHON (default .venv/bin/python), WDT_PY (the native module's folder, default
 # build/release/python), WDT_TRAIN_MINUTES (wall-time cap per run and invocation, default 45),
-# WDT_TRAIN_SEEDS (PIRL and NPRL training seeds, default "1 3").
+# WDT_TRAIN_SEEDS (PIRL and NPRL training seeds, default "1 2 3").
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -38,7 +38,7 @@ train_one() {  # policy seed
 
 lane() { local job; for job in "$@"; do train_one "${job%:*}" "${job#*:}"; done; }
 
-read -r -a SEEDS <<<"${WDT_TRAIN_SEEDS:-1 3}"
+read -r -a SEEDS <<<"${WDT_TRAIN_SEEDS:-1 2 3}"
 lane "${SEEDS[@]/#/pirl:}" pirl_no_snr:1 &
 lane "${SEEDS[@]/#/nprl:}" pirl_no_ls:1 &
 wait
