@@ -34,6 +34,12 @@ void hit_points(const DepthScan& scan, std::vector<Vec2>& out) {
     if (scan.hit[i] != 0)
       out.emplace_back(scan.ranges[i] * std::cos(scan.angles[i]), scan.ranges[i] * std::sin(scan.angles[i]));
 }
+
+// Beam i's hit in the map frame, the fan at `pose` (c, s: cos and sin of its heading).
+Vec2 hit_in_map(const Pose2& pose, double c, double s, const DepthScan& scan, std::size_t i) {
+  const Vec2 q(scan.ranges[i] * std::cos(scan.angles[i]), scan.ranges[i] * std::sin(scan.angles[i]));
+  return Vec2(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y());
+}
 }  // namespace
 
 void ScanMatcher::splat(const Vec2& point) {
@@ -50,10 +56,7 @@ void ScanMatcher::splat(const Vec2& point) {
 
 void ScanMatcher::add(const Pose2& pose, const DepthScan& scan) {
   const double c = std::cos(pose.phi), s = std::sin(pose.phi);
-  const auto world = [&](std::size_t i) {
-    const Vec2 q(scan.ranges[i] * std::cos(scan.angles[i]), scan.ranges[i] * std::sin(scan.angles[i]));
-    return Vec2(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y());
-  };
+  const auto world = [&](std::size_t i) { return hit_in_map(pose, c, s, scan, i); };
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (scan.hit[i] == 0) continue;
     const Vec2 p = world(i);
@@ -86,10 +89,8 @@ Eigen::Matrix3d ScanMatcher::constraint(const Pose2& pose, const DepthScan& scan
   // (dx, dy, dphi) moves it by n . (dx, dy) + dphi * n . perp(r) (r: robot to hit). Heading in
   // metres at 1 m so the three axes compare.
   Eigen::Matrix3d info = Eigen::Matrix3d::Zero();
-  const auto world = [&](std::size_t i) {
-    const double r = scan.ranges[i], a = scan.angles[i];
-    return Vec2(pose.x + r * std::cos(pose.phi + a), pose.y + r * std::sin(pose.phi + a));
-  };
+  const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+  const auto world = [&](std::size_t i) { return hit_in_map(pose, c, s, scan, i); };
   const double gap = options_.join_gap > 0.0 ? options_.join_gap : 0.25;
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (scan.hit[i] == 0) continue;
@@ -139,9 +140,11 @@ Pose2 ScanMatcher::correct(const Pose2& estimate, const DepthScan& scan) {
           for (const std::int64_t b : base)
             if (b >= 0) sum += field_[static_cast<std::size_t>(b + off)];
           // The motion prior: an offset costs its square against the per-action odometry noise.
-          const double turn = dt * options_.turn_step / options_.prior_turn_sigma;
-          const double shift = std::hypot(dx, dy) * spec_.cell / options_.prior_shift_sigma;
-          sum -= options_.prior_weight * (turn * turn + shift * shift);
+          if (options_.prior_weight > 0.0) {
+            const double turn = dt * options_.turn_step / options_.prior_turn_sigma;
+            const double shift = std::hypot(dx, dy) * spec_.cell / options_.prior_shift_sigma;
+            sum -= options_.prior_weight * (turn * turn + shift * shift);
+          }
           // Ties go to the least offset (in turn steps and cells).
           const double cost = std::abs(dt) + std::abs(dx) + std::abs(dy);
           if (dt == 0 && dx == 0 && dy == 0) zero_score = sum;
