@@ -49,6 +49,15 @@ ExplainResult explain_episode(BenchConfig config, const ExplainRequest& request)
   config.seeds = 1;
   config.first_seed = request.seed;
   config.methods = {resolve_method(request.method, config.models_dir, MethodRequest::kNamed)};
+  // A method of several models (one per training seed) would run one episode each.
+  const MethodSpec& method = config.methods.front();
+  if (method.models.size() > 1) {
+    throw Error("", "--explain",
+                "'" + request.method + "' has " + std::to_string(method.models.size()) + " models (" +
+                    method.model_files.front() + " ... " + method.model_files.back() +
+                    "): name one file, e.g. " + method.model_files.front() + ":" + request.map + ":" +
+                    std::to_string(request.target_id) + ":" + std::to_string(request.seed));
+  }
   config.threads = 1;
   config.record_paths = true;
   ExplainResult out;

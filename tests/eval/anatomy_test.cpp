@@ -248,6 +248,28 @@ TEST(Explain, OracleWithoutNoiseReplaysItsPlanStepByStep) {
   EXPECT_GT(fs::file_size(png), 1000u);
 }
 
+TEST(Explain, AMethodOfSeveralModelsAsksForOneFile) {
+  BenchConfig c = room_config();
+  const fs::path models = fs::path(WDT_BINARY_DIR) / "explain_models";
+  fs::remove_all(models);
+  fs::create_directories(models / "two");
+  for (const char* seed : {"seed1.wdtm", "seed2.wdtm"})
+    fs::copy_file(fs::path(WDT_TEST_DATA) / "policy" / "const_heading.wdtm", models / "two" / seed);
+  c.models_dir = models;
+  std::string message = "no error";
+  try {
+    explain_episode(c, parse_explain("two:" + c.maps[0] + ":1:0"));
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("--explain"), std::string::npos) << message;
+  EXPECT_NE(message.find("'two' has 2 models"), std::string::npos) << message;
+  EXPECT_NE(message.find("seed1.wdtm:"), std::string::npos) << message;
+  // The file it names runs.
+  const ExplainResult e = explain_episode(c, parse_explain((models / "two" / "seed1.wdtm").string() + ":" + c.maps[0] + ":1:0"));
+  EXPECT_EQ(static_cast<int>(e.steps.size()), e.record().actions);
+}
+
 TEST(Explain, BadRequestsNameTheOptionAndTheProblem) {
   const auto message = [](const std::string& s) {
     try {
