@@ -337,6 +337,11 @@ WDT_PY_PART(sim) {
            py::call_guard<py::gil_scoped_release>(),
            "Restarts env i alone on tasks[task_index] with this episode seed (e.g. wdt.world_seed(...), the "
            "benchmark's episode); the others keep running.")
+      .def("set_random_starts", &VecEnv::set_random_starts, py::arg("min_geodesic_m"),
+           "0 (default): episodes start at the plan's start. > 0: each episode started from now on starts at a "
+           "free cell drawn uniformly among those at least this geodesic distance (m) from the target, facing a "
+           "turn-step heading drawn uniformly (wdt/sim/vec_env.hpp). Applies from the next episode start.")
+      .def_property_readonly("random_starts", &VecEnv::random_starts)
       .def("step", [](VecEnv& e, const py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>& a) {
         if (a.size() != e.num_envs()) throw Error("", "actions", "expected " + std::to_string(e.num_envs()) + " actions, got " + std::to_string(a.size()));
         const std::int32_t* p = a.data();

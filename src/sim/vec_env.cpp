@@ -1,6 +1,7 @@
 #include "wdt/sim/vec_env.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "wdt/core/error.hpp"
@@ -55,6 +56,14 @@ void VecEnv::start_episode(int i) {
   const auto ti = static_cast<std::size_t>(pick.below(tasks_.size()));
   Task t = tasks_[ti];
   t.seed = derive_seed({seed_, i, e, "episode"});
+  if (random_start_min_m_ > 0.0) {
+    const std::vector<GridIndex>& cells = start_cells_[ti];
+    Rng draw(derive_seed({seed_, i, e, "start"}));
+    const GridIndex c = cells[static_cast<std::size_t>(draw.below(cells.size()))];
+    const int headings = static_cast<int>(std::lround(2.0 * kPi / config_.steps.turn));
+    const Vec2 p = geometry_[ti]->geodesic.spec().center(c);
+    t.start = Pose2{p.x(), p.y(), wrap_angle(config_.steps.turn * static_cast<double>(draw.below(static_cast<std::uint64_t>(headings))))};
+  }
   task_index_[k] = static_cast<std::int32_t>(ti);
   worlds_[k]->reset(t, geometry_[ti]);
 }
@@ -93,6 +102,25 @@ void VecEnv::reset() {
     start_episode(static_cast<int>(i));
     write_obs(static_cast<int>(i), obs_);
   });
+}
+
+void VecEnv::set_random_starts(double min_geodesic_m) {
+  require(std::isfinite(min_geodesic_m) && min_geodesic_m >= 0.0, "", "vec_env.random_starts",
+          "the minimum geodesic distance must be a finite number >= 0 m");
+  std::vector<std::vector<GridIndex>> cells(tasks_.size());
+  if (min_geodesic_m > 0.0) {
+    for (std::size_t ti = 0; ti < tasks_.size(); ++ti) {
+      const Grid2D<float>& geo = geometry_[ti]->geodesic;
+      for (int y = 0; y < geo.spec().height; ++y)
+        for (int x = 0; x < geo.spec().width; ++x)
+          if (std::isfinite(geo(GridIndex{x, y})) && geo(GridIndex{x, y}) >= min_geodesic_m) cells[ti].push_back(GridIndex{x, y});
+      require(!cells[ti].empty(), tasks_[ti].plan->spec.file.string(), "vec_env.random_starts",
+              "target " + std::to_string(tasks_[ti].target().id) + ": no free cell " + std::to_string(min_geodesic_m) +
+                  " m or more from it");
+    }
+  }
+  start_cells_ = std::move(cells);
+  random_start_min_m_ = min_geodesic_m;
 }
 
 void VecEnv::reset(std::uint64_t seed) {

@@ -49,7 +49,7 @@ void World::reset(const Task& task, std::shared_ptr<const TaskGeometry> geometry
   act_rng_ = Rng(task_.stream_seed("actuation"));
   odo_rng_ = Rng(task_.stream_seed("odometry"));
   wireless_rng_ = Rng(task_.stream_seed("wireless"));
-  true_pose_ = est_pose_ = task_.plan->spec.start;
+  true_pose_ = est_pose_ = task_.start_pose();
   steps_ = decisions_ = 0;
   success_ = collided_ = false;
   last_action_ = -1;
@@ -100,7 +100,7 @@ int World::link_state() const {
 }
 
 Pose2 World::estimated_pose_from_start() const {
-  const Pose2& s = task_.plan->spec.start;
+  const Pose2& s = task_.start_pose();
   const double dx = est_pose_.x - s.x, dy = est_pose_.y - s.y;
   const double c = std::cos(s.phi), sn = std::sin(s.phi);
   return {c * dx + sn * dy, -sn * dx + c * dy, wrap_angle(est_pose_.phi - s.phi)};

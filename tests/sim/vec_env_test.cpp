@@ -1,7 +1,9 @@
 // VecEnv: bit-identical trajectories for 1 and 2 threads, auto-reset, layout, errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <set>
 
 #include "sim/sim_test_util.hpp"
 #include "wdt/core/error.hpp"
@@ -106,6 +108,64 @@ TEST(VecEnvTest, WirelessRowsAreTheWorldsObservation) {
     EXPECT_EQ(env.mask()[5 * i], 1.0f);
     EXPECT_EQ(env.total_snr()[i], o.total_snr_db);
   }
+}
+
+TEST(VecEnvTest, RandomStartsDrawFarCellsAndTurnStepHeadings) {
+  SimConfig cfg;
+  cfg.horizon = 3;  // an episode ends every 3 primitives: many starts
+  const double min_m = 1.0;
+  VecEnv env(room_tasks(), 4, cfg, 21, 2);
+  // Off by default: every episode at the plan's start.
+  const Pose2 plan_start = env.tasks()[0].plan->spec.start;
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(env.world(i).true_pose().x, plan_start.x);
+  env.set_random_starts(min_m);
+  env.reset();
+  std::vector<std::int32_t> turn(4, 1);
+  std::set<std::pair<double, double>> seen;
+  for (int s = 0; s < 60; ++s) {
+    for (int i = 0; i < 4; ++i) {
+      const World& w = env.world(i);
+      if (w.steps() != 0) continue;  // only a fresh episode's pose is its start
+      const Pose2 p = w.true_pose();
+      const Task& task = env.tasks()[static_cast<std::size_t>(env.task_index()[i])];
+      const TaskGeometry geo = *make_task_geometry(*task.plan, task.target_index);
+      const GridIndex c = geo.geodesic.spec().cell_of(p.position());
+      // The centre of a reachable cell at least min_m from the target, facing a turn-step heading.
+      EXPECT_GE(geo.geodesic(c), min_m);
+      EXPECT_TRUE(std::isfinite(geo.geodesic(c)));
+      EXPECT_NEAR((p.position() - geo.geodesic.spec().center(c)).norm(), 0.0, 1e-9);
+      const double k = p.phi / cfg.steps.turn;
+      EXPECT_NEAR(k, std::round(k), 1e-9);
+      // The estimate starts at the true start, and the pose rows are relative to it.
+      EXPECT_EQ(w.estimated_pose().x, p.x);
+      EXPECT_EQ(env.pose()[3 * i], 0.0f);
+      seen.insert({p.x, p.y});
+    }
+    env.step(turn.data());
+  }
+  EXPECT_GT(seen.size(), 20u);  // starts spread over the room, not one pose
+  // The same seed draws the same starts; reset_env keeps the plan's start.
+  VecEnv again(room_tasks(), 4, cfg, 21, 1);
+  again.set_random_starts(min_m);
+  again.reset();
+  env.reset();
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(again.world(i).true_pose().x, env.world(i).true_pose().x);
+  env.reset_env(0, 0, 7);
+  EXPECT_EQ(env.world(0).true_pose().x, plan_start.x);
+  EXPECT_EQ(env.world(0).true_pose().y, plan_start.y);
+  // Bad distances and distances no cell reaches name the option.
+  const auto message = [&env](double m) {
+    try {
+      env.set_random_starts(m);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(-1.0).find("vec_env.random_starts"), std::string::npos);
+  EXPECT_NE(message(std::numeric_limits<double>::quiet_NaN()).find("vec_env.random_starts"), std::string::npos);
+  EXPECT_NE(message(1e6).find("no free cell"), std::string::npos);
+  EXPECT_EQ(env.random_starts(), min_m);  // a refused setting changes nothing
 }
 
 TEST(VecEnvTest, BadInputThrows) {

@@ -3,6 +3,7 @@
 /// which target, and the seed that fixes every random draw of the episode.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "wdt/geometry/grid2d.hpp"
@@ -17,6 +18,12 @@ struct Task {
   std::shared_ptr<const WirelessField> field;  ///< traced for this target's Tx
   int target_index = 0;                        ///< 0-based index into plan->spec.targets
   std::uint64_t seed = 0;                      ///< episode seed (see stream_seed)
+  /// The episode's start pose; none: the plan's (the benchmark's fixed start). Training may draw
+  /// others (VecEnv::set_random_starts).
+  std::optional<Pose2> start = std::nullopt;
+
+  /// Where the episode starts: `start`, else the plan's start.
+  const Pose2& start_pose() const { return start ? *start : plan->spec.start; }
 
   /// The target (asserts a valid index).
   const Target& target() const { return plan->spec.targets[static_cast<std::size_t>(target_index)]; }

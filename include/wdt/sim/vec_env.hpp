@@ -38,6 +38,15 @@ class VecEnv {
   /// benchmark's world_seed for a step-by-step comparison with wdt_bench; its episode counter
   /// and the other envs are left as they are. Throws Error for an index out of range.
   void reset_env(int i, int task_index, std::uint64_t episode_seed);
+  /// Training's start distribution. min_geodesic_m = 0 (the default): every episode starts at its
+  /// plan's start, as the benchmark's do. > 0: each episode started from now on (not reset_env's)
+  /// starts at the centre of a floor cell drawn uniformly among those whose geodesic distance to
+  /// the target is at least min_geodesic_m, facing one of the turn step's headings drawn
+  /// uniformly; seeded by (seed, env, episode, "start"). A policy trained from one start per map
+  /// can learn each training map's routes instead of what its senses say. Throws Error for a
+  /// negative or non-finite distance or a task with no such cell.
+  void set_random_starts(double min_geodesic_m);
+  double random_starts() const { return random_start_min_m_; }
   /// One primitive action per env: actions[i] in {0 F, 1 L, 2 R}. Throws Error for another value.
   void step(const std::int32_t* actions);
   /// One decision step per env: headings[i] relative to the estimated heading, rad.
@@ -82,6 +91,8 @@ class VecEnv {
   int n_;
   SimConfig config_;
   std::uint64_t seed_;
+  double random_start_min_m_ = 0.0;
+  std::vector<std::vector<GridIndex>> start_cells_;  ///< per task: the cells random starts draw from
   std::unique_ptr<ThreadPool> pool_;
   std::vector<std::unique_ptr<World>> worlds_;
   std::array<std::vector<float>, kObsGroupCount> obs_;        ///< one [N, size] array per ObsGroup

@@ -134,3 +134,34 @@ def test_overlap_update_is_one_update_stale_reproducible_and_resumes(tmp_path, c
         assert torch.equal(wa[k], wb[k]), k
     assert ra[0]["mean_reward"] == rc[0]["mean_reward"]
     assert ra[1]["mean_reward"] != rc[1]["mean_reward"]
+
+
+def test_random_starts_spread_the_episodes_and_follow_the_seed(cache):
+    from wdt_train import envs as envs_mod
+    from wdt_train.curriculum import parse_tasks
+
+    task = parse_tasks("A1", MAPS)[0]
+    plan_start = native.load_floor_plan(str(task.map_file)).start
+
+    def starts(random_starts, seed=3):
+        env = envs_mod.TaskEnv([task], 8, seed=seed, field_cache=cache, random_starts=random_starts)
+        return [tuple(round(v, 9) for v in env.true_pose(i)) for i in range(8)]
+
+    fixed = starts(0.0)
+    assert all(abs(p[0] - plan_start[0]) < 1e-9 and abs(p[1] - plan_start[1]) < 1e-9 for p in fixed)
+    drawn = starts(2.0)
+    assert len(set(drawn)) == 8, drawn               # eight different starts
+    assert drawn == starts(2.0)                      # the same seed draws the same ones
+    assert drawn != starts(2.0, seed=4)
+    with pytest.raises(Exception, match="vec_env.random_starts"):
+        starts(-1.0)
+
+
+def test_random_starts_train_and_are_recorded(tmp_path, cache):
+    import json
+
+    from wdt_train.train import paths_for, train
+
+    cfg = _cfg(tmp_path, cache, random_starts=2.0, max_updates_total=2)
+    train(cfg, log=lambda m: None)
+    assert json.loads(paths_for(cfg.out)["config"].read_text())["config"]["random_starts"] == 2.0

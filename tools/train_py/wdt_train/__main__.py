@@ -57,6 +57,9 @@ def main(argv=None) -> int:
                    help="multitask: updates per stage, the checkpoint / --resume granularity (default 25)")
     t.add_argument("--max-minutes", type=float, default=0.0,
                    help="wall-time cap of this run in minutes (0: none); the run stays resumable")
+    t.add_argument("--random-starts", type=float, default=0.0, metavar="M",
+                   help="start each episode at a free cell >= M m (geodesic) from the target, random heading "
+                        "(0, the default: the map's start, as the benchmark's episodes)")
     t.add_argument("--no-map", action="store_true", help="the pre-map contract: no local_map input, no CNN")
     t.add_argument("--overlap-update", action="store_true",
                    help="run each PPO update on a background thread while the next rollout is collected "
@@ -133,12 +136,15 @@ def main(argv=None) -> int:
                           mlp=list(a.mlp), hidden=a.hidden, activation=a.activation, device=a.device,
                           field_cache=a.field_cache, ppo=ppo, max_updates_total=a.max_updates,
                           horizon=a.horizon, regime=a.regime, updates=a.updates, stage_updates=a.stage_updates,
-                          max_minutes=a.max_minutes, use_map=not a.no_map, overlap_update=a.overlap_update)
+                          max_minutes=a.max_minutes, use_map=not a.no_map, overlap_update=a.overlap_update,
+                          random_starts=a.random_starts)
         if a.ray:
             if a.resume:
                 raise ValueError("--resume: not with --ray")
             if a.overlap_update:
                 raise ValueError("--overlap-update: not with --ray")
+            if a.random_starts:
+                raise ValueError("--random-starts: not with --ray")
             from wdt_train.ray_train import train_ray
 
             train_ray(cfg, a.ray, a.workers)

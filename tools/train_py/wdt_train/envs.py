@@ -84,7 +84,7 @@ class TaskEnv:
     (reward ingredients [N, len(wdt.ING)], done [N] bool, success of the finished episode [N] bool)."""
 
     def __init__(self, tasks: Sequence[TaskRef], num_envs: int, seed: int, threads: int = 1,
-                 field_cache: str = "build/field_cache", config=None):
+                 field_cache: str = "build/field_cache", config=None, random_starts: float = 0.0):
         n = native()
         self.refs = list(tasks)
         self.num_envs = int(num_envs)
@@ -92,6 +92,10 @@ class TaskEnv:
         cfg = config if config is not None else n.SimConfig()
         self.env = n.VecEnv([make_task(r, field_cache) for r in self.refs], self.num_envs, cfg,
                             int(seed) & 0xFFFFFFFFFFFFFFFF, int(threads))
+        if random_starts:  # (a bad value is the native check's error)
+            # Every episode after the constructor's first ones: restart them so that they draw too.
+            self.env.set_random_starts(float(random_starts))
+            self.env.reset()
         self._cats = [read_target_categories(r.map_file).get(r.target_id, "candidate") for r in self.refs]
 
     def category(self, k: int) -> str:

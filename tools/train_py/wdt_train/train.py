@@ -91,6 +91,8 @@ class TrainConfig:
     stage_updates: int = 25       # multitask: updates per stage (checkpoint / resume granularity)
     max_minutes: float = 0.0      # wall-time cap of this run (0 = none); the run stays resumable
     overlap_update: bool = False  # PPO update on a background thread during the next rollout (1 update of lag)
+    random_starts: float = 0.0    # > 0: episodes start at free cells >= this geodesic distance (m) from the
+                                  # target, random turn-step heading (VecEnv.set_random_starts); 0: the map's start
 
 REGIMES = ("curriculum", "multitask")
 
@@ -231,7 +233,7 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
         ck = torch.load(p["ckpt"], map_location=device, weights_only=False)
         old = ck["config"]
         for k in ("policy", "tasks", "seed", "envs", "hidden", "mlp", "horizon", "max_episodes_per_task", "use_map",
-                  "regime", "updates", "stage_updates"):
+                  "regime", "updates", "stage_updates", "random_starts"):
             if old.get(k, TrainConfig.__dataclass_fields__[k].default) != asdict(cfg).get(k):
                 raise ValueError(f"{p['ckpt']}: config.{k}: checkpoint has {old.get(k)!r}, run asks {asdict(cfg).get(k)!r}")
         net.load_state_dict(ck["net"])
@@ -253,7 +255,7 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
             t0 = time.perf_counter()
             env = envs_mod.TaskEnv(stage.tasks, cfg.envs, seed=derive_seed(cfg.seed, pos, stage.name, "env"),
                                    threads=cfg.threads, field_cache=cfg.field_cache,
-                                   config=envs_mod.sim_config(cfg.horizon))
+                                   config=envs_mod.sim_config(cfg.horizon), random_starts=cfg.random_starts)
             gen = torch.Generator().manual_seed(derive_seed(cfg.seed, pos, stage.name, "torch"))
             # In line the update shares the acting generator (the draws of the published runs);
             # in the background it must not: the two threads would interleave their draws.
