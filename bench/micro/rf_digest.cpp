@@ -3,7 +3,9 @@
 // channel member and the SNR ascent). A speed change of the tracer must leave every line
 // unchanged: build this tool before and after and diff the outputs
 //   build/release/bench/micro/rf_digest maps/P.yaml maps/A.yaml > after.txt
-// Thread count (WDT_RF_DIGEST_THREADS, default 2) must not matter either.
+// Thread count (WDT_RF_DIGEST_THREADS, default 2) must not matter either. --reception-factor F
+// traces with TracerConfig::reception_factor = F instead of the default (to see which paths a
+// narrower or wider reception sphere loses or adds; docs/physics.md, "Speed").
 //
 // rf_digest --tolerance MAP.yaml...: the approximate mode (TracerConfig::tabulated_coefficients)
 // against the exact one (the default, whose digests above are main's bit for bit), per target,
@@ -19,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "wdt/core/error.hpp"
 #include "wdt/core/thread_pool.hpp"
 #include "wdt/rf/field_builder.hpp"
 
@@ -85,10 +88,11 @@ double relative(double a, double b) {
 constexpr double kSnrTolDb = 1e-4, kGeometryTol = 1e-9;
 
 /// Tolerance mode; returns the number of violations.
-int tolerance(const wdt::FloorPlan& plan, const std::vector<std::uint8_t>& mask, wdt::ThreadPool& pool) {
-  wdt::TracerConfig approx_cfg;
+int tolerance(const wdt::FloorPlan& plan, const std::vector<std::uint8_t>& mask, wdt::ThreadPool& pool,
+              const wdt::TracerConfig& config) {
+  wdt::TracerConfig approx_cfg = config;
   approx_cfg.tabulated_coefficients = true;
-  const wdt::Tracer exact(plan.scene, wdt::TracerConfig{}), approx(plan.scene, approx_cfg);
+  const wdt::Tracer exact(plan.scene, config), approx(plan.scene, approx_cfg);
   const double threshold = exact.config().radio.detection_snr_db;
   const wdt::GridSpec& spec = plan.grid.spec();
   int violations = 0;
@@ -133,29 +137,54 @@ int tolerance(const wdt::FloorPlan& plan, const std::vector<std::uint8_t>& mask,
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool tolerance_mode = argc >= 2 && std::strcmp(argv[1], "--tolerance") == 0;
-  if (argc < (tolerance_mode ? 3 : 2)) {
-    std::fprintf(stderr, "usage: rf_digest [--tolerance] MAP.yaml...\n");
+  // Options first, then the maps.
+  bool tolerance_mode = false;
+  wdt::TracerConfig config;
+  int first_map = 1;
+  for (; first_map < argc && std::strncmp(argv[first_map], "--", 2) == 0; ++first_map) {
+    if (std::strcmp(argv[first_map], "--tolerance") == 0) {
+      tolerance_mode = true;
+    } else if (std::strcmp(argv[first_map], "--reception-factor") == 0) {
+      if (first_map + 1 == argc) {
+        std::fprintf(stderr, "rf_digest: --reception-factor needs a value\n");
+        return 2;
+      }
+      char* end = nullptr;
+      config.reception_factor = std::strtod(argv[++first_map], &end);
+      try {
+        if (end == argv[first_map] || *end != '\0') throw wdt::Error("not a number");
+        config.validate();
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "rf_digest: --reception-factor %s: %s\n", argv[first_map], e.what());
+        return 2;
+      }
+    } else {
+      std::fprintf(stderr, "rf_digest: unknown option %s\n", argv[first_map]);
+      return 2;
+    }
+  }
+  if (first_map >= argc) {
+    std::fprintf(stderr, "usage: rf_digest [--tolerance] [--reception-factor F] MAP.yaml...\n");
     return 2;
   }
   const char* env = std::getenv("WDT_RF_DIGEST_THREADS");
   wdt::ThreadPool pool(env != nullptr ? static_cast<std::size_t>(std::atoi(env)) : 2);
   if (tolerance_mode) {
     int violations = 0;
-    for (int a = 2; a < argc; ++a) {
+    for (int a = first_map; a < argc; ++a) {
       const wdt::FloorPlan plan = wdt::load_floor_plan(argv[a], wdt::LoadOptions{false});
       const wdt::GridSpec& spec = plan.grid.spec();
       std::vector<std::uint8_t> mask(spec.size(), 0);
       for (std::size_t i = 0; i < mask.size(); ++i)
         mask[i] = plan.grid.cells().data()[i] == wdt::CellState::kFree ? 1 : 0;
-      violations += tolerance(plan, mask, pool);
+      violations += tolerance(plan, mask, pool, config);
     }
     std::printf("%s: %d violations\n", violations == 0 ? "within tolerance" : "OUT OF TOLERANCE", violations);
     return violations == 0 ? 0 : 1;
   }
-  for (int a = 1; a < argc; ++a) {
+  for (int a = first_map; a < argc; ++a) {
     const wdt::FloorPlan plan = wdt::load_floor_plan(argv[a], wdt::LoadOptions{false});
-    const wdt::Tracer tracer(plan.scene, wdt::TracerConfig{});
+    const wdt::Tracer tracer(plan.scene, config);
     const wdt::GridSpec& spec = plan.grid.spec();
     std::vector<std::uint8_t> mask(spec.size(), 0);
     for (std::size_t i = 0; i < mask.size(); ++i)

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "wdt/core/thread_pool.hpp"
 #include "wdt/rf/diffraction.hpp"
 #include "wdt/rf/materials.hpp"
 #include "wdt/rf/tracer.hpp"
@@ -133,6 +134,72 @@ TEST(Tracer, FinitePlateReflectsOnlyOnThePlate) {
       EXPECT_EQ(p, nullptr) << "y " << y_point;
     }
   }
+}
+
+// The SBR's reception spheres, against an independent restatement: a wall plate, 400 rays
+// (alpha = 0.18 rad) and reception_factor 0.5, so that the tubes leave holes between them and
+// many cells lie near a tube's edge. A cell gets the plate's reflection exactly where some
+// lattice ray hitting the plate, reflected, passes within 0.5 alpha x (unfolded distance) of it
+// (docs/physics.md, "The tracer" 2.): a scan of too few cells misses some, a looser test adds.
+TEST(Tracer, ReflectionCandidatesAreTheCellsInsideSomeRaysReceptionSphere) {
+  const Scene scene = make_scene({{Vec3(5, -20, 0), Vec3(5.2, 20, 3)}}, Material::kConcrete);
+  TracerConfig cfg;
+  cfg.rays = 400;
+  cfg.reception_factor = 0.5;
+  cfg.max_depth = 1;
+  cfg.transmission = false;
+  cfg.diffraction = false;
+  const Tracer tracer(scene, cfg);
+  const Vec3 tx(0, 0, 1.5);
+  const double rx_z = 1.0;
+  const std::uint32_t plate = face_at(scene, tracer, tx, Vec3(1, 0, 0));
+  GridSpec grid;
+  grid.origin = Vec2(0.5, -4.0);
+  grid.cell = 0.1;
+  grid.width = 40;
+  grid.height = 80;
+  ThreadPool pool(2);
+  const auto paths = tracer.trace_grid(tx, grid, rx_z, std::vector<std::uint8_t>(grid.size(), 1), pool);
+  // The lattice and the deposit rule restated: ray i hits the plate's front (x = 5) at d0 from
+  // the Tx, leaves with its x mirrored, and deposits where a point s along it lies within
+  // k (d0 + s) of the cell.
+  const int n = cfg.rays;
+  const double k = cfg.reception_factor * std::sqrt(4.0 * M_PI / n), golden = M_PI * (3.0 - std::sqrt(5.0));
+  std::vector<std::pair<Vec3, Vec3>> reflected;  // hit point, direction
+  std::vector<double> d0;
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / n, rxy = std::sqrt(1.0 - z * z);
+    const Vec3 u(rxy * std::cos(golden * i), rxy * std::sin(golden * i), z);
+    if (u.x() <= 0.0) continue;
+    const Vec3 p = tx + (5.0 / u.x()) * u;
+    if (std::abs(p.y()) > 20.0 || p.z() < 0.0 || p.z() > 3.0) continue;
+    reflected.emplace_back(p, Vec3(-u.x(), u.y(), u.z()));
+    d0.push_back((p - tx).norm());
+  }
+  int found = 0, missed = 0, near_edge = 0;
+  for (std::size_t cell = 0; cell < grid.size(); ++cell) {
+    const Vec2 c2 = grid.center(grid.unlinear(cell));
+    const Vec3 c(c2.x(), c2.y(), rx_z);
+    bool inside = false, ambiguous = false;
+    for (std::size_t r = 0; r < reflected.size(); ++r) {
+      const auto& [p, u] = reflected[r];
+      const double s = std::max(0.0, (c - p).dot(u));
+      const double margin = (p + s * u - c).norm() - k * (d0[r] + s);
+      inside = inside || margin < 0.0;
+      ambiguous = ambiguous || std::abs(margin) < 1e-4;  // the SBR's hits are float
+    }
+    if (ambiguous) {
+      ++near_edge;
+      continue;
+    }
+    const bool has = find_path(paths[cell], {plate}) != nullptr;
+    EXPECT_EQ(has, inside) << "cell " << c.transpose();
+    (inside ? found : missed) += 1;
+  }
+  // Both kinds are common, and the tubes' edges cross many cells: the test can fail both ways.
+  EXPECT_GT(found, 1000);
+  EXPECT_GT(missed, 300);
+  EXPECT_LT(near_edge, 40);
 }
 
 TEST(Tracer, CornerDoubleReflection) {
