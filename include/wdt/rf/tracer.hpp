@@ -58,7 +58,9 @@ struct TracerConfig {
   /// the same link-state counts within 1 cell on map P; see docs/physics.md).
   int rays = 50000;
   /// Reception-sphere radius = reception_factor * (mean ray spacing, rad) * unfolded distance.
-  /// Generous on purpose: false candidates are rejected by the exact refinement.
+  /// False candidates are rejected by the exact refinement; a narrower sphere loses real paths
+  /// (at 0.95 every field of map P changes, although the lattice's covering radius is 0.77: the
+  /// nearest ray often follows another face sequence; docs/physics.md, "Speed").
   double reception_factor = 1.0;
   /// Approximate mode (docs/physics.md, "Speed"): exact paths take their reflection and
   /// assembly-transmission coefficients from per-material tables over the cosine of incidence
