@@ -202,6 +202,59 @@ TEST(Tracer, ReflectionCandidatesAreTheCellsInsideSomeRaysReceptionSphere) {
   EXPECT_LT(near_edge, 40);
 }
 
+// Why the reception sphere cannot be narrowed to the lattice's covering radius (0.77 alpha)
+// without losing paths: near a face's edge the ray nearest to a reflection's direction can miss
+// the face while one further out, inside the wider sphere, hits it (it takes a lattice row
+// nearly parallel to the edge, so 25 Tx positions). A 2 m plate, 2000 rays, receivers whose
+// specular points run across the plate's edge: the spheres nest (every path of factor 0.77 is
+// one of factor 1.0, the same bits), and factor 1.0 finds reflections 0.77 does not, all with
+// their specular point within one tube width of the edge.
+TEST(Tracer, NarrowerReceptionSphereLosesReflectionsNearAFacesEdge) {
+  const Scene scene = make_scene({{Vec3(5, -1, 0), Vec3(5.2, 1, 3)}}, Material::kConcrete);
+  TracerConfig wide;
+  wide.rays = 2000;
+  wide.max_depth = 1;
+  wide.transmission = false;
+  wide.diffraction = false;
+  TracerConfig narrow = wide;
+  narrow.reception_factor = 0.77;
+  const Tracer tw(scene, wide), tn(scene, narrow);
+  const double rx_z = 1.0, alpha = std::sqrt(4.0 * M_PI / wide.rays);
+  GridSpec grid;  // x in [1, 4], y in [0.8, 2.6]: specular points from y = 0.5 to past the edge
+  grid.origin = Vec2(1.0, 0.8);
+  grid.cell = 0.05;
+  grid.width = 60;
+  grid.height = 36;
+  ThreadPool pool(2);
+  const std::vector<std::uint8_t> mask(grid.size(), 1);
+  int both = 0, lost = 0;
+  for (int a = 0; a < 5; ++a)
+    for (int b = 0; b < 5; ++b) {
+      const Vec3 tx(0, -0.4 + 0.2 * a, 1.2 + 0.15 * b);
+      const std::uint32_t plate = face_at(scene, tw, tx, Vec3(1, 0, 0));
+      const auto pw = tw.trace_grid(tx, grid, rx_z, mask, pool);
+      const auto pn = tn.trace_grid(tx, grid, rx_z, mask, pool);
+      for (std::size_t cell = 0; cell < grid.size(); ++cell) {
+        const TracedPath* w = find_path(pw[cell], {plate});
+        const TracedPath* n = find_path(pn[cell], {plate});
+        EXPECT_FALSE(n != nullptr && w == nullptr) << "cell " << cell;  // the spheres nest
+        if (w == nullptr) continue;
+        if (n != nullptr) {
+          ++both;
+          EXPECT_EQ(n->snr_db, w->snr_db);  // the same exact path
+          continue;
+        }
+        ++lost;
+        // A tube's half width at the plate is alpha x the distance to it: the lost reflections
+        // lie within it of the edge y = 1 (the plate's other edges are out of reach here).
+        const Vec3& p = w->points[1];
+        EXPECT_LT(1.0 - p.y(), alpha * (p - tx).norm()) << "cell " << cell;
+      }
+    }
+  EXPECT_GT(both, 10000);
+  EXPECT_GT(lost, 0);
+}
+
 TEST(Tracer, CornerDoubleReflection) {
   const Scene scene = make_scene({{Vec3(5, -1, 0), Vec3(5.2, 5.2, 3)},    // wall A: x = 5
                                   {Vec3(-10, 5, 0), Vec3(5, 5.2, 3)}},   // wall B: y = 5
