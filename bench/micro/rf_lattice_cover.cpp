@@ -77,11 +77,14 @@ int main(int argc, char** argv) {
   std::sort(angles.begin(), angles.end());
   double mean = 0.0;
   for (const double a : angles) mean += a / static_cast<double>(samples);
-  auto quantile = [&](double q) { return angles[static_cast<std::size_t>(q * static_cast<double>(samples - 1))]; };
-  std::printf("N = %ld, alpha = %.6g rad; nearest ray over %ld random directions: mean %.4f alpha, "
-              "99th percentile %.4f, 99.99th %.4f, largest %.4f\n",
-              n, alpha, samples, mean / alpha, quantile(0.99) / alpha, quantile(0.9999) / alpha,
-              angles.back() / alpha);
+  auto quantile = [&](double q) {
+    return angles[static_cast<std::size_t>(q * static_cast<double>(samples - 1))];
+  };
+  std::printf(
+      "N = %ld, alpha = %.6g rad; nearest ray over %ld random directions: mean %.4f alpha, "
+      "99th percentile %.4f, 99.99th %.4f, largest %.4f\n",
+      n, alpha, samples, mean / alpha, quantile(0.99) / alpha, quantile(0.9999) / alpha,
+      angles.back() / alpha);
   double worst = 0.0, worst_z = 0.0, worst_off_pole = 0.0;
   std::vector<std::pair<double, int>> near;
   for (int i = 0; i < static_cast<int>(n); ++i) {
@@ -109,7 +112,8 @@ int main(int argc, char** argv) {
         if (std::abs(m.z) < 0.999) worst_off_pole = std::max(worst_off_pole, nearest);
       }
   }
-  std::printf("covering radius (largest Voronoi vertex): %.5f alpha at z = %.5f; %.5f alpha for |z| < 0.999\n",
-              worst / alpha, worst_z, worst_off_pole / alpha);
+  std::printf(
+      "covering radius (largest Voronoi vertex): %.5f alpha at z = %.5f; %.5f alpha for |z| < 0.999\n",
+      worst / alpha, worst_z, worst_off_pole / alpha);
   return 0;
 }
