@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "wdt/core/thread_pool.hpp"
 #include "wdt/rf/diffraction.hpp"
 #include "wdt/rf/materials.hpp"
 #include "wdt/rf/tracer.hpp"
@@ -133,6 +134,125 @@ TEST(Tracer, FinitePlateReflectsOnlyOnThePlate) {
       EXPECT_EQ(p, nullptr) << "y " << y_point;
     }
   }
+}
+
+// The SBR's reception spheres, against an independent restatement: a wall plate, 400 rays
+// (alpha = 0.18 rad) and reception_factor 0.5, so that the tubes leave holes between them and
+// many cells lie near a tube's edge. A cell gets the plate's reflection exactly where some
+// lattice ray hitting the plate, reflected, passes within 0.5 alpha x (unfolded distance) of it
+// (docs/physics.md, "The tracer" 2.): a scan of too few cells misses some, a looser test adds.
+TEST(Tracer, ReflectionCandidatesAreTheCellsInsideSomeRaysReceptionSphere) {
+  const Scene scene = make_scene({{Vec3(5, -20, 0), Vec3(5.2, 20, 3)}}, Material::kConcrete);
+  TracerConfig cfg;
+  cfg.rays = 400;
+  cfg.reception_factor = 0.5;
+  cfg.max_depth = 1;
+  cfg.transmission = false;
+  cfg.diffraction = false;
+  const Tracer tracer(scene, cfg);
+  const Vec3 tx(0, 0, 1.5);
+  const double rx_z = 1.0;
+  const std::uint32_t plate = face_at(scene, tracer, tx, Vec3(1, 0, 0));
+  GridSpec grid;
+  grid.origin = Vec2(0.5, -4.0);
+  grid.cell = 0.1;
+  grid.width = 40;
+  grid.height = 80;
+  ThreadPool pool(2);
+  const auto paths = tracer.trace_grid(tx, grid, rx_z, std::vector<std::uint8_t>(grid.size(), 1), pool);
+  // The lattice and the deposit rule restated: ray i hits the plate's front (x = 5) at d0 from
+  // the Tx, leaves with its x mirrored, and deposits where a point s along it lies within
+  // k (d0 + s) of the cell.
+  const int n = cfg.rays;
+  const double k = cfg.reception_factor * std::sqrt(4.0 * M_PI / n), golden = M_PI * (3.0 - std::sqrt(5.0));
+  std::vector<std::pair<Vec3, Vec3>> reflected;  // hit point, direction
+  std::vector<double> d0;
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / n, rxy = std::sqrt(1.0 - z * z);
+    const Vec3 u(rxy * std::cos(golden * i), rxy * std::sin(golden * i), z);
+    if (u.x() <= 0.0) continue;
+    const Vec3 p = tx + (5.0 / u.x()) * u;
+    if (std::abs(p.y()) > 20.0 || p.z() < 0.0 || p.z() > 3.0) continue;
+    reflected.emplace_back(p, Vec3(-u.x(), u.y(), u.z()));
+    d0.push_back((p - tx).norm());
+  }
+  int found = 0, missed = 0, near_edge = 0;
+  for (std::size_t cell = 0; cell < grid.size(); ++cell) {
+    const Vec2 c2 = grid.center(grid.unlinear(cell));
+    const Vec3 c(c2.x(), c2.y(), rx_z);
+    bool inside = false, ambiguous = false;
+    for (std::size_t r = 0; r < reflected.size(); ++r) {
+      const auto& [p, u] = reflected[r];
+      const double s = std::max(0.0, (c - p).dot(u));
+      const double margin = (p + s * u - c).norm() - k * (d0[r] + s);
+      inside = inside || margin < 0.0;
+      ambiguous = ambiguous || std::abs(margin) < 1e-4;  // the SBR's hits are float
+    }
+    if (ambiguous) {
+      ++near_edge;
+      continue;
+    }
+    const bool has = find_path(paths[cell], {plate}) != nullptr;
+    EXPECT_EQ(has, inside) << "cell " << c.transpose();
+    (inside ? found : missed) += 1;
+  }
+  // Both kinds are common, and the tubes' edges cross many cells: the test can fail both ways.
+  EXPECT_GT(found, 1000);
+  EXPECT_GT(missed, 300);
+  EXPECT_LT(near_edge, 40);
+}
+
+// Why the reception sphere cannot be narrowed to the lattice's covering radius (0.77 alpha)
+// without losing paths: near a face's edge the ray nearest to a reflection's direction can miss
+// the face while one further out, inside the wider sphere, hits it (it takes a lattice row
+// nearly parallel to the edge, so 25 Tx positions). A 2 m plate, 2000 rays, receivers whose
+// specular points run across the plate's edge: the spheres nest (every path of factor 0.77 is
+// one of factor 1.0, the same bits), and factor 1.0 finds reflections 0.77 does not, all with
+// their specular point within one tube width of the edge.
+TEST(Tracer, NarrowerReceptionSphereLosesReflectionsNearAFacesEdge) {
+  const Scene scene = make_scene({{Vec3(5, -1, 0), Vec3(5.2, 1, 3)}}, Material::kConcrete);
+  TracerConfig wide;
+  wide.rays = 2000;
+  wide.max_depth = 1;
+  wide.transmission = false;
+  wide.diffraction = false;
+  TracerConfig narrow = wide;
+  narrow.reception_factor = 0.77;
+  const Tracer tw(scene, wide), tn(scene, narrow);
+  const double rx_z = 1.0, alpha = std::sqrt(4.0 * M_PI / wide.rays);
+  GridSpec grid;  // x in [1, 4], y in [0.8, 2.6]: specular points from y = 0.5 to past the edge
+  grid.origin = Vec2(1.0, 0.8);
+  grid.cell = 0.05;
+  grid.width = 60;
+  grid.height = 36;
+  ThreadPool pool(2);
+  const std::vector<std::uint8_t> mask(grid.size(), 1);
+  int both = 0, lost = 0;
+  for (int a = 0; a < 5; ++a)
+    for (int b = 0; b < 5; ++b) {
+      const Vec3 tx(0, -0.4 + 0.2 * a, 1.2 + 0.15 * b);
+      const std::uint32_t plate = face_at(scene, tw, tx, Vec3(1, 0, 0));
+      const auto pw = tw.trace_grid(tx, grid, rx_z, mask, pool);
+      const auto pn = tn.trace_grid(tx, grid, rx_z, mask, pool);
+      for (std::size_t cell = 0; cell < grid.size(); ++cell) {
+        const TracedPath* w = find_path(pw[cell], {plate});
+        const TracedPath* n = find_path(pn[cell], {plate});
+        EXPECT_FALSE(n != nullptr && w == nullptr) << "cell " << cell;  // the spheres nest
+        if (w == nullptr) continue;
+        if (n != nullptr) {
+          ++both;
+          EXPECT_EQ(n->snr_db, w->snr_db);  // the same exact path
+          continue;
+        }
+        ++lost;
+        // A tube's half width at the plate is alpha x the distance to it: the lost reflections
+        // lie within it of the edge y = 1 (the plate's other edges are out of reach here).
+        const Vec3& p = w->points[1];
+        EXPECT_LT(1.0 - p.y(), alpha * (p - tx).norm()) << "cell " << cell;
+      }
+    }
+  EXPECT_GT(both, 10000);
+  EXPECT_GT(lost, 0);
 }
 
 TEST(Tracer, CornerDoubleReflection) {
