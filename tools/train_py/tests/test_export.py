@@ -22,9 +22,9 @@ else:
     REASON = ""
 
 
-def _net(hidden=16, use_map=True):
+def _net(hidden=16, use_map=True, map_features=0):
     torch.manual_seed(11)
-    net = GruActorCritic(mlp=(32,), hidden=hidden, groups=policy_groups(use_map))
+    net = GruActorCritic(mlp=(32,), hidden=hidden, groups=policy_groups(use_map), map_features=map_features)
     with torch.no_grad():  # weights large enough that every unit leaves its linear range
         for p in net.parameters():
             p.uniform_(-0.5, 0.5)
@@ -81,9 +81,12 @@ def test_manifest_follows_the_contract(tmp_path):
 
 
 @pytest.mark.skipif(native is None, reason=REASON)
-@pytest.mark.parametrize("use_map", [True, False], ids=["map", "no_map"])
-def test_cpp_runtime_matches_pytorch_on_a_recorded_sequence(tmp_path, use_map):
-    net = _net(use_map=use_map)
+@pytest.mark.parametrize("use_map,map_features", [(True, 0), (False, 0), (True, 8)],
+                         ids=["map", "no_map", "map_projected"])
+def test_cpp_runtime_matches_pytorch_on_a_recorded_sequence(tmp_path, use_map, map_features):
+    net = _net(use_map=use_map, map_features=map_features)
+    if map_features:  # the concat takes the projection's 8 features, not the CNN's 256
+        assert net.mlp[0].in_features == 26 + 8
     path = export_policy(net, tmp_path / "p.wdtm", "nprl", {})
     model = native.NnModel(str(path))
     seq = _recorded_sequence()

@@ -57,6 +57,9 @@ def main(argv=None) -> int:
                    help="multitask: updates per stage, the checkpoint / --resume granularity (default 25)")
     t.add_argument("--max-minutes", type=float, default=0.0,
                    help="wall-time cap of this run in minutes (0: none); the run stays resumable")
+    t.add_argument("--map-features", type=int, default=0, metavar="N",
+                   help="project the map CNN's 256 features to N (Linear + activation) before they meet the "
+                        "26 vector features (0, the default: fed as they are)")
     t.add_argument("--random-starts", type=float, default=0.0, metavar="M",
                    help="start each episode at a free cell >= M m (geodesic) from the target, random heading "
                         "(0, the default: the map's start, as the benchmark's episodes)")
@@ -137,7 +140,7 @@ def main(argv=None) -> int:
                           field_cache=a.field_cache, ppo=ppo, max_updates_total=a.max_updates,
                           horizon=a.horizon, regime=a.regime, updates=a.updates, stage_updates=a.stage_updates,
                           max_minutes=a.max_minutes, use_map=not a.no_map, overlap_update=a.overlap_update,
-                          random_starts=a.random_starts)
+                          random_starts=a.random_starts, map_features=a.map_features)
         if a.ray:
             if a.resume:
                 raise ValueError("--resume: not with --ray")

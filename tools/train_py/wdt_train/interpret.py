@@ -76,7 +76,8 @@ def load_policy(path: str | Path) -> tuple[GruActorCritic, dict]:
     # The weights tell whether the model reads the map (its CNN); pre-map models have none.
     use_map = any(k.startswith("convs.") for k in state)
     net = GruActorCritic(mlp=cfg.get("mlp", [64]), hidden=cfg.get("hidden", 64),
-                         activation=cfg.get("activation", "tanh"), groups=policy_groups(use_map))
+                         activation=cfg.get("activation", "tanh"), groups=policy_groups(use_map),
+                         map_features=int(cfg.get("map_features", 0)))
     net.load_state_dict(state)
     net.eval()
     return net, cfg

@@ -98,6 +98,7 @@ class GruActorCritic(nn.Module):
         activation: str = "tanh",
         groups: Mapping[str, int] | None = None,
         normalisation: Mapping[str, tuple[Any, Any]] | None = None,
+        map_features: int = 0,
     ):
         super().__init__()
         if activation not in _ACTIVATIONS:
@@ -123,7 +124,14 @@ class GruActorCritic(nn.Module):
             for co, k, st, pad in MAP_CONVS:
                 convs.append(nn.Conv2d(c, co, k, stride=st, padding=pad))
                 c, hh, ww = co, (hh + 2 * pad - k) // st + 1, (ww + 2 * pad - k) // st + 1
-            n_in += c * hh * ww
+            n_map = c * hh * ww
+            # map_features > 0: the CNN's features through Linear + activation to that many before
+            # the concat, so that they do not outnumber the 26 vector features ~10 to 1 there.
+            self.map_proj = nn.Linear(n_map, int(map_features)) if map_features > 0 else None
+            n_in += int(map_features) if map_features > 0 else n_map
+        else:
+            self.map_proj = None
+        self.map_features = int(map_features) if self.map_proj is not None else 0
         self.convs = nn.ModuleList(convs)
         layers = []
         for n in mlp:
@@ -154,7 +162,10 @@ class GruActorCritic(nn.Module):
             y = m.reshape(-1, *OBS_SHAPES[self.map_group])
             for conv in self.convs:
                 y = torch.relu(conv(y))
-            xs.append(torch.flatten(y, 1).reshape(*lead, -1))
+            y = torch.flatten(y, 1)
+            if self.map_proj is not None:
+                y = _ACTIVATIONS[self.activation](self.map_proj(y))
+            xs.append(y.reshape(*lead, -1))
         x = torch.cat(xs, dim=-1)
         act = _ACTIVATIONS[self.activation]
         for layer in self.mlp:
@@ -186,7 +197,11 @@ class GruActorCritic(nn.Module):
         y = names[self.map_group]
         for i, conv in enumerate(self.convs):
             y = g.relu(g.conv2d(y, conv, out=f"convs.{i}", prefix=f"convs.{i}"), out=f"convs.{i}.relu")
-        parts = [names[n] for n in self.vector_groups] + [g.flatten(y, out="map_features")]
+        feats = g.flatten(y, out="map_features")
+        if self.map_proj is not None:
+            feats = g.activation(self.activation, g.linear(feats, self.map_proj, out="map_proj", prefix="map_proj"),
+                                 out="map_proj.act")
+        parts = [names[n] for n in self.vector_groups] + [feats]
         x = g.concat(parts, out="obs")
         for i, layer in enumerate(self.mlp):
             x = g.activation(self.activation, g.linear(x, layer, out=f"mlp.{i}", prefix=f"mlp.{i}"), out=f"mlp.{i}.act")
