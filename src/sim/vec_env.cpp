@@ -60,9 +60,10 @@ void VecEnv::start_episode(int i) {
     const std::vector<GridIndex>& cells = start_cells_[ti];
     Rng draw(derive_seed({seed_, i, e, "start"}));
     const GridIndex c = cells[static_cast<std::size_t>(draw.below(cells.size()))];
-    const int headings = static_cast<int>(std::lround(2.0 * kPi / config_.steps.turn));
+    const auto headings = static_cast<std::uint64_t>(std::lround(2.0 * kPi / config_.steps.turn));
+    const double phi = config_.steps.turn * static_cast<double>(draw.below(headings));
     const Vec2 p = geometry_[ti]->geodesic.spec().center(c);
-    t.start = Pose2{p.x(), p.y(), wrap_angle(config_.steps.turn * static_cast<double>(draw.below(static_cast<std::uint64_t>(headings))))};
+    t.start = Pose2{p.x(), p.y(), wrap_angle(phi)};
   }
   task_index_[k] = static_cast<std::int32_t>(ti);
   worlds_[k]->reset(t, geometry_[ti]);
@@ -111,12 +112,15 @@ void VecEnv::set_random_starts(double min_geodesic_m) {
   if (min_geodesic_m > 0.0) {
     for (std::size_t ti = 0; ti < tasks_.size(); ++ti) {
       const Grid2D<float>& geo = geometry_[ti]->geodesic;
-      for (int y = 0; y < geo.spec().height; ++y)
-        for (int x = 0; x < geo.spec().width; ++x)
-          if (std::isfinite(geo(GridIndex{x, y})) && geo(GridIndex{x, y}) >= min_geodesic_m) cells[ti].push_back(GridIndex{x, y});
+      for (int y = 0; y < geo.spec().height; ++y) {
+        for (int x = 0; x < geo.spec().width; ++x) {
+          const float d = geo(GridIndex{x, y});
+          if (std::isfinite(d) && d >= min_geodesic_m) cells[ti].push_back(GridIndex{x, y});
+        }
+      }
       require(!cells[ti].empty(), tasks_[ti].plan->spec.file.string(), "vec_env.random_starts",
-              "target " + std::to_string(tasks_[ti].target().id) + ": no free cell " + std::to_string(min_geodesic_m) +
-                  " m or more from it");
+              "target " + std::to_string(tasks_[ti].target().id) + ": no free cell " +
+                  std::to_string(min_geodesic_m) + " m or more from it");
     }
   }
   start_cells_ = std::move(cells);

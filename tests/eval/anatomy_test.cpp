@@ -266,7 +266,8 @@ TEST(Explain, AMethodOfSeveralModelsAsksForOneFile) {
   EXPECT_NE(message.find("'two' has 2 models"), std::string::npos) << message;
   EXPECT_NE(message.find("seed1.wdtm:"), std::string::npos) << message;
   // The file it names runs.
-  const ExplainResult e = explain_episode(c, parse_explain((models / "two" / "seed1.wdtm").string() + ":" + c.maps[0] + ":1:0"));
+  const ExplainResult e =
+      explain_episode(c, parse_explain((models / "two" / "seed1.wdtm").string() + ":" + c.maps[0] + ":1:0"));
   EXPECT_EQ(static_cast<int>(e.steps.size()), e.record().actions);
 }
 

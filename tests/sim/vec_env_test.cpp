@@ -163,7 +163,8 @@ TEST(VecEnvTest, RandomStartsDrawFarCellsAndTurnStepHeadings) {
     return std::string("no error");
   };
   EXPECT_NE(message(-1.0).find("vec_env.random_starts"), std::string::npos);
-  EXPECT_NE(message(std::numeric_limits<double>::quiet_NaN()).find("vec_env.random_starts"), std::string::npos);
+  EXPECT_NE(message(std::numeric_limits<double>::quiet_NaN()).find("vec_env.random_starts"),
+            std::string::npos);
   EXPECT_NE(message(1e6).find("no free cell"), std::string::npos);
   EXPECT_EQ(env.random_starts(), min_m);  // a refused setting changes nothing
 }
