@@ -109,6 +109,7 @@ void WanNavigator::reset(const TaskContext& context, RobotView& view) {
   last_turn_ = 0;
   following_ = false;
   have_mode_ = false;
+  link_state_ = 0;
   streak_ = 0;
   have_cell_ = false;
   mode_ = NavMode::kExplore;
@@ -130,6 +131,18 @@ bool WanNavigator::walkable(const MapView& map, const Pose2& pose, double aoa, d
   // The AoA is relative to the true heading; the estimated heading + AoA is the direction in the
   // odometry frame the map is built in.
   return free_line_length(map, bumped_cells_, pose.position(), pose.phi + aoa, distance) >= distance - 1e-9;
+}
+
+bool WanNavigator::lane_walkable(const MapView& map, const Pose2& pose, double aoa, double distance) const {
+  // The line and its two parallels at early_half_width (the robot's radius): a bare line grazing
+  // a box's corner lets the robot bump it.
+  const Vec2 side(-std::sin(pose.phi + aoa), std::cos(pose.phi + aoa));
+  const double h = options_.early_half_width;
+  for (const double lateral : {0.0, -h, h})
+    if (free_line_length(map, bumped_cells_, pose.position() + lateral * side, pose.phi + aoa, distance) <
+        distance - 1e-9)
+      return false;
+  return true;
 }
 
 int WanNavigator::choose_path(RobotView& view, const MapView& map) {
@@ -179,15 +192,29 @@ int WanNavigator::choose_path(RobotView& view, const MapView& map) {
 }
 
 std::optional<double> WanNavigator::steer(const MapView& map, const Pose2& pose, double aoa, double max_dev,
-                                          double look) {
+                                          double look, double reach) {
   // The deviation kept so far needs only the next move free; a new one the longer acquire line,
   // so that the robot does not swing back to the AoA the moment one step along it is free.
   const double step = deg(10.0);
   const int n = static_cast<int>(std::round(max_dev / step));
+  // Of +-m steps, first the side steered to before, else the one nearer the current heading.
+  const double first_side = steer_dev_ != 0.0 ? (steer_dev_ > 0 ? 1.0 : -1.0) : (aoa > 0 ? -1.0 : 1.0);
+  // Early: the smallest deviation (up to early_max_dev_deg) whose robot-wide lane is free for
+  // `reach`, while what blocks the line is still far off and a small deviation passes it. Found
+  // only at the next move, it took a steep deviation or the planner's detour, 10 to 30 turns.
+  const int n_early = std::min(n, static_cast<int>(std::round(deg(options_.early_max_dev_deg) / step)));
+  if (reach > look)
+    for (int m = 0; m <= n_early; ++m)
+      for (const double sign : {first_side, -first_side}) {
+        const double dev = sign * m * step;
+        if (lane_walkable(map, pose, aoa + dev, reach)) {
+          steer_dev_ = dev;
+          return aoa + dev;
+        }
+        if (m == 0) break;
+      }
   for (int m = 0; m <= n; ++m) {
-    // Of +-m steps, first the side steered to before, else the one nearer the current heading.
-    const double first = steer_dev_ != 0.0 ? (steer_dev_ > 0 ? 1.0 : -1.0) : (aoa > 0 ? -1.0 : 1.0);
-    for (const double sign : {first, -first}) {
+    for (const double sign : {first_side, -first_side}) {
       const double dev = sign * m * step;
       const bool kept = std::abs(dev - steer_dev_) < 0.5 * step;
       if (walkable(map, pose, aoa + dev, kept ? look : options_.acquire_free)) {
@@ -201,13 +228,13 @@ std::optional<double> WanNavigator::steer(const MapView& map, const Pose2& pose,
 }
 
 std::optional<Action> WanNavigator::walk_heading(RobotView& view, const MapView& map, double aoa,
-                                                 double max_dev, double keep) {
+                                                 double max_dev, double keep, double reach) {
   const Pose2& p = view.estimated_pose();
   const ActionSteps& steps = view.config().steps;
   const double look = steps.forward + options_.clearance;
   // Round what stands on the AoA line by the smallest deviation whose line is free, not by a
   // planner detour whose 0.25 m cells cost turns.
-  const std::optional<double> heading = steer(map, p, aoa, max_dev, look);
+  const std::optional<double> heading = steer(map, p, aoa, max_dev, look, reach);
   if (!heading) return std::nullopt;
   // Turn while the heading is more than 3/4 of a turn step off; reversing the last turn needs a
   // full step (AoA noise must not rock the robot left-right).
@@ -287,7 +314,11 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
   // Any heading whose straight line passes within approach_miss of the estimate is kept.
   const double keep =
       to.norm() > options_.approach_miss ? std::asin(options_.approach_miss / to.norm()) : kPi;
-  if (auto a = walk_heading(view, map, rel, deg(options_.direct_max_dev_deg), std::min(keep, 0.5 * kPi)))
+  // Round furniture in sight early (predicted LOS only: through walls, the wall on the line is no
+  // furniture, and passing it early led along it, away from the door).
+  const double reach = link_state_ == 0 ? std::min(to.norm(), options_.early_reach) : 0.0;
+  if (auto a =
+          walk_heading(view, map, rel, deg(options_.direct_max_dev_deg), std::min(keep, 0.5 * kPi), reach))
     return a;
   // The line is blocked (furniture, or the wall the path crosses): the planner walks round to
   // where the target is, through what the map has not seen yet if need be.
@@ -451,6 +482,7 @@ Action WanNavigator::decide(RobotView& view) {
   const Pose2& p = view.estimated_pose();
   const WirelessObservation& w = view.wireless();
   const int link_state = classify(w);  // every step, escape included: the classifier's history
+  link_state_ = link_state;
   // The odometry's heading error grows by the actuation and odometry noise of every action.
   const double drift = std::hypot(view.config().actuation.heading, view.config().odometry.heading);
   heading_error_var_ += drift * drift;

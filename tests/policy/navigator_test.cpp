@@ -675,6 +675,58 @@ TEST(Wan, StraightWalkNeverRepeatsAForwardThatBumped) {
   EXPECT_EQ(repeats, 0) << "of " << bumps << " bumps";
 }
 
+/// A cabinet 0.6 m high (the depth fan at 0.25 m maps it; the LOS ray, 1.0 to 1.5 m up, passes
+/// over it) and 1 m wide across the line from the start to the target, 2.4 m ahead of the start.
+const BoxRoom& tall_box_room() {
+  static const BoxRoom r(
+      "tall_box_room", {{{3.5, 1.875, 0.0}, {4.0, 2.875, 0.6}, "cabinet"}},
+      "start: {x: 1.125, y: 2.375, heading_deg: 0}\ntargets:\n  - {id: 1, x: 6.625, y: 2.375}\n");
+  return r;
+}
+
+// Early steering: furniture the map shows on the line to the target is passed by a deviation of a
+// few degrees taken while it is still up to 2 m ahead, its lane as wide as the robot. Without it
+// (early_reach 0) the straight walk goes up to the cabinet and turns round it there (a steep
+// deviation, or the planner's detour): more turns and more actions on the same seeds. (The
+// deviation still changes by 10 deg steps as the cabinet passes, so the walk is not yet the
+// oracle's: 47 actions per episode against the fewest 27.)
+TEST(Wan, EarlySteeringPassesFurnitureInSightWithFewTurns) {
+  const BoxRoom& room = tall_box_room();
+  auto c = std::make_shared<const LinkStateClassifier>(
+      load_link_state_classifier(kPolicyData / "always_los.wdtm"));
+  const double fewest = static_cast<double>(fewest_count(*room.plan, 0));
+  ASSERT_GT(fewest, 0.0);
+  int turns[2] = {0, 0}, bumps[2] = {0, 0}, steps[2] = {0, 0};
+  constexpr int kSeeds = 8;
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+    for (const int early : {1, 0}) {
+      WanOptions options;
+      if (early == 0) options.early_reach = 0.0;
+      World world{SimConfig{}};
+      world.reset(Task{room.plan, room.field, 0, seed});
+      WanNavigator wan(c, options);
+      RobotView view(world);
+      wan.reset(TaskContext{seed}, view);
+      while (!world.done()) {
+        const Action a = wan.act(view).action;
+        turns[early] += a != Action::kForward ? 1 : 0;
+        world.step(a);
+        bumps[early] += world.collided() ? 1 : 0;
+      }
+      ASSERT_TRUE(world.success()) << "seed " << seed << (early ? "" : " (early steering off)");
+      steps[early] += world.steps();
+    }
+  }
+  // Measured (8 seeds, fewest 27 actions each): on 188 turns, 4 bumps, 378 actions; off 213, 5, 416.
+  const std::string counts = "early steering on / off: " + std::to_string(turns[1]) + " / " +
+                             std::to_string(turns[0]) + " turns, " + std::to_string(bumps[1]) + " / " +
+                             std::to_string(bumps[0]) + " bumps, " + std::to_string(steps[1]) + " / " +
+                             std::to_string(steps[0]) + " actions";
+  EXPECT_LT(turns[1], turns[0]) << counts;
+  EXPECT_LT(steps[1], steps[0]) << counts;
+  EXPECT_LE(bumps[1], bumps[0]) << counts;
+}
+
 // Scan matching against its own depth fans keeps WAN's heading estimate nearer the truth than
 // dead reckoning on the same noise (paired seeds): turning in front of the pillar piles up the
 // heading noise of every action.

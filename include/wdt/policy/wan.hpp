@@ -63,6 +63,14 @@ struct WanOptions {
   double direct_max_distance = 12.0;  ///< m, cap of the target estimate's distance
   double direct_max_dev_deg = 60.0;   ///< steering round an obstacle on the way to the target
   double follow_max_dev_deg = 30.0;   ///< steering along a reflected path
+  /// Early steering (predicted LOS): where the approach's line to the target is blocked within
+  /// early_reach (m) on the map, the smallest deviation up to early_max_dev_deg whose lane (the
+  /// line +- early_half_width, the robot's radius) is free that far: the robot passes furniture
+  /// in sight by a few degrees instead of walking up to it and turning round it (LOS successes
+  /// turned 18.6 times against the oracle's 11). 0: off.
+  double early_reach = 2.0;
+  double early_max_dev_deg = 30.0;
+  double early_half_width = 0.15;
   /// The target estimate is the mean of the last confirmations (each: 2 deg of AoA and ~1.4 dB of
   /// SNR noise, i.e. ~16 % of the distance); a confirmation farther than target_gate_base +
   /// target_gate_share x distance from the mean starts a new one (the path changed).
@@ -152,15 +160,18 @@ class WanNavigator final : public Navigator {
   /// steering by up to max_dev round what blocks it; nullopt when every such heading is blocked.
   /// keep: heading error (rad) left alone, at least 3/4 of a turn step.
   std::optional<Action> walk_heading(RobotView& view, const MapView& map, double aoa, double max_dev,
-                                     double keep = 0.0);
+                                     double keep = 0.0, double reach = 0.0);
   /// Adds a confirmation's target position (odometry frame) to the running estimate.
   void fuse_target(const Vec2& from, const Vec2& measured, int step);
   /// Index of the path to follow: the one followed so far (matched by AoD) unless the strongest is
   /// much stronger, else the strongest walkable one; -1 when none is.
   int choose_path(RobotView& view, const MapView& map);
   bool walkable(const MapView& map, const Pose2& pose, double aoa, double distance) const;
+  /// The robot-wide lane along the AoA is free for distance (early steering).
+  bool lane_walkable(const MapView& map, const Pose2& pose, double aoa, double distance) const;
   /// The heading (relative) nearest the AoA, at most max_dev off it, whose line the map shows free.
-  std::optional<double> steer(const MapView& map, const Pose2& pose, double aoa, double max_dev, double look);
+  std::optional<double> steer(const MapView& map, const Pose2& pose, double aoa, double max_dev, double look,
+                              double reach);
   /// Where the target is when the strongest path comes straight: along its AoA, at the distance
   /// its SNR gives (at most direct_max_distance), inside the map.
   /// m: the distance free space gives the strongest path's SNR (an upper bound through walls).
@@ -210,6 +221,7 @@ class WanNavigator final : public Navigator {
   int last_turn_ = 0;       ///< +1 left, -1 right, 0: the last follow action was no turn
   bool following_ = false;  ///< AoA following (predicted LOS / 1-NLOS) vs exploration
   bool have_mode_ = false;
+  int link_state_ = 0;      ///< the classifier's prediction this step
   int streak_ = 0;          ///< consecutive predictions contrary to the current mode
   NavMode mode_ = NavMode::kExplore;
 };
