@@ -37,6 +37,12 @@ LocalPlannerOptions walker_options(const WanOptions& o, double unknown_cost) {
   return p;
 }
 
+LocalPlannerOptions lax_walker_options(const WanOptions& o, double unknown_cost) {
+  LocalPlannerOptions p = walker_options(o, unknown_cost);
+  if (o.lax_obstacle_threshold > 0.0) p.obstacle_threshold = o.lax_obstacle_threshold;
+  return p;
+}
+
 // Length of the line from `from` along `heading` (at most max) before its first cell the map has
 // not explored (or off the map).
 double explored_line_length(const MapView& map, const Vec2& from, double heading, double max) {
@@ -58,6 +64,7 @@ WanNavigator::WanNavigator(std::shared_ptr<const LinkStateClassifier> classifier
       state_(*classifier_->model, 1),
       detour_(walker_options(options, 2.0)),
       route_(walker_options(options, options.route_unknown_cost)),
+      lax_detour_(lax_walker_options(options, 2.0)),
       explorer_(options.explore),
       matcher_(options.matcher) {
   for (const NnOutput& o : classifier_->model->outputs()) outputs_.emplace_back(static_cast<std::size_t>(o.size));
@@ -82,6 +89,9 @@ std::span<const float> WanNavigator::last_logits() const {
 
 void WanNavigator::reset(const TaskContext& context, RobotView& view) {
   detour_.reset();
+  lax_detour_.reset();
+  detour_lax_ = false;
+  lax_detours_ = 0;
   route_.reset();
   explorer_.reset(derive_seed({"wan-explore", static_cast<std::int64_t>(context.seed)}));
   visits_.clear();
@@ -282,6 +292,8 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
     ++routes_;
     ++replans_;
     detour_.clear();
+    lax_detour_.clear();
+    detour_lax_ = false;
     route_.set_goal(approach_target_);
   }
   if (route_left_ > 0) {
@@ -304,13 +316,16 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
   const double open_line = std::min(to.norm(), options_.direct_max_distance);
   const bool line_open = walkable(map, p, rel, open_line) &&
                          explored_line_length(map, p.position(), p.phi + rel, open_line) >= open_line - 1e-9;
-  if (detour_.has_goal() && detour_steps_ < options_.max_detour_steps && !line_open) {
+  GoalWalker& walker = detour_lax_ ? lax_detour_ : detour_;
+  if (walker.has_goal() && detour_steps_ < options_.max_detour_steps && !line_open) {
     ++detour_steps_;
     const Vec2 goal = detour_goal(p, map.spec);
-    if ((detour_.goal() - goal).norm() > 0.5) detour_.set_goal(goal);
-    if (auto a = detour_.next(view)) return a;
+    if ((walker.goal() - goal).norm() > 0.5) walker.set_goal(goal);
+    if (auto a = walker.next(view)) return a;
   }
   detour_.clear();
+  lax_detour_.clear();
+  detour_lax_ = false;
   // Any heading whose straight line passes within approach_miss of the estimate is kept.
   const double keep =
       to.norm() > options_.approach_miss ? std::asin(options_.approach_miss / to.norm()) : kPi;
@@ -326,7 +341,17 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
   detour_.set_goal(detour_goal(p, map.spec));
   detour_steps_ = 0;
   ++replans_;
-  return detour_.next(view);
+  if (auto a = detour_.next(view)) return a;
+  // No way on the map: a door seen once at a glancing angle may read as a wall. Cells seen
+  // occupied only a hit or two pass (the guard in act() still never drives into an occupied one).
+  if (options_.lax_obstacle_threshold <= 0.0) return std::nullopt;
+  lax_detour_.set_goal(detour_goal(p, map.spec));
+  if (auto a = lax_detour_.next(view)) {
+    detour_lax_ = true;
+    ++lax_detours_;
+    return a;
+  }
+  return std::nullopt;
 }
 
 std::optional<Action> WanNavigator::follow_paths(RobotView& view) {
@@ -517,6 +542,8 @@ Action WanNavigator::decide(RobotView& view) {
       ++escapes_;
       visits_[cell] = 0;
       detour_.clear();
+      lax_detour_.clear();
+      detour_lax_ = false;
       followed_aod_.reset();
       explorer_.clear();
     }
@@ -572,7 +599,11 @@ Action WanNavigator::decide(RobotView& view) {
     route_left_ = 0;
     if (!at_estimate) approach_pause_until_ = view.steps() + options_.approach_pause;
   }
-  if (mode_ == NavMode::kApproach) detour_.clear();
+  if (mode_ == NavMode::kApproach) {
+    detour_.clear();
+    lax_detour_.clear();
+    detour_lax_ = false;
+  }
   const bool follow_now = link_state <= 1 && w.mask[0] > 0;
   // Mode hysteresis: one contrary prediction must not flip between AoA following and exploration
   // (each flip throws the current goal away).

@@ -937,5 +937,79 @@ TEST(Vslam, LocalizationKeepsTheEstimateNearTheTruth) {
   EXPECT_LT(err_matched, err_dead);
 }
 
+/// A partition across the room with a 0.7 m door (x 3.0 .. 3.1, the door y 2.0 .. 2.7); the target
+/// behind it, straight through the partition from the start.
+const BoxRoom& door_room() {
+  static const BoxRoom r(
+      "door_room",
+      {{{3.0, 0.0, 0.0}, {3.1, 2.0, 2.5}, "partition"}, {{3.0, 2.7, 0.0}, {3.1, 5.0, 2.5}, "partition"}},
+      "start: {x: 1.125, y: 1.125, heading_deg: 0}\ntargets:\n  - {id: 1, x: 5.125, y: 1.125}\n");
+  return r;
+}
+
+// The lax detour (wan.hpp, lax_obstacle_threshold): where the approach's planner finds no way on
+// the map (the door's jambs, seen at glancing angles, smear across it), the detour is planned again
+// with cells seen occupied only a hit or two passable. It is taken only there: each time, the usual
+// planner (obstacle threshold 0.5) from that pose to that detour goal is blocked, the lax one
+// (0.9) finds a way, and a fresh planner (no bumps) on the usual threshold mostly has none either
+// (4 of 5 detours on these seeds). Off, no lax detour is ever taken. (Checked: on threshold 0.5
+// the test fails.)
+TEST(Wan, LaxDetourOnlyWhereTheUsualPlannerFindsNoWay) {
+  const BoxRoom& room = door_room();
+  auto c = std::make_shared<const LinkStateClassifier>(
+      load_link_state_classifier(kPolicyData / "always_nlos2.wdtm"));
+  LocalPlannerOptions lax = navigator_planner_options();
+  lax.lookahead = WanOptions{}.walker_lookahead;
+  lax.miss_tolerance = WanOptions{}.walker_miss;
+  lax.obstacle_threshold = WanOptions{}.lax_obstacle_threshold;
+  LocalPlannerOptions fresh = lax;
+  fresh.obstacle_threshold = LocalPlannerOptions{}.obstacle_threshold;
+  int taken = 0, by_threshold = 0;  // lax detours, and those a fresh usual planner has no way for either
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    World world{SimConfig{}};
+    world.reset(Task{room.plan, room.field, 0, seed});
+    WanNavigator wan(c);
+    RobotView view(world);
+    wan.reset(TaskContext{seed}, view);
+    while (!world.done()) {
+      const int before = wan.lax_detours();
+      const Action a = wan.act(view).action;
+      if (wan.lax_detours() > before) {
+        ++taken;
+        // The detour goal: the target estimate, at most detour_distance (5 m) away.
+        const Pose2 p = view.estimated_pose();
+        const Vec2 to = wan.target_estimate() - p.position();
+        const Vec2 goal =
+            to.norm() <= 5.0 ? wan.target_estimate() : Vec2(p.position() + (5.0 / to.norm()) * to);
+        const MapView map = robot_map_view(view);
+        // The usual planner as the detour has it (its collision overlay: cells a forward bumped).
+        LocalPlanner usual = wan.detour_planner();
+        EXPECT_EQ(usual.next_action(p, map, goal, view.config().steps).status, PlannerStatus::kBlocked)
+            << "seed " << seed << " step " << world.steps()
+            << ": a lax detour where the usual planner has a way";
+        EXPECT_EQ(LocalPlanner(lax).next_action(p, map, goal, view.config().steps).status,
+                  PlannerStatus::kAct)
+            << "seed " << seed << " step " << world.steps();
+        by_threshold += LocalPlanner(fresh).next_action(p, map, goal, view.config().steps).status ==
+                        PlannerStatus::kBlocked;
+      }
+      world.step(a);
+    }
+  }
+  EXPECT_GT(taken, 0) << "no lax detour in the door room: the test tests nothing";
+  // Not only the bumps the detour's planner holds: the threshold itself opens the way.
+  EXPECT_GT(by_threshold, 0) << "of " << taken << " lax detours";
+  // Off: never.
+  WanOptions off;
+  off.lax_obstacle_threshold = 0.0;
+  World world{SimConfig{}};
+  world.reset(Task{room.plan, room.field, 0, 1});
+  WanNavigator wan(c, off);
+  RobotView view(world);
+  wan.reset(TaskContext{1}, view);
+  while (!world.done()) world.step(wan.act(view).action);
+  EXPECT_EQ(wan.lax_detours(), 0);
+}
+
 }  // namespace
 }  // namespace wdt

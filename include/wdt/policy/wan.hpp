@@ -104,6 +104,11 @@ struct WanOptions {
   /// Actions the approach (the AoA following) stays off after it could not act: the other modes
   /// get that long, instead of one step each way (turning back and forth).
   int approach_pause = 20;
+  /// The detour's obstacle threshold where the planner finds no way at the usual one (0.5): cells
+  /// the depth fan saw occupied only a hit or two (a door seen at a glancing angle, a smeared
+  /// jamb) closed the robot's room on the planner's map, and the approach gave up every 20
+  /// actions in one corner (N:7 seed 0: 40 hand-overs to the exploration and back). 0: off.
+  double lax_obstacle_threshold = 0.9;
   /// Correct the odometry by matching each depth fan against the fans before it (the scan
   /// matcher V-SLAM uses): turning in place piles up 1.5 deg of heading noise per action, and a
   /// smeared map closes the way round a wall.
@@ -146,6 +151,10 @@ class WanNavigator final : public Navigator {
   const Vec2& target_estimate() const { return approach_target_; }
   /// No-progress routes started this episode.
   int routes() const { return routes_; }
+  /// Detours walked on the lax obstacle threshold this episode (the usual planner found no way).
+  int lax_detours() const { return lax_detours_; }
+  /// The detour's planner (with the collision overlay of the episode), for tests to replay it.
+  LocalPlanner& detour_planner() { return detour_.planner(); }
 
  private:
   /// The next primitive before the guard against known obstacles (act() applies it).
@@ -188,8 +197,11 @@ class WanNavigator final : public Navigator {
   ModelState state_;
   std::vector<std::vector<float>> outputs_;
   std::vector<float*> output_ptrs_;
-  GoalWalker detour_;  ///< approach: the planner's way to the target round what blocks the AoA
-  GoalWalker route_;   ///< no progress: the planner's way to the estimate, unexplored cells dearer
+  GoalWalker detour_;        ///< approach: the planner's way to the target round what blocks the AoA
+  GoalWalker route_;         ///< no progress: the planner's way to the estimate, unexplored cells dearer
+  GoalWalker lax_detour_;    ///< the detour where detour_ finds no way: cells seen occupied once pass
+  bool detour_lax_ = false;  ///< the detour in progress is lax_detour_'s
+  int lax_detours_ = 0;
   SnrExplorer explorer_;
   ScanMatcher matcher_;
   std::map<std::pair<int, int>, int> visits_;      ///< entries per 0.25 m cell (odometry frame)
