@@ -90,7 +90,6 @@ std::span<const float> WanNavigator::last_logits() const {
 void WanNavigator::reset(const TaskContext& context, RobotView& view) {
   detour_.reset();
   lax_detour_.reset();
-  detour_lax_ = false;
   lax_detours_ = 0;
   route_.reset();
   explorer_.reset(derive_seed({"wan-explore", static_cast<std::int64_t>(context.seed)}));
@@ -141,6 +140,11 @@ bool WanNavigator::walkable(const MapView& map, const Pose2& pose, double aoa, d
   // The AoA is relative to the true heading; the estimated heading + AoA is the direction in the
   // odometry frame the map is built in.
   return free_line_length(map, bumped_cells_, pose.position(), pose.phi + aoa, distance) >= distance - 1e-9;
+}
+
+void WanNavigator::clear_detours() {
+  detour_.clear();
+  lax_detour_.clear();
 }
 
 bool WanNavigator::lane_walkable(const MapView& map, const Pose2& pose, double aoa, double distance) const {
@@ -291,9 +295,7 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
     route_left_ = options_.route_steps;
     ++routes_;
     ++replans_;
-    detour_.clear();
-    lax_detour_.clear();
-    detour_lax_ = false;
+    clear_detours();
     route_.set_goal(approach_target_);
   }
   if (route_left_ > 0) {
@@ -316,16 +318,15 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
   const double open_line = std::min(to.norm(), options_.direct_max_distance);
   const bool line_open = walkable(map, p, rel, open_line) &&
                          explored_line_length(map, p.position(), p.phi + rel, open_line) >= open_line - 1e-9;
-  GoalWalker& walker = detour_lax_ ? lax_detour_ : detour_;
+  // A lax detour in progress has its goal (next() clears a walker's goal when it ends).
+  GoalWalker& walker = lax_detour_.has_goal() ? lax_detour_ : detour_;
   if (walker.has_goal() && detour_steps_ < options_.max_detour_steps && !line_open) {
     ++detour_steps_;
     const Vec2 goal = detour_goal(p, map.spec);
     if ((walker.goal() - goal).norm() > 0.5) walker.set_goal(goal);
     if (auto a = walker.next(view)) return a;
   }
-  detour_.clear();
-  lax_detour_.clear();
-  detour_lax_ = false;
+  clear_detours();
   // Any heading whose straight line passes within approach_miss of the estimate is kept.
   const double keep =
       to.norm() > options_.approach_miss ? std::asin(options_.approach_miss / to.norm()) : kPi;
@@ -347,7 +348,6 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
   if (options_.lax_obstacle_threshold <= 0.0) return std::nullopt;
   lax_detour_.set_goal(detour_goal(p, map.spec));
   if (auto a = lax_detour_.next(view)) {
-    detour_lax_ = true;
     ++lax_detours_;
     return a;
   }
@@ -541,9 +541,7 @@ Action WanNavigator::decide(RobotView& view) {
       escape_left_ = options_.escape_steps;
       ++escapes_;
       visits_[cell] = 0;
-      detour_.clear();
-      lax_detour_.clear();
-      detour_lax_ = false;
+      clear_detours();
       followed_aod_.reset();
       explorer_.clear();
     }
@@ -599,11 +597,7 @@ Action WanNavigator::decide(RobotView& view) {
     route_left_ = 0;
     if (!at_estimate) approach_pause_until_ = view.steps() + options_.approach_pause;
   }
-  if (mode_ == NavMode::kApproach) {
-    detour_.clear();
-    lax_detour_.clear();
-    detour_lax_ = false;
-  }
+  if (mode_ == NavMode::kApproach) clear_detours();
   const bool follow_now = link_state <= 1 && w.mask[0] > 0;
   // Mode hysteresis: one contrary prediction must not flip between AoA following and exploration
   // (each flip throws the current goal away).

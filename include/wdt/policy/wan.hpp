@@ -176,6 +176,8 @@ class WanNavigator final : public Navigator {
   /// much stronger, else the strongest walkable one; -1 when none is.
   int choose_path(RobotView& view, const MapView& map);
   bool walkable(const MapView& map, const Pose2& pose, double aoa, double distance) const;
+  /// Ends the detour in progress, usual or lax.
+  void clear_detours();
   /// The robot-wide lane along the AoA is free for distance (early steering).
   bool lane_walkable(const MapView& map, const Pose2& pose, double aoa, double distance) const;
   /// The heading (relative) nearest the AoA, at most max_dev off it, whose line the map shows free.
@@ -200,7 +202,6 @@ class WanNavigator final : public Navigator {
   GoalWalker detour_;        ///< approach: the planner's way to the target round what blocks the AoA
   GoalWalker route_;         ///< no progress: the planner's way to the estimate, unexplored cells dearer
   GoalWalker lax_detour_;    ///< the detour where detour_ finds no way: cells seen occupied once pass
-  bool detour_lax_ = false;  ///< the detour in progress is lax_detour_'s
   int lax_detours_ = 0;
   SnrExplorer explorer_;
   ScanMatcher matcher_;
