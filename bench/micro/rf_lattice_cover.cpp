@@ -16,6 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include "wdt/rf/tracer.hpp"
+
 namespace {
 
 struct Dir {
@@ -26,10 +28,9 @@ struct Dir {
 class Lattice {
  public:
   explicit Lattice(int n) : n_(n), alpha_(std::sqrt(4.0 * std::numbers::pi / n)) {
-    const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
     for (int i = 0; i < n; ++i) {
-      const double z = 1.0 - (2.0 * i + 1.0) / n, r = std::sqrt(std::max(0.0, 1.0 - z * z));
-      rays_.push_back({r * std::cos(golden * i), r * std::sin(golden * i), z});
+      const wdt::Vec3 d = wdt::sbr_ray_direction(i, n);  // the tracer's own rays
+      rays_.push_back({d.x(), d.y(), d.z()});
     }
   }
   double alpha() const { return alpha_; }

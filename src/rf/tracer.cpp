@@ -656,7 +656,6 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
                          std::vector<Deposit>& out, std::uint64_t& rays) const {
   const int n = config.rays;
   const double alpha = std::sqrt(4.0 * kPi / n);  // mean angular spacing of the rays, rad
-  const double golden = kPi * (3.0 - std::sqrt(5.0));
   const Aabb3& box = scene.bounds();
   const double far = 2.0 * (box.hi - box.lo).norm() + 1.0;
   const int max_t = config.transmission ? config.max_transmissions : 0;
@@ -665,13 +664,10 @@ void Tracer::Impl::shoot(const Vec3& tx, const GridSpec& grid, double rx_z,
   std::vector<RayNode> stack;
   stack.reserve(64);
   for (int i = ray_begin; i < ray_end; ++i) {
-    const double z = 1.0 - (2.0 * i + 1.0) / n;
-    const double rxy = std::sqrt(std::max(0.0, 1.0 - z * z));
-    const double phi = golden * i;
     stack.clear();
     RayNode root;
     root.o = tx;
-    root.d = Vec3(rxy * std::cos(phi), rxy * std::sin(phi), z);
+    root.d = sbr_ray_direction(i, n);
     stack.push_back(root);
     // Depth-first over the tree of reflected and transmitted continuations.
     while (!stack.empty()) {

@@ -7,7 +7,9 @@
 /// bouncing rays (Fibonacci sphere) with reception spheres around each receiver; every candidate
 /// is refined by the image method into an exact path whose segments are all checked for
 /// occlusion. World frame, metres, radians, seconds, dB.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -36,6 +38,16 @@ enum class DiffractionModel : std::uint8_t {
   /// ITU-R P.526 single knife edge J(nu), geometric shadow only (the former model).
   kKnifeEdge = 1,
 };
+
+/// Direction of SBR ray i of n from the Tx: the Fibonacci sphere z_i = 1 - (2i+1)/n,
+/// phi_i = i pi (3 - sqrt 5) (what the tracer shoots; bench/micro/rf_lattice_cover measures it).
+inline Vec3 sbr_ray_direction(int i, int n) {
+  const double golden = kPi * (3.0 - std::sqrt(5.0));
+  const double z = 1.0 - (2.0 * i + 1.0) / n;
+  const double rxy = std::sqrt(std::max(0.0, 1.0 - z * z));
+  const double phi = golden * i;
+  return Vec3(rxy * std::cos(phi), rxy * std::sin(phi), z);
+}
 
 /// Tracer settings. Part of the field cache key: change any field and cached fields are stale.
 struct TracerConfig {
