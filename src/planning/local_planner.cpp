@@ -252,6 +252,17 @@ PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map,
   return out;
 }
 
+double LocalPlanner::path_length(const MapView& map, const Vec2& from, const Vec2& to) {
+  bind(map);
+  const GridIndex start = spec_.cell_of(from), goal = spec_.cell_of(to);
+  if (!spec_.contains(start) || !spec_.contains(goal) || hard_obstacle(map, goal.ix, goal.iy) || !plan(map, start, goal))
+    return std::numeric_limits<double>::infinity();
+  double length = 0.0;
+  for (std::size_t i = 1; i < path_.size(); ++i)
+    length += spec_.cell * std::hypot(path_[i].ix - path_[i - 1].ix, path_[i].iy - path_[i - 1].iy);
+  return length;
+}
+
 void LocalPlanner::report_collision(const Pose2& pose) {
   if (spec_.size() == 0) return;
   const Vec2 pos = pose.position();

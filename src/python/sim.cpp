@@ -245,6 +245,7 @@ WDT_PY_PART(sim) {
       .def_readwrite("horizon", &SimConfig::horizon)
       .def_readwrite("subgoal_distance", &SimConfig::subgoal_distance)
       .def_readwrite("decision_max_primitives", &SimConfig::decision_max_primitives)
+      .def_readwrite("subgoal_detour_ratio", &SimConfig::subgoal_detour_ratio)
       .def("validate", &SimConfig::validate);
 
   py::class_<Task>(m, "Task", "A (plan, field, target index) episode definition.")
@@ -367,6 +368,7 @@ WDT_PY_PART(sim) {
       .def_property_readonly("pose", [](py::object self) { return obs_view(self, "pose"); })
       .def_property_readonly("prev", [](py::object self) { return obs_view(self, "prev"); })
       .def_property_readonly("local_map", [](py::object self) { return obs_view(self, "local_map"); })
+      .def_property_readonly("bearings", [](py::object self) { return obs_view(self, "bearings"); })
       .def_property_readonly("map", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.map(), {e.num_envs(), 2, e.map_size(), e.map_size()}, self); })
       .def_property_readonly("reward", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.reward(), {e.num_envs(), static_cast<py::ssize_t>(kRewardColumns)}, self); })
       .def_property_readonly("done", [](py::object self) { auto& e = self.cast<VecEnv&>(); return view(e.done(), {e.num_envs()}, self); })

@@ -7,6 +7,7 @@ namespace wdt {
 DecisionExecutor::DecisionExecutor(const SimConfig& config, const LocalPlannerOptions& planner)
     : steps_(config.steps),
       subgoal_distance_(config.subgoal_distance),
+      detour_ratio_(config.subgoal_detour_ratio),
       max_primitives_(config.decision_max_primitives),
       planner_(planner),
       bumps_(BumpMemory::for_steps(config.steps)) {}
@@ -33,13 +34,20 @@ SubgoalChoice DecisionExecutor::choose_subgoal(const Pose2& estimate, const MapV
   const int n = std::max(1, static_cast<int>(std::ceil(subgoal_distance_ / step)));
   double free = 0.0;
   bool left_start_zone = false;
+  int stopped_at = 0;  // the sample an obstacle ended the line at (0: none, or the map's edge)
   for (int i = 1; i <= n; ++i) {
     const double t = std::min(subgoal_distance_, i * step);
     const GridIndex c = spec.cell_of(Vec2(pos + t * dir));
     if (!spec.contains(c)) break;
-    if (c != own && planner_.obstacle_cell(map, c)) break;
+    if (c != own && planner_.obstacle_cell(map, c)) {
+      stopped_at = i;
+      break;
+    }
     if (planner_.blocked_cell(map, c)) {
-      if (left_start_zone) break;
+      if (left_start_zone) {
+        stopped_at = i;
+        break;
+      }
       continue;  // still in the inflation the robot stands in: crossing it is leaving it
     }
     left_start_zone = true;
@@ -50,6 +58,23 @@ SubgoalChoice DecisionExecutor::choose_subgoal(const Pose2& estimate, const MapV
   out.distance = out.blocked ? 0.0 : free;
   out.shortened = out.distance < subgoal_distance_ - 1e-9;
   out.subgoal = pos + out.distance * dir;
+  if (detour_ratio_ > 0.0 && stopped_at > 0) {
+    // Beyond the obstacle: the farthest sample that lies on the map and is free for the planner.
+    for (int i = n; i > stopped_at; --i) {
+      const double t = std::min(subgoal_distance_, i * step);
+      const Vec2 p = pos + t * dir;
+      const GridIndex c = spec.cell_of(p);
+      if (!spec.contains(c) || planner_.blocked_cell(map, c)) continue;
+      // Round the obstacle only where that is a short walk (not through the next door).
+      if (planner_.path_length(map, pos, p) <= detour_ratio_ * subgoal_distance_) {
+        out.subgoal = p;
+        out.distance = t;
+        out.blocked = out.shortened = false;
+        out.around = true;
+      }
+      break;
+    }
+  }
   return out;
 }
 

@@ -102,6 +102,8 @@ void SimConfig::validate() const {
   require(horizon >= 1, "", "sim.horizon", "must be >= 1");
   require(subgoal_distance > 0.0, "", "sim.subgoal_distance", "must be > 0");
   require(decision_max_primitives >= 1, "", "sim.decision_max_primitives", "must be >= 1");
+  require(subgoal_detour_ratio == 0.0 || subgoal_detour_ratio >= 1.0, "", "sim.subgoal_detour_ratio",
+          "must be 0 (off) or >= 1");
 }
 
 }  // namespace wdt

@@ -4,6 +4,7 @@
 // path is in tests/policy/navigator_test.cpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "sim/sim_test_util.hpp"
@@ -102,6 +103,65 @@ TEST(DecisionExecutor, ABlockedHeadingTakesOneTurnTowardItAndNoForwardStep) {
   EXPECT_TRUE(out.blocked);
   ASSERT_EQ(taken.size(), 1u);
   EXPECT_EQ(taken[0], Action::kRight);
+}
+
+/// The 20 x 20 free map with a box instead of a wall: cells ix 8-9, iy 9-11 (x in [2, 2.5),
+/// y in [2.25, 3)), obstacle probability 1.
+struct BoxMap {
+  GridSpec spec;
+  std::vector<float> data;
+  BoxMap() {
+    spec.cell = 0.25;
+    spec.width = spec.height = 20;
+    data.assign(2 * spec.size(), 0.0f);
+    for (std::size_t i = 0; i < spec.size(); ++i) data[spec.size() + i] = 1.0f;  // explored
+    for (int iy = 9; iy <= 11; ++iy)
+      for (int ix = 8; ix <= 9; ++ix) data[static_cast<std::size_t>(iy * spec.width + ix)] = 1.0f;
+  }
+  MapView view() const { return MapView::from_buffer(spec, data.data()); }
+};
+
+TEST(DecisionExecutor, AHeadingPastABoxKeepsItsSubgoalBeyondItWhereTheWayRoundIsShort) {
+  const BoxMap m;
+  const Pose2 pose{1.125, 2.625, 0.0};  // cell (4, 10), the box 0.9 m ahead
+  // Off: the subgoal stops before the box's inflation (column 7 is inflated, 6 is the last free).
+  SimConfig off = long_subgoals();
+  off.subgoal_detour_ratio = 0.0;
+  const SubgoalChoice before = DecisionExecutor(off).choose_subgoal(pose, m.view(), 0.0);
+  EXPECT_TRUE(before.shortened);
+  EXPECT_FALSE(before.around);
+  EXPECT_EQ(m.spec.cell_of(before.subgoal).ix, 6);
+  // On (ratio 2): the way round the box to 2 m along the heading is ~2.3 m <= 4 m, so the
+  // subgoal stays at the full distance beyond it.
+  SimConfig on = long_subgoals();
+  on.subgoal_detour_ratio = 2.0;
+  DecisionExecutor ex(on);
+  const SubgoalChoice past = ex.choose_subgoal(pose, m.view(), 0.0);
+  EXPECT_TRUE(past.around);
+  EXPECT_FALSE(past.shortened);
+  EXPECT_FALSE(past.blocked);
+  EXPECT_NEAR(past.distance, 2.0, 1e-12);
+  EXPECT_EQ(m.spec.cell_of(past.subgoal).ix, 12);
+  // Walked on noise-free kinematics: the robot goes round the box to the far side and never
+  // stands on one of its cells.
+  Pose2 est = pose;
+  const auto run = [&](Action a) {
+    if (a == Action::kLeft) est.phi = wrap_angle(est.phi + deg2rad(10.0));
+    if (a == Action::kRight) est.phi = wrap_angle(est.phi - deg2rad(10.0));
+    if (a == Action::kForward) est = Pose2{est.x + 0.25 * std::cos(est.phi), est.y + 0.25 * std::sin(est.phi), est.phi};
+    const GridIndex c = m.spec.cell_of(est.position());
+    EXPECT_FALSE(c.ix >= 8 && c.ix <= 9 && c.iy >= 9 && c.iy <= 11) << "on the box at " << c.ix << ", " << c.iy;
+    return PrimitiveFeedback{est, false, false};
+  };
+  const MapView v = m.view();
+  for (int k = 0; k < 3 && est.x < 2.75; ++k) ex.execute(est, &v, angle_diff(0.0, est.phi), run);
+  EXPECT_GT(est.x, 2.75);  // past the box
+  // Where the way round is long (a wall across the whole map), the subgoal stays before it.
+  const WallMap wall;
+  const SubgoalChoice walled = DecisionExecutor(on).choose_subgoal(pose, wall.view(), 0.0);
+  EXPECT_FALSE(walled.around);
+  EXPECT_TRUE(walled.shortened);
+  EXPECT_EQ(wall.spec.cell_of(walled.subgoal).ix, 8);
 }
 
 TEST(DecisionExecutor, AForwardThatBumpedIsNotRepeatedFromTheSameSpot) {

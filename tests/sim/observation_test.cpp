@@ -4,6 +4,7 @@
 // count.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 #include <set>
 
@@ -74,8 +75,49 @@ TEST(ObservationContract, VecEnvRowsCarryTheNamedFields) {
     EXPECT_EQ(at(env, ObsGroup::kPose, i, obs::kPosePhi), static_cast<float>(p.phi));
     EXPECT_EQ(at(env, ObsGroup::kPrev, i, obs::kPrevAction), static_cast<float>(w.last_action()));
     EXPECT_EQ(at(env, ObsGroup::kPrev, i, obs::kPrevHeading), heading[i]);
+    EXPECT_NEAR(at(env, ObsGroup::kBearings, i, obs::kAoaSin), std::sin(at(env, ObsGroup::kWireless, i, obs::kAoa)),
+                1e-6);
+    EXPECT_NEAR(at(env, ObsGroup::kBearings, i, obs::kPrevHeadingCos), std::cos(heading[i]), 1e-6);
   }
   EXPECT_EQ(at(env, ObsGroup::kPrev, 1, obs::kPrevHeading), static_cast<float>(kPi));  // bin 12 of 24 is +pi
+}
+
+// The bearings group is the unit vector of each angle the other groups hold (a masked path: 0, 0),
+// written by write_observation for the vector environment and the learned navigator alike.
+TEST(ObservationContract, BearingsAreTheUnitVectorsOfTheAngles) {
+  WirelessObservation w;
+  const float aoa[kMaxPaths] = {0.5f, -2.9f, 3.1f, 0.0f, 1.0f};
+  const float aod[kMaxPaths] = {-1.2f, 2.0f, -3.0f, 0.7f, 0.1f};
+  for (int i = 0; i < kMaxPaths; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    w.features[obs::kAoa + k] = aoa[i];
+    w.features[obs::kAod + k] = aod[i];
+    w.features[obs::kSnr + k] = 10.0f;
+    w.mask[k] = i < 3 ? 1.0f : 0.0f;  // paths 4 and 5 not detected
+  }
+  std::array<std::vector<float>, kObsGroupCount> rows;
+  ObservationRow out;
+  for (std::size_t g = 0; g < rows.size(); ++g) {
+    rows[g].assign(static_cast<std::size_t>(kObsGroups[g].size), -7.0f);
+    out[g] = rows[g].data();
+  }
+  write_observation(w, Pose2{1.0, 2.0, -2.5}, 1, 0.75, out);
+  const std::vector<float>& b = rows[static_cast<std::size_t>(ObsGroup::kBearings)];
+  for (int i = 0; i < kMaxPaths; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double on = i < 3 ? 1.0 : 0.0;
+    EXPECT_NEAR(b[obs::kAoaCos + k], on * std::cos(aoa[i]), 1e-6) << i;
+    EXPECT_NEAR(b[obs::kAoaSin + k], on * std::sin(aoa[i]), 1e-6) << i;
+    EXPECT_NEAR(b[obs::kAodCos + k], on * std::cos(aod[i]), 1e-6) << i;
+    EXPECT_NEAR(b[obs::kAodSin + k], on * std::sin(aod[i]), 1e-6) << i;
+  }
+  EXPECT_NEAR(b[obs::kPhiCos], std::cos(-2.5), 1e-6);
+  EXPECT_NEAR(b[obs::kPhiCos + 1], std::sin(-2.5), 1e-6);
+  EXPECT_NEAR(b[obs::kPrevHeadingCos], std::cos(0.75), 1e-6);
+  EXPECT_NEAR(b[obs::kPrevHeadingCos + 1], std::sin(0.75), 1e-6);
+  // A heading bin's score against the AoA is linear in the bearings: cos(theta - aoa).
+  const float theta = heading_of_bin(2, 24);
+  EXPECT_NEAR(std::cos(theta) * b[obs::kAoaCos] + std::sin(theta) * b[obs::kAoaSin], std::cos(theta - aoa[0]), 1e-6);
 }
 
 TEST(ObservationContract, FinalObservationSurvivesTheAutoReset) {

@@ -72,6 +72,9 @@ class LocalPlanner {
   /// cell itself included), or unexplored while unknown_traversable is off. c on the bound map.
   bool blocked_cell(const MapView& map, GridIndex c) const { return blocked(map, c.ix, c.iy); }
 
+  /// Length (m, along the cells) of the A* path from `from` to `to` on the map, +inf where there
+  /// is none. Runs a fresh search; the next next_action() re-plans unless its subgoal is `to`.
+  double path_length(const MapView& map, const Vec2& from, const Vec2& to);
   /// Cells of the last A* path, start first (a reused path keeps its original start).
   const std::vector<GridIndex>& path() const { return path_; }
   /// A* searches run since construction (for profiling and tests).

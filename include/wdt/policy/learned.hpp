@@ -26,9 +26,11 @@ struct PolicyInputs {
   std::array<float, obs_group(ObsGroup::kPose).size> pose{};
   std::array<float, obs_group(ObsGroup::kPrev).size> prev{};
   std::array<float, obs_group(ObsGroup::kLocalMap).size> local_map{};
+  std::array<float, obs_group(ObsGroup::kBearings).size> bearings{};
   /// Group pointers in ObsGroup order.
   ObservationRow rows() {
-    return {wireless.data(), mask.data(), total_snr.data(), pose.data(), prev.data(), local_map.data()};
+    return {wireless.data(), mask.data(), total_snr.data(), pose.data(), prev.data(), local_map.data(),
+            bearings.data()};
   }
 };
 /// Reads the robot's senses and last commands, as VecEnv does for its observation rows.

@@ -60,6 +60,11 @@ struct SimConfig {
   int horizon = 1000;              ///< primitive actions per episode
   double subgoal_distance = 1.0;   ///< m, decision step: subgoal distance along the heading
   int decision_max_primitives = 12;///< decision step: primitive actions at most
+  /// Decision step, a heading whose line meets an obstacle before subgoal_distance: the subgoal
+  /// stays at the farthest free point along the heading beyond the obstacle when the local
+  /// planner's path there is at most this many times subgoal_distance (the walk goes round the
+  /// obstacle); otherwise, or with 0, it is shortened to the obstacle (docs/simulator.md).
+  double subgoal_detour_ratio = 0.0;
   /// Throws Error naming the field if a value is out of range (negative sigma, no beams, ...).
   void validate() const;
 };

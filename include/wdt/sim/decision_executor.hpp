@@ -23,6 +23,8 @@ struct SubgoalChoice {
   double distance = 0.0;    ///< m, <= SimConfig::subgoal_distance
   bool shortened = false;   ///< an occupied cell on the line moved the subgoal closer
   bool blocked = false;     ///< less than steps.forward of free line along the heading
+  bool around = false;      ///< the subgoal lies beyond an obstacle on the line (subgoal_detour_ratio):
+                            ///< the planner's walk goes round it
 };
 
 /// What the robot reports after one primitive action.
@@ -55,7 +57,10 @@ class DecisionExecutor {
   /// subgoal_distance) along it whose straight line from the robot stays on cells free for the
   /// planner. The robot's own cell and the inflated cells around it are crossed (it may stand in
   /// an obstacle's inflation after a bump) until the line first reaches a free cell; an obstacle
-  /// cell, an inflated cell after that, or the map's edge ends the line.
+  /// cell, an inflated cell after that, or the map's edge ends the line. With
+  /// SimConfig::subgoal_detour_ratio r > 0, a line ended by an obstacle keeps its subgoal at the
+  /// farthest free point beyond it (at most subgoal_distance) when the planner's path there is at
+  /// most r * subgoal_distance: the heading is walked round the obstacle instead of stopping at it.
   SubgoalChoice choose_subgoal(const Pose2& estimate, const MapView& map, double relative_heading);
 
   /// One decision step from `estimate`. map: the robot's map, updated in place by `primitive`
@@ -78,6 +83,7 @@ class DecisionExecutor {
 
   ActionSteps steps_;
   double subgoal_distance_;
+  double detour_ratio_;
   int max_primitives_;
   LocalPlanner planner_;
   /// Forwards that bumped, by estimated pose: a forward from the same spot within 30 deg of one is

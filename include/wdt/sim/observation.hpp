@@ -29,10 +29,17 @@ inline constexpr int kLocalMapCells = 32;
 inline constexpr double kLocalMapCell = 0.25;
 inline constexpr int kLocalMapFeatures = kLocalMapChannels * kLocalMapCells * kLocalMapCells;
 
+/// Features of group bearings: the unit vector (cos, sin) of every angle of the vector groups.
+/// An angle read as a number is a poor input for choosing among headings: "turn toward the
+/// AoA" is a periodic bump in it, which a tanh layer has to carve, while in (cos, sin) the
+/// score of heading bin k, cos(theta_k - AoA) = cos theta_k cos AoA + sin theta_k sin AoA, is
+/// linear. Derived from the other groups only (nothing new is sensed).
+inline constexpr int kBearingFeatures = 4 * kMaxPaths + 4;
+
 /// Observation groups, in the order of the policy's inputs (one VecEnv array and one .wdtm input
 /// group each).
-enum class ObsGroup : int { kWireless = 0, kMask, kTotalSnr, kPose, kPrev, kLocalMap };
-inline constexpr int kObsGroupCount = 6;
+enum class ObsGroup : int { kWireless = 0, kMask, kTotalSnr, kPose, kPrev, kLocalMap, kBearings };
+inline constexpr int kObsGroupCount = 7;
 
 struct ObsGroupSpec {
   std::string_view name;  ///< VecEnv array, Python dict key and .wdtm input name
@@ -47,8 +54,10 @@ inline constexpr std::array<ObsGroupSpec, kObsGroupCount> kObsGroups{{
     {"pose", 3},
     {"prev", 2},
     {"local_map", kLocalMapFeatures, kLocalMapChannels, kLocalMapCells},
+    {"bearings", kBearingFeatures},
 }};
-/// The groups every learned policy reads; local_map is optional (models trained without a map).
+/// The groups every learned policy reads; local_map and bearings are optional (models trained
+/// without a map or without the unit vectors).
 inline constexpr int kRequiredObsGroups = 5;
 constexpr const ObsGroupSpec& obs_group(ObsGroup g) { return kObsGroups[static_cast<std::size_t>(g)]; }
 
@@ -65,6 +74,12 @@ inline constexpr int kPrevHeading = 1;          ///< prev: last decision heading
 inline constexpr int kNoAction = -1;            ///< prev[kPrevAction] before the first action
 inline constexpr int kLocalOccupied = 0;        ///< local_map: channel 0, occupied (explored, p > 0.5)
 inline constexpr int kLocalFree = kLocalMapCells * kLocalMapCells;  ///< local_map: channel 1, known free
+inline constexpr int kAoaCos = 0;               ///< bearings: cos AoA of paths 1..5 (0 where the mask is 0)
+inline constexpr int kAoaSin = kMaxPaths;       ///< bearings: sin AoA of paths 1..5 (0 where the mask is 0)
+inline constexpr int kAodCos = 2 * kMaxPaths;   ///< bearings: cos AoD of paths 1..5 (0 where the mask is 0)
+inline constexpr int kAodSin = 3 * kMaxPaths;   ///< bearings: sin AoD of paths 1..5 (0 where the mask is 0)
+inline constexpr int kPhiCos = 4 * kMaxPaths;   ///< bearings: cos, then sin, of pose phi
+inline constexpr int kPrevHeadingCos = 4 * kMaxPaths + 2;  ///< bearings: cos, then sin, of prev's last heading
 }  // namespace obs
 
 /// A named run of features inside a group (what the Python side turns into slices).
@@ -75,7 +90,7 @@ struct ObsField {
   int size;
   std::string_view unit;
 };
-inline constexpr std::array<ObsField, 12> kObsFields{{
+inline constexpr std::array<ObsField, 18> kObsFields{{
     {"aoa", ObsGroup::kWireless, obs::kAoa, kMaxPaths, "rad, relative to the robot's heading, CCW positive"},
     {"aod", ObsGroup::kWireless, obs::kAod, kMaxPaths, "rad, world azimuth leaving the Tx"},
     {"snr", ObsGroup::kWireless, obs::kSnr, kMaxPaths, "dB"},
@@ -90,6 +105,12 @@ inline constexpr std::array<ObsField, 12> kObsFields{{
      "1 where the robot's map holds an obstacle (egocentric crop, [S, S])"},
     {"free", ObsGroup::kLocalMap, obs::kLocalFree, kLocalMapCells * kLocalMapCells,
      "1 where the robot's map holds known free space (egocentric crop, [S, S])"},
+    {"aoa_cos", ObsGroup::kBearings, obs::kAoaCos, kMaxPaths, "cos of aoa, 0 where valid is 0"},
+    {"aoa_sin", ObsGroup::kBearings, obs::kAoaSin, kMaxPaths, "sin of aoa, 0 where valid is 0"},
+    {"aod_cos", ObsGroup::kBearings, obs::kAodCos, kMaxPaths, "cos of aod, 0 where valid is 0"},
+    {"aod_sin", ObsGroup::kBearings, obs::kAodSin, kMaxPaths, "sin of aod, 0 where valid is 0"},
+    {"phi_unit", ObsGroup::kBearings, obs::kPhiCos, 2, "(cos, sin) of phi"},
+    {"last_heading_unit", ObsGroup::kBearings, obs::kPrevHeadingCos, 2, "(cos, sin) of last_heading"},
 }};
 
 /// One env's observation: a pointer to the start of each group's row, indexed by ObsGroup.
@@ -97,7 +118,7 @@ using ObservationRow = std::array<float*, kObsGroupCount>;
 
 /// Writes one env's vector groups (all but local_map, which write_local_map fills) from what the
 /// robot senses and commanded: its wireless measurement, its pose estimate relative to the start
-/// and its last action and decision heading.
+/// and its last action and decision heading, and their bearings.
 void write_observation(const WirelessObservation& wireless, const Pose2& estimate_from_start, int last_action,
                        double last_heading, const ObservationRow& out);
 

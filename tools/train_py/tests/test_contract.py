@@ -85,6 +85,12 @@ def test_one_scripted_step_reads_back_through_the_named_fields(room, tmp_path):
     np.testing.assert_allclose(np.cos(contract.field(obs, "aoa")[0, :n] - rel), 1.0, atol=1e-8)
     assert np.all(contract.field(obs, "valid")[0, :n] == 1) and np.all(contract.field(obs, "valid")[0, n:] == 0)
     assert contract.field(obs, "total_snr")[0, 0] == pytest.approx(ch["total_snr_db"], abs=1e-4)
+    # bearings: the unit vectors of the angles above (0, 0 for an undetected path).
+    np.testing.assert_allclose(contract.field(obs, "aoa_cos")[0, :n], np.cos(rel), atol=1e-5)
+    np.testing.assert_allclose(contract.field(obs, "aoa_sin")[0, :n], np.sin(rel), atol=1e-5)
+    np.testing.assert_allclose(contract.field(obs, "aod_sin")[0, :n], np.sin(aod), atol=1e-5)
+    assert np.all(contract.field(obs, "aoa_cos")[0, n:] == 0) and np.all(contract.field(obs, "aod_cos")[0, n:] == 0)
+    np.testing.assert_allclose(contract.field(obs, "phi_unit")[0], [1.0, 0.0], atol=1e-6)
     # The reward row by name: one primitive, no collision, the Euclidean progress.
     ing = np.array(e.reward)
     tx, ty = plan.targets[0][1], plan.targets[0][2]

@@ -22,9 +22,9 @@ else:
     REASON = ""
 
 
-def _net(hidden=16, use_map=True, map_features=0):
+def _net(hidden=16, use_map=True, map_features=0, bearings=False):
     torch.manual_seed(11)
-    net = GruActorCritic(mlp=(32,), hidden=hidden, groups=policy_groups(use_map), map_features=map_features)
+    net = GruActorCritic(mlp=(32,), hidden=hidden, groups=policy_groups(use_map, bearings), map_features=map_features)
     with torch.no_grad():  # weights large enough that every unit leaves its linear range
         for p in net.parameters():
             p.uniform_(-0.5, 0.5)
@@ -42,7 +42,8 @@ def _recorded_sequence(steps=12, batch=3, seed=4):
                     "total_snr": rng.uniform(-100, 55, (batch, 1)).astype(np.float32),
                     "pose": np.concatenate([rng.uniform(-12, 12, (batch, 2)), rng.uniform(-np.pi, np.pi, (batch, 1))], 1).astype(np.float32),
                     "prev": np.stack([rng.integers(-1, 3, batch), rng.uniform(-np.pi, np.pi, batch)], 1).astype(np.float32),
-                    "local_map": _maps(rng, batch)})
+                    "local_map": _maps(rng, batch),
+                    "bearings": rng.uniform(-1, 1, (batch, 24)).astype(np.float32)})
     return seq
 
 
@@ -64,7 +65,9 @@ def test_manifest_follows_the_contract(tmp_path):
     net = _net()
     path = export_policy(net, tmp_path / "p.wdtm", "pirl", {"lr": 3e-4})
     f = wdtm.read(path)
-    assert [(g["name"], g["shape"]) for g in f.manifest["inputs"]] == [(k, list(OBS_SHAPES[k])) for k in OBS_GROUPS]
+    # The default policy reads every group but the optional bearings, in the contract's order.
+    assert [(g["name"], g["shape"]) for g in f.manifest["inputs"]] == [(k, list(OBS_SHAPES[k])) for k in OBS_GROUPS
+                                                                         if k != "bearings"]
     assert [o["op"] for o in f.manifest["ops"]][:5] == ["Conv2d", "ReLU", "Conv2d", "ReLU", "Flatten"]
     assert "offset" not in f.manifest["inputs"][-1]  # local_map: 0 / 1, fed as is
     assert f.manifest["outputs"] == ["logits", "value"]
@@ -81,12 +84,15 @@ def test_manifest_follows_the_contract(tmp_path):
 
 
 @pytest.mark.skipif(native is None, reason=REASON)
-@pytest.mark.parametrize("use_map,map_features", [(True, 0), (False, 0), (True, 8)],
-                         ids=["map", "no_map", "map_projected"])
-def test_cpp_runtime_matches_pytorch_on_a_recorded_sequence(tmp_path, use_map, map_features):
-    net = _net(use_map=use_map, map_features=map_features)
+@pytest.mark.parametrize("use_map,map_features,bearings", [(True, 0, False), (False, 0, False), (True, 8, False),
+                                                          (True, 0, True)],
+                         ids=["map", "no_map", "map_projected", "map_bearings"])
+def test_cpp_runtime_matches_pytorch_on_a_recorded_sequence(tmp_path, use_map, map_features, bearings):
+    net = _net(use_map=use_map, map_features=map_features, bearings=bearings)
     if map_features:  # the concat takes the projection's 8 features, not the CNN's 256
         assert net.mlp[0].in_features == 26 + 8
+    if bearings:  # the unit vectors join the vector features
+        assert net.mlp[0].in_features == 26 + 24 + 256
     path = export_policy(net, tmp_path / "p.wdtm", "nprl", {})
     model = native.NnModel(str(path))
     seq = _recorded_sequence()

@@ -26,11 +26,11 @@ MAP, TARGET, SEED, HORIZON = "A", 3, 1, 160
 pytestmark = pytest.mark.skipif(not BENCH.exists(), reason=f"{BENCH} not built (cmake --build ... --target wdt_bench)")
 
 
-def _policy(use_map: bool) -> GruActorCritic:
+def _policy(use_map: bool, bearings: bool = False) -> GruActorCritic:
     """A seeded random policy with clear argmax margins (a large actor head), so float32
     rounding differences between PyTorch and Eigen cannot flip a greedy decision."""
     torch.manual_seed(7)
-    net = GruActorCritic(groups=policy_groups(use_map))
+    net = GruActorCritic(groups=policy_groups(use_map, bearings))
     with torch.no_grad():
         net.actor.weight.normal_(0.0, 2.0)
         net.mlp[0].weight.normal_(0.0, 1.0)  # let the observation, not the bias, drive the choice
@@ -74,11 +74,12 @@ def _bench_path(model: pathlib.Path, cache: pathlib.Path, out: pathlib.Path):
     return [ends[c] for c in order], [counts[c] for c in order], float(rows[-1]["distance_to_target_m"])
 
 
-@pytest.mark.parametrize("use_map", [True, False], ids=["map", "no_map"])
-def test_training_path_and_benchmark_navigator_agree_step_by_step(tmp_path, use_map):
-    net = _policy(use_map)
+@pytest.mark.parametrize("use_map,bearings", [(True, False), (False, False), (True, True)],
+                         ids=["map", "no_map", "map_bearings"])
+def test_training_path_and_benchmark_navigator_agree_step_by_step(tmp_path, use_map, bearings):
+    net = _policy(use_map, bearings)
     model = export_policy(net, tmp_path / "parity.wdtm", "pirl", {"test": "parity"})
-    net = _policy(use_map)  # export moved the net to the CPU; rebuild for a clean state
+    net = _policy(use_map, bearings)  # export moved the net to the CPU; rebuild for a clean state
     cache = tmp_path / "cache"
     # wdt_bench first: it traces the field into the cache the Python side then reads.
     bench_poses, bench_prims, _ = _bench_path(model, cache, tmp_path / "out")

@@ -95,7 +95,7 @@ def test_bptt_over_chunk_reproduces_acting_pass_with_resets():
     gen = torch.Generator().manual_seed(2)
     for _ in range(2):  # the chunk starts mid-episode: h0 is not zero
         actor.act(obs_to_torch(_obs(rng, N)), gen)
-    ro = Rollout(T, N, 8)
+    ro = Rollout(T, N, 8, groups=net.groups)
     ro.h0 = actor.h.numpy().copy()
     acted_logp, acted_v = [], []
     for t in range(T):
@@ -131,7 +131,7 @@ def test_ppo_update_raises_the_probability_of_advantaged_actions():
     before = p5()
     for _ in range(15):
         actor = Actor(net, 8, torch.device("cpu"))
-        ro = Rollout(cfg.rollout, 8, 8)
+        ro = Rollout(cfg.rollout, 8, 8, groups=net.groups)
         for _ in range(cfg.rollout):
             a, lp, v = actor.act(obs_to_torch(o), gen)
             ro.add(o, actor.start.copy(), a, lp, v, (a == 5).astype(np.float32), np.ones(8))
@@ -141,8 +141,8 @@ def test_ppo_update_raises_the_probability_of_advantaged_actions():
 
 
 def test_obs_groups_order_is_the_contract():
-    assert list(OBS_GROUPS) == ["wireless", "mask", "total_snr", "pose", "prev", "local_map"]
-    assert list(OBS_GROUPS.values()) == [15, 5, 1, 3, 2, 2 * 32 * 32]
+    assert list(OBS_GROUPS) == ["wireless", "mask", "total_snr", "pose", "prev", "local_map", "bearings"]
+    assert list(OBS_GROUPS.values()) == [15, 5, 1, 3, 2, 2 * 32 * 32, 24]
 
 
 def _gru_cell_loop(cell, x, h0, starts):

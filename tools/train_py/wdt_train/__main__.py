@@ -64,6 +64,8 @@ def main(argv=None) -> int:
                    help="start each episode at a free cell >= M m (geodesic) from the target, random heading "
                         "(0, the default: the map's start, as the benchmark's episodes)")
     t.add_argument("--no-map", action="store_true", help="the pre-map contract: no local_map input, no CNN")
+    t.add_argument("--bearings", action="store_true",
+                   help="also feed the bearings group: (cos, sin) of every angle (AoA, AoD, phi, last heading)")
     t.add_argument("--overlap-update", action="store_true",
                    help="run each PPO update on a background thread while the next rollout is collected "
                         "(one update of policy lag; changes the algorithm, off by default)")
@@ -140,7 +142,7 @@ def main(argv=None) -> int:
                           field_cache=a.field_cache, ppo=ppo, max_updates_total=a.max_updates,
                           horizon=a.horizon, regime=a.regime, updates=a.updates, stage_updates=a.stage_updates,
                           max_minutes=a.max_minutes, use_map=not a.no_map, overlap_update=a.overlap_update,
-                          random_starts=a.random_starts, map_features=a.map_features)
+                          random_starts=a.random_starts, map_features=a.map_features, bearings=a.bearings)
         if a.ray:
             if a.resume:
                 raise ValueError("--resume: not with --ray")

@@ -75,8 +75,9 @@ def load_policy(path: str | Path) -> tuple[GruActorCritic, dict]:
         cfg, state = dict(ck.get("config", {})), ck["net"]
     # The weights tell whether the model reads the map (its CNN); pre-map models have none.
     use_map = any(k.startswith("convs.") for k in state)
+    bearings = "offset_bearings" in state
     net = GruActorCritic(mlp=cfg.get("mlp", [64]), hidden=cfg.get("hidden", 64),
-                         activation=cfg.get("activation", "tanh"), groups=policy_groups(use_map),
+                         activation=cfg.get("activation", "tanh"), groups=policy_groups(use_map, bearings),
                          map_features=int(cfg.get("map_features", 0)))
     net.load_state_dict(state)
     net.eval()

@@ -52,15 +52,22 @@ FIELD_SCALES: dict[str, float] = {
     "aoa": 1.0 / math.pi, "aod": 1.0 / math.pi, "snr": 1.0 / SNR_SCALE_DB, "valid": 1.0,
     "total_snr": 1.0 / SNR_SCALE_DB, "x": 1.0 / POSE_SCALE_M, "y": 1.0 / POSE_SCALE_M, "phi": 1.0 / math.pi,
     "last_action": 0.5, "last_heading": 1.0 / math.pi, "occupied": 1.0, "free": 1.0,
+    "aoa_cos": 1.0, "aoa_sin": 1.0, "aod_cos": 1.0, "aod_sin": 1.0, "phi_unit": 1.0, "last_heading_unit": 1.0,
 }
 
 #: The map CNN: (out channels, kernel, stride, padding) per Conv2d + ReLU (32 -> 8 -> 4 cells).
 MAP_CONVS = ((16, 4, 4, 0), (16, 3, 2, 1))
 
 
-def policy_groups(use_map: bool = True) -> dict[str, int]:
-    """The input groups of a policy: the required vector groups, plus local_map when use_map."""
-    return {g: n for g, n in OBS_GROUPS.items() if g in REQUIRED_GROUPS or (use_map and g == LOCAL_MAP)}
+#: The optional group of unit vectors (cos, sin) of every angle (include/wdt/sim/observation.hpp).
+BEARINGS = "bearings"
+
+
+def policy_groups(use_map: bool = True, bearings: bool = False) -> dict[str, int]:
+    """The input groups of a policy: the required vector groups, plus local_map when use_map and
+    the bearings (the angles' unit vectors) when bearings."""
+    return {g: n for g, n in OBS_GROUPS.items()
+            if g in REQUIRED_GROUPS or (use_map and g == LOCAL_MAP) or (bearings and g == BEARINGS)}
 
 
 def normalisation_for(groups) -> dict[str, tuple[np.ndarray, np.ndarray]]:

@@ -56,7 +56,7 @@ class RolloutWorker:
         self.device = torch.device("cpu")
         self.weights = _weights_for(cfg)
         self.net = GruActorCritic(mlp=cfg.mlp, hidden=cfg.hidden, activation=cfg.activation,
-                                  groups=policy_groups(cfg.use_map), map_features=cfg.map_features)
+                                  groups=policy_groups(cfg.use_map, cfg.bearings), map_features=cfg.map_features)
         self.env = self.actor = self.gen = self.obs = None
 
     def start_task(self, task, pos: int) -> str:
@@ -139,7 +139,7 @@ def train_ray(cfg: TrainConfig, address: str, workers: int, log=None) -> dict:
     tasks = parse_tasks(cfg.tasks, Path(cfg.maps_dir))
     p = paths_for(cfg.out)
     net = GruActorCritic(mlp=cfg.mlp, hidden=cfg.hidden, activation=cfg.activation,
-                         groups=policy_groups(cfg.use_map), map_features=cfg.map_features).to(device)
+                         groups=policy_groups(cfg.use_map, cfg.bearings), map_features=cfg.map_features).to(device)
     opt = make_optimizer(net, ppo_cfg)
     counters = {"episodes": 0, "decisions": 0, "updates": 0, "seconds": 0.0}
     meta_cfg = {**asdict(cfg), "reward_weights": weights.to_json(), "ray_workers": workers}

@@ -92,6 +92,7 @@ class TrainConfig:
     max_minutes: float = 0.0      # wall-time cap of this run (0 = none); the run stays resumable
     overlap_update: bool = False  # PPO update on a background thread during the next rollout (1 update of lag)
     map_features: int = 0         # > 0: the map CNN's 256 features projected to this many (Linear + activation)
+    bearings: bool = False        # the bearings group: (cos, sin) of every angle beside the angles
     random_starts: float = 0.0    # > 0: episodes start at free cells >= this geodesic distance (m) from the
                                   # target, random turn-step heading (VecEnv.set_random_starts); 0: the map's start
 
@@ -225,7 +226,7 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
     log = log or stderr_log
 
     net = GruActorCritic(mlp=cfg.mlp, hidden=cfg.hidden, activation=cfg.activation,
-                         groups=policy_groups(cfg.use_map), map_features=cfg.map_features).to(device)
+                         groups=policy_groups(cfg.use_map, cfg.bearings), map_features=cfg.map_features).to(device)
     opt = make_optimizer(net, ppo_cfg)
     start_pos, counters = 0, {"episodes": 0, "decisions": 0, "updates": 0, "seconds": 0.0}
     if resume:
@@ -234,7 +235,7 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
         ck = torch.load(p["ckpt"], map_location=device, weights_only=False)
         old = ck["config"]
         for k in ("policy", "tasks", "seed", "envs", "hidden", "mlp", "horizon", "max_episodes_per_task", "use_map",
-                  "regime", "updates", "stage_updates", "random_starts", "map_features"):
+                  "regime", "updates", "stage_updates", "random_starts", "map_features", "bearings"):
             if old.get(k, TrainConfig.__dataclass_fields__[k].default) != asdict(cfg).get(k):
                 raise ValueError(f"{p['ckpt']}: config.{k}: checkpoint has {old.get(k)!r}, run asks {asdict(cfg).get(k)!r}")
         net.load_state_dict(ck["net"])
