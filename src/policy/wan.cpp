@@ -40,6 +40,7 @@ LocalPlannerOptions walker_options(const WanOptions& o, double unknown_cost) {
 LocalPlannerOptions lax_walker_options(const WanOptions& o, double unknown_cost) {
   LocalPlannerOptions p = walker_options(o, unknown_cost);
   if (o.lax_obstacle_threshold > 0.0) p.obstacle_threshold = o.lax_obstacle_threshold;
+  if (o.lax_inflation_radius >= 0.0) p.inflation_radius = o.lax_inflation_radius;
   return p;
 }
 
@@ -343,8 +344,9 @@ std::optional<Action> WanNavigator::approach(RobotView& view) {
   detour_steps_ = 0;
   ++replans_;
   if (auto a = detour_.next(view)) return a;
-  // No way on the map: a door seen once at a glancing angle may read as a wall. Cells seen
-  // occupied only a hit or two pass (the guard in act() still never drives into an occupied one).
+  // No way on the map: a door seen once at a glancing angle may read as a wall, a narrow one as
+  // two cells the inflation closes. Cells seen occupied only a hit or two pass, and only occupied
+  // cells block (the guard in act() still never drives into an occupied one).
   if (options_.lax_obstacle_threshold <= 0.0) return std::nullopt;
   lax_detour_.set_goal(detour_goal(p, map.spec));
   if (auto a = lax_detour_.next(view)) {

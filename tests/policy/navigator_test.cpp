@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -962,8 +963,10 @@ TEST(Wan, LaxDetourOnlyWhereTheUsualPlannerFindsNoWay) {
   lax.lookahead = WanOptions{}.walker_lookahead;
   lax.miss_tolerance = WanOptions{}.walker_miss;
   lax.obstacle_threshold = WanOptions{}.lax_obstacle_threshold;
+  lax.inflation_radius = WanOptions{}.lax_inflation_radius;
   LocalPlannerOptions fresh = lax;
   fresh.obstacle_threshold = LocalPlannerOptions{}.obstacle_threshold;
+  fresh.inflation_radius = LocalPlannerOptions{}.inflation_radius;
   int taken = 0, by_threshold = 0;  // lax detours, and those a fresh usual planner has no way for either
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     World world{SimConfig{}};
@@ -1009,6 +1012,67 @@ TEST(Wan, LaxDetourOnlyWhereTheUsualPlannerFindsNoWay) {
   wan.reset(TaskContext{1}, view);
   while (!world.done()) world.step(wan.act(view).action);
   EXPECT_EQ(wan.lax_detours(), 0);
+}
+
+/// A partition across the room with a 0.55 m door (y 2.0 .. 2.55): the robot (0.3 m) fits, but the
+/// map shows the door two cells wide, and the planner's inflation (the robot's radius) closes both.
+const BoxRoom& narrow_door_room() {
+  static const BoxRoom r(
+      "narrow_door_room",
+      {{{3.0, 0.0, 0.0}, {3.1, 2.0, 2.5}, "partition"}, {{3.0, 2.55, 0.0}, {3.1, 5.0, 2.5}, "partition"}},
+      "start: {x: 1.125, y: 1.125, heading_deg: 0}\ntargets:\n  - {id: 1, x: 5.125, y: 1.125}\n");
+  return r;
+}
+
+// The lax detour's inflation (wan.hpp, lax_inflation_radius): where the map shows a door two cells
+// wide, the usual inflation closes it for every planner and the approach gives up in front of the
+// partition; the lax detour, on occupied cells alone, leads through. Each lax detour taken with the
+// narrow inflation is one a lax planner on the usual inflation has no way for, on some seeds at
+// least; and the robot gets through on more seeds than with the usual inflation.
+TEST(Wan, LaxDetourPassesADoorTheMapShowsTwoCellsWide) {
+  const BoxRoom& room = narrow_door_room();
+  auto c = std::make_shared<const LinkStateClassifier>(
+      load_link_state_classifier(kPolicyData / "always_nlos2.wdtm"));
+  LocalPlannerOptions inflated = navigator_planner_options();
+  inflated.lookahead = WanOptions{}.walker_lookahead;
+  inflated.miss_tolerance = WanOptions{}.walker_miss;
+  inflated.obstacle_threshold = WanOptions{}.lax_obstacle_threshold;
+  const auto run = [&](const WanOptions& options, int* by_inflation, int* taken) {
+    int successes = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      World world{SimConfig{}};
+      world.reset(Task{room.plan, room.field, 0, seed});
+      WanNavigator wan(c, options);
+      RobotView view(world);
+      wan.reset(TaskContext{seed}, view);
+      while (!world.done()) {
+        const int before = wan.lax_detours();
+        const Action a = wan.act(view).action;
+        if (taken != nullptr && wan.lax_detours() > before) {
+          ++*taken;
+          const Pose2 p = view.estimated_pose();
+          const Vec2 to = wan.target_estimate() - p.position();
+          const Vec2 goal =
+              to.norm() <= 5.0 ? wan.target_estimate() : Vec2(p.position() + (5.0 / to.norm()) * to);
+          *by_inflation += LocalPlanner(inflated).next_action(p, robot_map_view(view), goal,
+                                                              view.config().steps).status ==
+                           PlannerStatus::kBlocked;
+        }
+        world.step(a);
+      }
+      successes += world.success();
+    }
+    return successes;
+  };
+  int by_inflation = 0, taken = 0;
+  const int narrow = run(WanOptions{}, &by_inflation, &taken);
+  WanOptions usual;
+  usual.lax_inflation_radius = -1.0;
+  const int wide = run(usual, nullptr, nullptr);
+  std::printf("narrow_door_room: %d of 8 through with the lax inflation, %d with the usual; %d of %d lax "
+              "detours blocked on the usual inflation\n", narrow, wide, by_inflation, taken);
+  EXPECT_GT(by_inflation, 0) << "of " << taken << " lax detours: the inflation opened no way";
+  EXPECT_GT(narrow, wide);
 }
 
 }  // namespace

@@ -109,6 +109,11 @@ struct WanOptions {
   /// jamb) closed the robot's room on the planner's map, and the approach gave up every 20
   /// actions in one corner (N:7 seed 0: 40 hand-overs to the exploration and back). 0: off.
   double lax_obstacle_threshold = 0.9;
+  /// m: the lax detour's inflation (the usual one is the robot's radius, 0.15). Walls the depth fan
+  /// smeared by a cell left a door two cells wide on the map, and the usual inflation closes both
+  /// (the approach gave up at J:5 seed 0's door and N:5 seed 11's for the whole episode, 42 and 52
+  /// hand-overs): below half a cell only the occupied cells themselves block. Negative: the usual.
+  double lax_inflation_radius = 0.1;
   /// Correct the odometry by matching each depth fan against the fans before it (the scan
   /// matcher V-SLAM uses): turning in place piles up 1.5 deg of heading noise per action, and a
   /// smeared map closes the way round a wall.
