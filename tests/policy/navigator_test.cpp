@@ -1028,7 +1028,8 @@ const BoxRoom& narrow_door_room() {
 // wide, the usual inflation closes it for every planner and the approach gives up in front of the
 // partition; the lax detour, on occupied cells alone, leads through. Each lax detour taken with the
 // narrow inflation is one a lax planner on the usual inflation has no way for, on some seeds at
-// least; and the robot gets through on more seeds than with the usual inflation.
+// least; and the robot gets through on more seeds than with the usual inflation (5 of 8 against 2;
+// checked: with the usual inflation for both, 2 against 2 and no such detour, the test fails).
 TEST(Wan, LaxDetourPassesADoorTheMapShowsTwoCellsWide) {
   const BoxRoom& room = narrow_door_room();
   auto c = std::make_shared<const LinkStateClassifier>(
