@@ -88,7 +88,7 @@ bool LocalPlanner::reuse_path(const MapView& map, GridIndex start, GridIndex goa
   return true;
 }
 
-bool LocalPlanner::plan(const MapView& map, GridIndex start, GridIndex goal) {
+bool LocalPlanner::plan(const MapView& map, GridIndex start, GridIndex goal, float max_cost) {
   ++plans_;
   since_plan_ = 0;
   path_at_ = 0;
@@ -143,6 +143,7 @@ bool LocalPlanner::plan(const MapView& map, GridIndex start, GridIndex goal) {
     open.pop_back();
     const GridIndex c = spec_.unlinear(cur);
     if (f > g_[cur] + h(c.ix, c.iy) + 1e-4f) continue;  // stale
+    if (f > max_cost) break;  // the heuristic is admissible: no path within the budget is left
     if (cur == gi) {
       path_.clear();
       for (std::int32_t k = static_cast<std::int32_t>(gi); k >= 0; k = parent_[static_cast<std::size_t>(k)])
@@ -252,15 +253,19 @@ PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map,
   return out;
 }
 
-double LocalPlanner::path_length(const MapView& map, const Vec2& from, const Vec2& to) {
+double LocalPlanner::path_length(const MapView& map, const Vec2& from, const Vec2& to, double max_length) {
   bind(map);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   const GridIndex start = spec_.cell_of(from), goal = spec_.cell_of(to);
-  if (!spec_.contains(start) || !spec_.contains(goal) || hard_obstacle(map, goal.ix, goal.iy) || !plan(map, start, goal))
-    return std::numeric_limits<double>::infinity();
+  if (!spec_.contains(start) || !spec_.contains(goal) || hard_obstacle(map, goal.ix, goal.iy)) return kInf;
+  // A path of length L costs at most unknown_cost * L / cell (unknown cells cost more per cell).
+  const double budget = max_length * std::max(1.0, options_.unknown_cost) / spec_.cell;
+  if (!plan(map, start, goal, budget < 1e30 ? static_cast<float>(budget) : std::numeric_limits<float>::infinity()))
+    return kInf;
   double length = 0.0;
   for (std::size_t i = 1; i < path_.size(); ++i)
     length += spec_.cell * std::hypot(path_[i].ix - path_[i - 1].ix, path_[i].iy - path_[i - 1].iy);
-  return length;
+  return length <= max_length ? length : kInf;
 }
 
 void LocalPlanner::report_collision(const Pose2& pose) {

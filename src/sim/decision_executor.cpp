@@ -66,7 +66,8 @@ SubgoalChoice DecisionExecutor::choose_subgoal(const Pose2& estimate, const MapV
       const GridIndex c = spec.cell_of(p);
       if (!spec.contains(c) || planner_.blocked_cell(map, c)) continue;
       // Round the obstacle only where that is a short walk (not through the next door).
-      if (planner_.path_length(map, pos, p) <= detour_ratio_ * subgoal_distance_) {
+      const double bound = detour_ratio_ * subgoal_distance_;
+      if (planner_.path_length(map, pos, p, bound) <= bound) {
         out.subgoal = p;
         out.distance = t;
         out.blocked = out.shortened = false;

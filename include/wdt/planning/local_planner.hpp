@@ -2,6 +2,7 @@
 /// The shared local planner: A* on the robot's own map from the estimated pose to a subgoal, turned
 /// into one primitive action per call (docs/planning.md "Local planner").
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "wdt/planning/actions.hpp"
@@ -73,8 +74,10 @@ class LocalPlanner {
   bool blocked_cell(const MapView& map, GridIndex c) const { return blocked(map, c.ix, c.iy); }
 
   /// Length (m, along the cells) of the A* path from `from` to `to` on the map, +inf where there
-  /// is none. Runs a fresh search; the next next_action() re-plans unless its subgoal is `to`.
-  double path_length(const MapView& map, const Vec2& from, const Vec2& to);
+  /// is none or where it is longer than max_length (the search stops once no path that short
+  /// can remain). Runs a fresh search; the next next_action() re-plans unless its subgoal is `to`.
+  double path_length(const MapView& map, const Vec2& from, const Vec2& to,
+                     double max_length = std::numeric_limits<double>::infinity());
   /// Cells of the last A* path, start first (a reused path keeps its original start).
   const std::vector<GridIndex>& path() const { return path_; }
   /// A* searches run since construction (for profiling and tests).
@@ -86,7 +89,10 @@ class LocalPlanner {
  private:
   bool blocked(const MapView& map, int ix, int iy) const;
   bool hard_obstacle(const MapView& map, int ix, int iy) const;
-  bool plan(const MapView& map, GridIndex start, GridIndex goal);
+  /// A* from start to goal into path_; false where there is none of cost (in cells, unknown cells
+  /// at unknown_cost) at most max_cost.
+  bool plan(const MapView& map, GridIndex start, GridIndex goal,
+            float max_cost = std::numeric_limits<float>::infinity());
   bool line_free(const MapView& map, const Vec2& a, const Vec2& b, GridIndex start) const;
   bool snap_goal(const MapView& map, const Vec2& pos, Vec2& goal) const;
   bool reuse_path(const MapView& map, GridIndex start, GridIndex goal);
