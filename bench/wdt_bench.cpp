@@ -74,6 +74,7 @@ struct BenchOptions {
   double act_fwd = cfg.sim.actuation.forward, act_lat = cfg.sim.actuation.lateral,
          act_head_deg = wdt::rad2deg(cfg.sim.actuation.heading);
   double snr_noise = cfg.sim.wireless.snr_db;
+  double detour_ratio = cfg.sim.subgoal_detour_ratio;
   bool no_noise = false, no_pictures = false, quiet = false;
   std::string lcm_url, explain;
   bool no_lcm = false;
@@ -135,6 +136,9 @@ void add_options(CLI::App& app, BenchOptions& o) {
   o.bounded.add(app, "--actuation-lateral", o.act_lat, 0.0, 1.0, "actuation noise, lateral std (m)");
   o.bounded.add(app, "--actuation-heading", o.act_head_deg, 0.0, 180.0, "actuation noise, heading std (deg)");
   o.bounded.add(app, "--wireless-snr-noise", o.snr_noise, 0.0, 100.0, "wireless SNR noise std (dB)");
+  o.bounded.add(app, "--subgoal-detour-ratio", o.detour_ratio, 0.0, 100.0,
+                "decision step: walk round an obstacle on the heading's line when the way is at most this many "
+                "subgoal distances (0: off; the learned models' executor, docs/simulator.md)");
   app.add_flag("--no-noise", o.no_noise, "all actuation, odometry and measurement noise off");
   app.add_option("--explain", o.explain,
                  "run one episode METHOD:MAP:TARGET:SEED (e.g. wan:P:7:0) and write it step by step to "
@@ -166,6 +170,7 @@ void configure(BenchOptions& o) {
   cfg.sim.actuation.lateral = o.act_lat;
   cfg.sim.actuation.heading = wdt::deg2rad(o.act_head_deg);
   cfg.sim.wireless.snr_db = o.snr_noise;
+  cfg.sim.subgoal_detour_ratio = o.detour_ratio;
   if (o.no_noise) {
     cfg.sim.actuation = {0, 0, 0};
     cfg.sim.odometry = {0, 0, 0};

@@ -35,7 +35,8 @@ def _env(ref, cache: str, horizon: int, detour_ratio: float | None = None):
     return envs.TaskEnv([ref], 1, seed=0, field_cache=cache, config=cfg)
 
 
-def policy_headings(net, refs, cache: str, decisions: int = 60, seed: int = 0, horizon: int = 1000):
+def policy_headings(net, refs, cache: str, decisions: int = 60, seed: int = 0, horizon: int = 1000,
+                    detour_ratio: float | None = None):
     """Greedy decisions of `net` from each task's start: (all headings, headings where |AoA| < 7.5
     deg), in whole degrees, as Counters."""
     import torch
@@ -47,7 +48,7 @@ def policy_headings(net, refs, cache: str, decisions: int = 60, seed: int = 0, h
 
     every, straight = collections.Counter(), collections.Counter()
     for ref in refs:
-        env = _env(ref, cache, horizon)
+        env = _env(ref, cache, horizon, detour_ratio)
         env.reset_env(0, 0, wdt.world_seed(ref.map_name, ref.target_id, seed))
         actor = Actor(net, 1, torch.device("cpu"))
         obs = env.obs(net.groups)
@@ -102,9 +103,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--decisions", type=int, default=60)
     f = sub.add_parser("follow-aoa", help="the decision step with heading = AoA of path 1")
     f.add_argument("--decisions", type=int, default=5)
-    f.add_argument("--detour-ratio", type=float, default=None,
-                   help="SimConfig.subgoal_detour_ratio (default: the simulator's)")
     for q in (p, f):
+        q.add_argument("--detour-ratio", type=float, default=None,
+                       help="SimConfig.subgoal_detour_ratio (default: the simulator's)")
         q.add_argument("--tasks", required=True, help="task spec, e.g. P1,P2,Q1 or P..U (every target)")
         q.add_argument("--maps-dir", default="maps")
         q.add_argument("--field-cache", default=".cache/wdt/fields")
@@ -115,7 +116,7 @@ def main(argv: list[str] | None = None) -> int:
         from wdt_train.interpret import load_policy
 
         net, _ = load_policy(a.model)
-        every, straight = policy_headings(net, refs, a.field_cache, a.decisions, a.seed)
+        every, straight = policy_headings(net, refs, a.field_cache, a.decisions, a.seed, detour_ratio=a.detour_ratio)
         print(f"{len(refs)} tasks, {sum(every.values())} decisions")
         print("chosen headings:", _fmt(every))
         print(f"where |AoA| < {STRAIGHT_DEG} deg ({sum(straight.values())}):", _fmt(straight))
