@@ -91,12 +91,20 @@ def test_one_scripted_step_reads_back_through_the_named_fields(room, tmp_path):
     np.testing.assert_allclose(contract.field(obs, "aod_sin")[0, :n], np.sin(aod), atol=1e-5)
     assert np.all(contract.field(obs, "aoa_cos")[0, n:] == 0) and np.all(contract.field(obs, "aod_cos")[0, n:] == 0)
     np.testing.assert_allclose(contract.field(obs, "phi_unit")[0], [1.0, 0.0], atol=1e-6)
+    # The trainer's restatement (for observations made up in Python) equals what the C++ wrote.
+    np.testing.assert_allclose(contract.with_bearings(obs)["bearings"], obs["bearings"], atol=1e-6)
     # The reward row by name: one primitive, no collision, the Euclidean progress.
     ing = np.array(e.reward)
     tx, ty = plan.targets[0][1], plan.targets[0][2]
     d0, d1 = math.hypot(sx - tx, sy - ty), math.hypot(x - tx, y - ty)
     assert ing[0, wdt.ING["primitives"]] == 1 and ing[0, wdt.ING["collision"]] == 0
     assert ing[0, wdt.ING["dist_euclid"]] == pytest.approx(d0 - d1, abs=1e-5)
+    e.step(np.array([1], np.int32))  # a left turn: phi and last action change
+    obs = env.obs()
+    np.testing.assert_allclose(contract.with_bearings(obs)["bearings"], obs["bearings"], atol=1e-6)
+    import torch
+    t = {g: torch.as_tensor(np.asarray(a)) for g, a in obs.items()}
+    np.testing.assert_allclose(contract.with_bearings(t)["bearings"].numpy(), obs["bearings"], atol=1e-6)
 
 
 def test_heading_of_bin_is_the_cpp_mapping(room):

@@ -36,6 +36,26 @@ def field(obs, name: str):
     return obs[group][..., sl]
 
 
+def with_bearings(obs: dict) -> dict:
+    """`obs` with its bearings group recomputed from the angles of the other groups, as the C++
+    write_observation does (for observations made up in Python, e.g. the probes of interpret.py;
+    torch tensors keep their gradient through it). Numpy arrays or torch tensors, [..., size]."""
+    w = obs["wireless"]
+    if hasattr(w, "new_zeros"):
+        import torch as xp
+        cat = xp.cat
+    else:
+        xp, cat = np, np.concatenate
+    valid = (field(obs, "valid") > 0) * 1.0
+    aoa, aod, phi, last = (field(obs, n) for n in ("aoa", "aod", "phi", "last_heading"))
+    parts = {"aoa_cos": xp.cos(aoa) * valid, "aoa_sin": xp.sin(aoa) * valid, "aod_cos": xp.cos(aod) * valid,
+             "aod_sin": xp.sin(aod) * valid, "phi_unit": cat([xp.cos(phi), xp.sin(phi)], -1),
+             "last_heading_unit": cat([xp.cos(last), xp.sin(last)], -1)}
+    out = cat([parts[n] for n in sorted(parts, key=lambda n: OBS_LAYOUT[n][1].start)], -1)
+    assert out.shape[-1] == OBS_GROUPS["bearings"]
+    return {**obs, "bearings": out}
+
+
 def group_indices(group: str) -> dict[str, slice]:
     """The fields of one group: name -> slice."""
     return {n: sl for n, (g, sl) in OBS_LAYOUT.items() if g == group}

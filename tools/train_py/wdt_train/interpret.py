@@ -30,7 +30,7 @@ from typing import Mapping
 import numpy as np
 import torch
 
-from wdt_train.contract import NO_ACTION, OBS_GROUPS, OBS_LAYOUT, field
+from wdt_train.contract import NO_ACTION, OBS_GROUPS, OBS_LAYOUT, field, with_bearings
 from wdt_train.policy import HEADING_BINS, GruActorCritic, heading_of_bin, policy_groups
 
 STATE_NAMES = ("LOS", "1-NLOS", "2+-NLOS")
@@ -94,7 +94,7 @@ def first_decision_obs(features: np.ndarray, mask: np.ndarray, total: np.ndarray
     obs["mask"][:] = np.asarray(mask, np.float32).reshape(b, OBS_GROUPS["mask"])
     obs["total_snr"][:] = np.asarray(total, np.float32).reshape(b, OBS_GROUPS["total_snr"])
     field(obs, "last_action")[:] = NO_ACTION
-    return {g: torch.as_tensor(a) for g, a in obs.items()}
+    return {g: torch.as_tensor(a) for g, a in with_bearings(obs).items()}
 
 
 def input_gradients(net: torch.nn.Module, obs: Mapping[str, torch.Tensor], actions: torch.Tensor,
@@ -107,6 +107,8 @@ def input_gradients(net: torch.nn.Module, obs: Mapping[str, torch.Tensor], actio
     obs = {k: v.detach().clone() for k, v in obs.items()}
     obs["wireless"].requires_grad_(True)
     obs["total_snr"].requires_grad_(True)
+    if "bearings" in obs:  # the angles reach the policy through their unit vectors too
+        obs = with_bearings(obs)
     b = obs["wireless"].shape[0]
     hidden = getattr(net, "hidden_size", 1)
     logits = net(obs, torch.zeros(b, hidden))[0]
