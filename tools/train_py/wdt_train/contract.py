@@ -46,7 +46,8 @@ def with_bearings(obs: dict) -> dict:
         cat = xp.cat
     else:
         xp, cat = np, np.concatenate
-    valid = (field(obs, "valid") > 0) * 1.0
+    v = field(obs, "valid") > 0
+    valid = v.to(w.dtype) if hasattr(v, "to") else v.astype(w.dtype)  # keep the features' float type
     aoa, aod, phi, last = (field(obs, n) for n in ("aoa", "aod", "phi", "last_heading"))
     parts = {"aoa_cos": xp.cos(aoa) * valid, "aoa_sin": xp.sin(aoa) * valid, "aod_cos": xp.cos(aod) * valid,
              "aod_sin": xp.sin(aod) * valid, "phi_unit": cat([xp.cos(phi), xp.sin(phi)], -1),
