@@ -102,6 +102,7 @@ def test_one_scripted_step_reads_back_through_the_named_fields(room, tmp_path):
     e.step(np.array([1], np.int32))  # a left turn: phi and last action change
     obs = env.obs()
     np.testing.assert_allclose(contract.with_bearings(obs)["bearings"], obs["bearings"], atol=1e-6)
+    assert contract.with_bearings(obs)["bearings"].dtype == np.float32  # the model's float type
     import torch
     t = {g: torch.as_tensor(np.asarray(a)) for g, a in obs.items()}
     np.testing.assert_allclose(contract.with_bearings(t)["bearings"].numpy(), obs["bearings"], atol=1e-6)
