@@ -64,7 +64,7 @@ struct SimConfig {
   /// stays at the farthest free point along the heading beyond the obstacle when the local
   /// planner's path there is at most this many times subgoal_distance (the walk goes round the
   /// obstacle); otherwise, or with 0, it is shortened to the obstacle (docs/simulator.md).
-  double subgoal_detour_ratio = 0.0;
+  double subgoal_detour_ratio = 2.0;
   /// Throws Error naming the field if a value is out of range (negative sigma, no beams, ...).
   void validate() const;
 };
