@@ -938,14 +938,28 @@ TEST(Vslam, LocalizationKeepsTheEstimateNearTheTruth) {
   EXPECT_LT(err_matched, err_dead);
 }
 
-/// A partition across the room with a 0.7 m door (x 3.0 .. 3.1, the door y 2.0 .. 2.7); the target
-/// behind it, straight through the partition from the start.
+/// A partition across the room (x 3.0 .. 3.1) with a door from y 2.0 to door_top; the target behind
+/// it, straight through the partition from the start.
+BoxRoom partition_room(const char* name, double door_top) {
+  return BoxRoom(name,
+                 {{{3.0, 0.0, 0.0}, {3.1, 2.0, 2.5}, "partition"}, {{3.0, door_top, 0.0}, {3.1, 5.0, 2.5}, "partition"}},
+                 "start: {x: 1.125, y: 1.125, heading_deg: 0}\ntargets:\n  - {id: 1, x: 5.125, y: 1.125}\n");
+}
+
+/// The partition with a 0.7 m door.
 const BoxRoom& door_room() {
-  static const BoxRoom r(
-      "door_room",
-      {{{3.0, 0.0, 0.0}, {3.1, 2.0, 2.5}, "partition"}, {{3.0, 2.7, 0.0}, {3.1, 5.0, 2.5}, "partition"}},
-      "start: {x: 1.125, y: 1.125, heading_deg: 0}\ntargets:\n  - {id: 1, x: 5.125, y: 1.125}\n");
+  static const BoxRoom r = partition_room("door_room", 2.7);
   return r;
+}
+
+/// The lax detour's planner settings (WanOptions' walker, lax threshold and inflation).
+LocalPlannerOptions lax_planner_options() {
+  LocalPlannerOptions lax = navigator_planner_options();
+  lax.lookahead = WanOptions{}.walker_lookahead;
+  lax.miss_tolerance = WanOptions{}.walker_miss;
+  lax.obstacle_threshold = WanOptions{}.lax_obstacle_threshold;
+  lax.inflation_radius = WanOptions{}.lax_inflation_radius;
+  return lax;
 }
 
 // The lax detour (wan.hpp, lax_obstacle_threshold): where the approach's planner finds no way on
@@ -959,11 +973,7 @@ TEST(Wan, LaxDetourOnlyWhereTheUsualPlannerFindsNoWay) {
   const BoxRoom& room = door_room();
   auto c = std::make_shared<const LinkStateClassifier>(
       load_link_state_classifier(kPolicyData / "always_nlos2.wdtm"));
-  LocalPlannerOptions lax = navigator_planner_options();
-  lax.lookahead = WanOptions{}.walker_lookahead;
-  lax.miss_tolerance = WanOptions{}.walker_miss;
-  lax.obstacle_threshold = WanOptions{}.lax_obstacle_threshold;
-  lax.inflation_radius = WanOptions{}.lax_inflation_radius;
+  const LocalPlannerOptions lax = lax_planner_options();
   LocalPlannerOptions fresh = lax;
   fresh.obstacle_threshold = LocalPlannerOptions{}.obstacle_threshold;
   fresh.inflation_radius = LocalPlannerOptions{}.inflation_radius;
@@ -1017,10 +1027,7 @@ TEST(Wan, LaxDetourOnlyWhereTheUsualPlannerFindsNoWay) {
 /// A partition across the room with a 0.55 m door (y 2.0 .. 2.55): the robot (0.3 m) fits, but the
 /// map shows the door two cells wide, and the planner's inflation (the robot's radius) closes both.
 const BoxRoom& narrow_door_room() {
-  static const BoxRoom r(
-      "narrow_door_room",
-      {{{3.0, 0.0, 0.0}, {3.1, 2.0, 2.5}, "partition"}, {{3.0, 2.55, 0.0}, {3.1, 5.0, 2.5}, "partition"}},
-      "start: {x: 1.125, y: 1.125, heading_deg: 0}\ntargets:\n  - {id: 1, x: 5.125, y: 1.125}\n");
+  static const BoxRoom r = partition_room("narrow_door_room", 2.55);
   return r;
 }
 
@@ -1034,10 +1041,8 @@ TEST(Wan, LaxDetourPassesADoorTheMapShowsTwoCellsWide) {
   const BoxRoom& room = narrow_door_room();
   auto c = std::make_shared<const LinkStateClassifier>(
       load_link_state_classifier(kPolicyData / "always_nlos2.wdtm"));
-  LocalPlannerOptions inflated = navigator_planner_options();
-  inflated.lookahead = WanOptions{}.walker_lookahead;
-  inflated.miss_tolerance = WanOptions{}.walker_miss;
-  inflated.obstacle_threshold = WanOptions{}.lax_obstacle_threshold;
+  LocalPlannerOptions inflated = lax_planner_options();
+  inflated.inflation_radius = navigator_planner_options().inflation_radius;  // the usual one
   const auto run = [&](const WanOptions& options, int* by_inflation, int* taken) {
     int successes = 0;
     for (std::uint64_t seed = 1; seed <= 8; ++seed) {

@@ -15,19 +15,25 @@
 namespace wdt {
 namespace {
 
-/// A hand-made 20 x 20 map of 0.25 m cells from the origin, all explored and free except the
-/// wall column ix = 10 (x in [2.5, 2.75)), obstacle probability 1.
-struct WallMap {
+/// A hand-made 20 x 20 map of 0.25 m cells from the origin, all explored and free until occupy().
+struct HandMap {
   GridSpec spec;
   std::vector<float> data;
-  WallMap() {
+  HandMap() {
     spec.cell = 0.25;
     spec.width = spec.height = 20;
     data.assign(2 * spec.size(), 0.0f);
     for (std::size_t i = 0; i < spec.size(); ++i) data[spec.size() + i] = 1.0f;  // explored
-    for (int iy = 0; iy < spec.height; ++iy) data[static_cast<std::size_t>(iy * spec.width + 10)] = 1.0f;
   }
+  void occupy(int ix, int iy) { data[static_cast<std::size_t>(iy * spec.width + ix)] = 1.0f; }  // probability 1
   MapView view() const { return MapView::from_buffer(spec, data.data()); }
+};
+
+/// The wall column ix = 10 (x in [2.5, 2.75)) across the whole map.
+struct WallMap : HandMap {
+  WallMap() {
+    for (int iy = 0; iy < spec.height; ++iy) occupy(10, iy);
+  }
 };
 
 SimConfig long_subgoals() {
@@ -105,20 +111,13 @@ TEST(DecisionExecutor, ABlockedHeadingTakesOneTurnTowardItAndNoForwardStep) {
   EXPECT_EQ(taken[0], Action::kRight);
 }
 
-/// The 20 x 20 free map with a box instead of a wall: cells ix 8-9, iy 9-11 (x in [2, 2.5),
+/// A box instead of the wall: cells ix 8-9, iy 9-11 (x in [2, 2.5),
 /// y in [2.25, 3)), obstacle probability 1.
-struct BoxMap {
-  GridSpec spec;
-  std::vector<float> data;
+struct BoxMap : HandMap {
   BoxMap() {
-    spec.cell = 0.25;
-    spec.width = spec.height = 20;
-    data.assign(2 * spec.size(), 0.0f);
-    for (std::size_t i = 0; i < spec.size(); ++i) data[spec.size() + i] = 1.0f;  // explored
     for (int iy = 9; iy <= 11; ++iy)
-      for (int ix = 8; ix <= 9; ++ix) data[static_cast<std::size_t>(iy * spec.width + ix)] = 1.0f;
+      for (int ix = 8; ix <= 9; ++ix) occupy(ix, iy);
   }
-  MapView view() const { return MapView::from_buffer(spec, data.data()); }
 };
 
 TEST(DecisionExecutor, AHeadingPastABoxKeepsItsSubgoalBeyondItWhereTheWayRoundIsShort) {
