@@ -198,6 +198,8 @@ PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map,
     last_subgoal_ = subgoal_in;
   }
   PlannerDecision out;
+  const bool probe_pending = probed_;
+  probed_ = false;  // only the very next call may walk a probe's path
   const Vec2 pos = pose.position();
   Vec2 subgoal = subgoal_in;
   if (options_.goal_snap_radius > 0.0) {
@@ -213,7 +215,9 @@ PlannerDecision LocalPlanner::next_action(const Pose2& pose, const MapView& map,
   if (collisions_ >= options_.max_collisions) return out;
   const GridIndex start = spec_.cell_of(pos), goal = spec_.cell_of(subgoal);
   if (!spec_.contains(start) || !spec_.contains(goal) || hard_obstacle(map, goal.ix, goal.iy)) return out;
-  if (!reuse_path(map, start, goal) && !plan(map, start, goal)) return out;
+  // A path_length() search just before, from this cell to this goal, is the search plan() would run.
+  const bool probed = probe_pending && path_.size() >= 2 && path_.front() == start && path_.back() == goal;
+  if (!probed && !reuse_path(map, start, goal) && !plan(map, start, goal)) return out;
 
   // Path length and the waypoint: the farthest path point within the lookahead that the robot
   // sees along free cells (the subgoal itself for the last cell).
@@ -262,6 +266,7 @@ double LocalPlanner::path_length(const MapView& map, const Vec2& from, const Vec
   const double budget = max_length * std::max(1.0, options_.unknown_cost) / spec_.cell;
   if (!plan(map, start, goal, budget < 1e30 ? static_cast<float>(budget) : std::numeric_limits<float>::infinity()))
     return kInf;
+  probed_ = true;
   double length = 0.0;
   for (std::size_t i = 1; i < path_.size(); ++i)
     length += spec_.cell * std::hypot(path_[i].ix - path_[i - 1].ix, path_[i].iy - path_[i - 1].iy);

@@ -75,7 +75,8 @@ class LocalPlanner {
 
   /// Length (m, along the cells) of the A* path from `from` to `to` on the map, +inf where there
   /// is none or where it is longer than max_length (the search stops once no path that short
-  /// can remain). Runs a fresh search; the next next_action() re-plans unless its subgoal is `to`.
+  /// can remain). Runs a fresh search; the next next_action() walks that path when it is the next
+  /// call and plans from the same cell to the same goal (the search it would run), else re-plans.
   double path_length(const MapView& map, const Vec2& from, const Vec2& to,
                      double max_length = std::numeric_limits<double>::infinity());
   /// Cells of the last A* path, start first (a reused path keeps its original start).
@@ -110,6 +111,7 @@ class LocalPlanner {
   int since_plan_ = 0;             ///< calls since the last A* search
   int last_turn_ = 0;              ///< +1 the last action was kLeft, -1 kRight, 0 forward
   std::int64_t plans_ = 0;
+  bool probed_ = false;            ///< path_ is path_length()'s search, not yet walked
   Vec2 planned_goal_{0.0, 0.0};
   // A* scratch, reused between calls.
   std::vector<float> g_;
