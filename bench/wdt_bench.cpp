@@ -75,7 +75,7 @@ struct BenchOptions {
          act_head_deg = wdt::rad2deg(cfg.sim.actuation.heading);
   double snr_noise = cfg.sim.wireless.snr_db;
   double detour_ratio = cfg.sim.subgoal_detour_ratio;
-  bool no_noise = false, no_pictures = false, quiet = false;
+  bool no_noise = false, no_pictures = false, quiet = false, dead_reckoning = false, no_lax_retry = false;
   std::string lcm_url, explain;
   bool no_lcm = false;
   int lcm_step_every = 10;
@@ -139,6 +139,12 @@ void add_options(CLI::App& app, BenchOptions& o) {
   o.bounded.add(app, "--subgoal-detour-ratio", o.detour_ratio, 0.0, 100.0,
                 "decision step: walk round an obstacle on the heading's line when the way is at most this many "
                 "subgoal distances (0: off; the learned models' executor, docs/simulator.md)");
+  app.add_flag("--no-lax-retry", o.no_lax_retry,
+               "decision step: a heading the planner's inflation blocks stays blocked (SimConfig::subgoal_lax_retry "
+               "off; docs/simulator.md)");
+  app.add_flag("--dead-reckoning", o.dead_reckoning,
+               "the learned navigators' pose estimate from odometry alone, without the simulator's scan "
+               "matching (SimConfig::localize; WAN and V-SLAM localize themselves either way)");
   app.add_flag("--no-noise", o.no_noise, "all actuation, odometry and measurement noise off");
   app.add_option("--explain", o.explain,
                  "run one episode METHOD:MAP:TARGET:SEED (e.g. wan:P:7:0) and write it step by step to "
@@ -171,6 +177,8 @@ void configure(BenchOptions& o) {
   cfg.sim.actuation.heading = wdt::deg2rad(o.act_head_deg);
   cfg.sim.wireless.snr_db = o.snr_noise;
   cfg.sim.subgoal_detour_ratio = o.detour_ratio;
+  cfg.sim.localize = !o.dead_reckoning;
+  cfg.sim.subgoal_lax_retry = !o.no_lax_retry;
   if (o.no_noise) {
     cfg.sim.actuation = {0, 0, 0};
     cfg.sim.odometry = {0, 0, 0};

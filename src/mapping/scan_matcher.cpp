@@ -26,41 +26,56 @@ void ScanMatcher::reset(const GridSpec& area) {
   have_last_ = false;
 }
 
-namespace {
-// Hit points of the fan in the robot frame.
-void hit_points(const DepthScan& scan, std::vector<Vec2>& out) {
-  out.clear();
-  for (std::size_t i = 0; i < scan.size(); ++i)
-    if (scan.hit[i] != 0)
-      out.emplace_back(scan.ranges[i] * std::cos(scan.angles[i]), scan.ranges[i] * std::sin(scan.angles[i]));
+void ScanMatcher::cache_beam_trig(const DepthScan& scan) {
+  // The fan's beams keep their angles from step to step: their cos and sin once, not per call.
+  if (beam_angles_ == scan.angles) return;
+  beam_angles_ = scan.angles;
+  beam_cos_.resize(scan.size());
+  beam_sin_.resize(scan.size());
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    beam_cos_[i] = std::cos(scan.angles[i]);
+    beam_sin_[i] = std::sin(scan.angles[i]);
+  }
 }
 
-// Beam i's hit in the map frame, the fan at `pose` (c, s: cos and sin of its heading).
-Vec2 hit_in_map(const Pose2& pose, double c, double s, const DepthScan& scan, std::size_t i) {
-  const Vec2 q(scan.ranges[i] * std::cos(scan.angles[i]), scan.ranges[i] * std::sin(scan.angles[i]));
-  return Vec2(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y());
+void ScanMatcher::hit_points(const DepthScan& scan) {
+  cache_beam_trig(scan);
+  local_.clear();
+  for (std::size_t i = 0; i < scan.size(); ++i)
+    if (scan.hit[i] != 0) local_.emplace_back(scan.ranges[i] * beam_cos_[i], scan.ranges[i] * beam_sin_[i]);
 }
-}  // namespace
 
 void ScanMatcher::splat(const Vec2& point) {
   const GridIndex g = spec_.cell_of(point);
   const int n = 2 * radius_ + 1;
-  for (int dy = -radius_; dy <= radius_; ++dy)
-    for (int dx = -radius_; dx <= radius_; ++dx) {
-      const GridIndex k{g.ix + dx, g.iy + dy};
-      if (!spec_.contains(k)) continue;
-      float& f = field_[spec_.linear(k)];
-      f = std::max(f, kernel_[static_cast<std::size_t>((dy + radius_) * n + dx + radius_)]);
-    }
+  // The kernel's window clipped to the field once, instead of a bounds check per cell.
+  const int x0 = std::max(-radius_, -g.ix), x1 = std::min(radius_, spec_.width - 1 - g.ix);
+  const int y0 = std::max(-radius_, -g.iy), y1 = std::min(radius_, spec_.height - 1 - g.iy);
+  for (int dy = y0; dy <= y1; ++dy) {
+    float* row = field_.data() + static_cast<std::size_t>(g.iy + dy) * static_cast<std::size_t>(spec_.width) + g.ix;
+    const float* k = kernel_.data() + static_cast<std::size_t>((dy + radius_) * n + radius_);
+    for (int dx = x0; dx <= x1; ++dx) row[dx] = std::max(row[dx], k[dx]);
+  }
 }
 
 void ScanMatcher::add(const Pose2& pose, const DepthScan& scan) {
+  cache_beam_trig(scan);
   const double c = std::cos(pose.phi), s = std::sin(pose.phi);
-  const auto world = [&](std::size_t i) { return hit_in_map(pose, c, s, scan, i); };
+  const auto world = [&](std::size_t i) {
+    const Vec2 q(scan.ranges[i] * beam_cos_[i], scan.ranges[i] * beam_sin_[i]);
+    return Vec2(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y());
+  };
+  GridIndex last{-1, -1};
+  bool have_last = false;
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (scan.hit[i] == 0) continue;
     const Vec2 p = world(i);
-    splat(p);
+    // A max-splat around the cell just splatted changes nothing (neighbouring beams on a near
+    // wall often fall into one 2.5 cm cell).
+    const GridIndex g = spec_.cell_of(p);
+    if (!have_last || g != last) splat(p);
+    last = g;
+    have_last = true;
     // Neighbouring hits on one surface are joined: a wall is a line in the field, not a row of
     // dots a later fan can slide along to fall onto (the drift along an open hall's side walls).
     if (options_.join_gap <= 0.0 || i + 1 >= scan.size() || scan.hit[i + 1] == 0) continue;
@@ -74,7 +89,9 @@ void ScanMatcher::add(const Pose2& pose, const DepthScan& scan) {
 
 double ScanMatcher::score(const Pose2& pose, const DepthScan& scan) const {
   std::vector<Vec2> local;
-  hit_points(scan, local);
+  for (std::size_t i = 0; i < scan.size(); ++i)
+    if (scan.hit[i] != 0)
+      local.emplace_back(scan.ranges[i] * std::cos(scan.angles[i]), scan.ranges[i] * std::sin(scan.angles[i]));
   const double c = std::cos(pose.phi), s = std::sin(pose.phi);
   double sum = 0.0;
   for (const Vec2& q : local) {
@@ -90,7 +107,10 @@ Eigen::Matrix3d ScanMatcher::constraint(const Pose2& pose, const DepthScan& scan
   // metres at 1 m so the three axes compare.
   Eigen::Matrix3d info = Eigen::Matrix3d::Zero();
   const double c = std::cos(pose.phi), s = std::sin(pose.phi);
-  const auto world = [&](std::size_t i) { return hit_in_map(pose, c, s, scan, i); };
+  const auto world = [&](std::size_t i) {
+    const Vec2 q(scan.ranges[i] * std::cos(scan.angles[i]), scan.ranges[i] * std::sin(scan.angles[i]));
+    return Vec2(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y());
+  };
   const double gap = options_.join_gap > 0.0 ? options_.join_gap : 0.25;
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (scan.hit[i] == 0) continue;
@@ -109,7 +129,7 @@ Eigen::Matrix3d ScanMatcher::constraint(const Pose2& pose, const DepthScan& scan
 }
 
 Pose2 ScanMatcher::correct(const Pose2& estimate, const DepthScan& scan) {
-  hit_points(scan, local_);
+  hit_points(scan);
   Pose2 best = estimate;
   if (static_cast<int>(local_.size()) >= options_.min_hits) {
     const int turns = static_cast<int>(std::round(options_.max_turn / options_.turn_step));
@@ -119,7 +139,8 @@ Pose2 ScanMatcher::correct(const Pose2& estimate, const DepthScan& scan) {
     const int r = moved ? options_.max_shift_cells : 0;
     // Every hit must keep r cells of margin for the shifted look-ups; points nearer the edge (or
     // outside) are left out of every candidate alike.
-    std::vector<std::int64_t> base(local_.size());
+    std::vector<std::int64_t>& base = base_;
+    base.resize(local_.size());
     double best_score = -std::numeric_limits<double>::infinity(), zero_score = 0.0, best_cost = 0.0;
     int best_dt = 0, best_dx = 0, best_dy = 0;
     for (int dt = -turns; dt <= turns; ++dt) {
@@ -133,12 +154,24 @@ Pose2 ScanMatcher::correct(const Pose2& estimate, const DepthScan& scan) {
                       ? static_cast<std::int64_t>(spec_.linear(g))
                       : -1;
       }
-      for (int dy = -r; dy <= r; ++dy)
-        for (int dx = -r; dx <= r; ++dx) {
-          const std::int64_t off = static_cast<std::int64_t>(dy) * spec_.width + dx;
-          double sum = 0.0;
-          for (const std::int64_t b : base)
-            if (b >= 0) sum += field_[static_cast<std::size_t>(b + off)];
+      // Every shift's sum at once, hit by hit: each sum adds its hits in the same order as a
+      // shift-by-shift loop would (the same doubles), but the sums are independent chains.
+      const int side = 2 * r + 1, shifts = side * side;
+      sums_.assign(static_cast<std::size_t>(shifts), 0.0);
+      offsets_.resize(static_cast<std::size_t>(shifts));
+      for (int dy = -r, k = 0; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx, ++k) offsets_[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(dy) * spec_.width + dx;
+      const float* field = field_.data();
+      double* sums = sums_.data();
+      const std::int64_t* offsets = offsets_.data();
+      for (const std::int64_t b : base) {
+        if (b < 0) continue;
+        const float* at = field + b;
+        for (int k = 0; k < shifts; ++k) sums[k] += at[offsets[k]];
+      }
+      for (int dy = -r, k = 0; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx, ++k) {
+          double sum = sums[k];
           // The motion prior: an offset costs its square against the per-action odometry noise.
           if (options_.prior_weight > 0.0) {
             const double turn = dt * options_.turn_step / options_.prior_turn_sigma;

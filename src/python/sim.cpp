@@ -240,12 +240,16 @@ WDT_PY_PART(sim) {
       .def_property("turn_step", [](const SimConfig& c) { return c.steps.turn; }, [](SimConfig& c, double v) { c.steps.turn = v; },
                     "rad per turn; must divide 360 deg into whole headings")
       .def_readwrite("mapping", &SimConfig::mapping)
+      .def_readwrite("localize", &SimConfig::localize,
+                     "pose estimate by scan matching each depth fan (mapping on); False: dead reckoning")
       .def_property("map_size", [](const SimConfig& c) { return c.map.map_size; }, [](SimConfig& c, int v) { c.map.map_size = v; })
       .def_readwrite("success_radius", &SimConfig::success_radius)
       .def_readwrite("horizon", &SimConfig::horizon)
       .def_readwrite("subgoal_distance", &SimConfig::subgoal_distance)
       .def_readwrite("decision_max_primitives", &SimConfig::decision_max_primitives)
       .def_readwrite("subgoal_detour_ratio", &SimConfig::subgoal_detour_ratio)
+      .def_readwrite("subgoal_lax_retry", &SimConfig::subgoal_lax_retry,
+                     "decision step: a heading the inflation blocks is chosen and walked again without it")
       .def("validate", &SimConfig::validate);
 
   py::class_<Task>(m, "Task", "A (plan, field, target index) episode definition.")

@@ -4,16 +4,29 @@
 
 namespace wdt {
 
+namespace {
+// The lax retry's planner: no inflated cells, and only cells the robot has seen free (walking
+// that close to a known wall is safe only where the map has seen the way).
+LocalPlannerOptions lax_options(LocalPlannerOptions o, double radius) {
+  o.inflation_radius = radius;
+  o.unknown_traversable = false;
+  return o;
+}
+}  // namespace
+
 DecisionExecutor::DecisionExecutor(const SimConfig& config, const LocalPlannerOptions& planner)
     : steps_(config.steps),
       subgoal_distance_(config.subgoal_distance),
       detour_ratio_(config.subgoal_detour_ratio),
       max_primitives_(config.decision_max_primitives),
       planner_(planner),
+      lax_retry_(config.subgoal_lax_retry),
+      lax_planner_(lax_options(planner, kLaxInflation)),
       bumps_(BumpMemory::for_steps(config.steps)) {}
 
 void DecisionExecutor::reset() {
   planner_.reset();
+  lax_planner_.reset();
   bumps_.clear();
 }
 
@@ -23,7 +36,23 @@ bool DecisionExecutor::forward_allowed(const Pose2& estimate) {
 }
 
 SubgoalChoice DecisionExecutor::choose_subgoal(const Pose2& estimate, const MapView& map, double relative_heading) {
-  planner_.bind(map);
+  SubgoalChoice out = choose_on(planner_, estimate, map, relative_heading);
+  if (out.blocked && lax_retry_) {
+    SubgoalChoice lax = choose_on(lax_planner_, estimate, map, relative_heading);
+    // Only a line that passes straight, its full length on cells seen free: one that ends at an
+    // obstacle would only bring the robot into its inflation, up against a wall, and a way round
+    // on the lax map hugs the obstacle.
+    if (!lax.blocked && !lax.shortened && !lax.around) {
+      lax.lax = true;
+      out = lax;
+    }
+  }
+  return out;
+}
+
+SubgoalChoice DecisionExecutor::choose_on(LocalPlanner& planner, const Pose2& estimate, const MapView& map,
+                                          double relative_heading) {
+  planner.bind(map);
   const GridSpec& spec = map.spec;
   const Vec2 pos = estimate.position();
   const double a = estimate.phi + relative_heading;
@@ -39,11 +68,11 @@ SubgoalChoice DecisionExecutor::choose_subgoal(const Pose2& estimate, const MapV
     const double t = std::min(subgoal_distance_, i * step);
     const GridIndex c = spec.cell_of(Vec2(pos + t * dir));
     if (!spec.contains(c)) break;
-    if (c != own && planner_.obstacle_cell(map, c)) {
+    if (c != own && planner.obstacle_cell(map, c)) {
       stopped_at = i;
       break;
     }
-    if (planner_.blocked_cell(map, c)) {
+    if (planner.blocked_cell(map, c)) {
       if (left_start_zone) {
         stopped_at = i;
         break;
@@ -64,10 +93,10 @@ SubgoalChoice DecisionExecutor::choose_subgoal(const Pose2& estimate, const MapV
       const double t = std::min(subgoal_distance_, i * step);
       const Vec2 p = pos + t * dir;
       const GridIndex c = spec.cell_of(p);
-      if (!spec.contains(c) || planner_.blocked_cell(map, c)) continue;
+      if (!spec.contains(c) || planner.blocked_cell(map, c)) continue;
       // Round the obstacle only where that is a short walk (not through the next door).
       const double bound = detour_ratio_ * subgoal_distance_;
-      if (planner_.path_length(map, pos, p, bound) <= bound) {
+      if (planner.path_length(map, pos, p, bound) <= bound) {
         out.subgoal = p;
         out.distance = t;
         out.blocked = out.shortened = false;
@@ -129,9 +158,10 @@ DecisionOutcome DecisionExecutor::execute(const Pose2& estimate, const MapView* 
   } else {
     out.choice = choose_subgoal(estimate, *map, relative_heading);
     if (!out.choice.blocked) {
+      LocalPlanner& walker = out.choice.lax ? lax_planner_ : planner_;
       Pose2 est = estimate;
       while (out.primitives < max_primitives_ && !done) {
-        const PlannerDecision dec = planner_.next_action(est, *map, out.choice.subgoal, steps_);
+        const PlannerDecision dec = walker.next_action(est, *map, out.choice.subgoal, steps_);
         if (dec.status != PlannerStatus::kAct) break;  // reached or blocked
         if (dec.action == Action::kForward && !forward_allowed(est)) break;  // bumped here before
         const Pose2 before = est;
@@ -142,6 +172,7 @@ DecisionOutcome DecisionExecutor::execute(const Pose2& estimate, const MapView* 
         if (fb.collided) {
           out.collided = true;
           planner_.report_collision(est);  // an obstacle the map did not hold yet
+          lax_planner_.report_collision(est);
           bumps_.add(before);
         }
       }

@@ -34,6 +34,7 @@ World::World(const SimConfig& config) : config_(config), executor_(config) {
     const auto m = static_cast<std::size_t>(config_.map.map_size);
     own_map_.assign(2 * m * m, 0.0f);
     map_out_ = own_map_.data();
+    if (config_.localize) matcher_ = std::make_unique<ScanMatcher>();
   }
 }
 
@@ -78,6 +79,20 @@ void World::reset(const Task& task, std::shared_ptr<const TaskGeometry> geometry
     map_->reset_origin(origin);
     std::fill(map_out_, map_out_ + 2 * static_cast<std::size_t>(m) * static_cast<std::size_t>(m), 0.0f);
     observe_map();
+    if (matcher_) {
+      // The first fan is taken at the known start: it anchors the matcher's field.
+      anchor_pose_ = est_pose_;
+      anchor_scan_ = scan_;
+      anchor_pending_ = true;
+      localizer_ = [this](const Pose2& estimate, const DepthScan& scan) {
+        if (anchor_pending_) {
+          matcher_->reset(map_->spec());
+          matcher_->add(anchor_pose_, anchor_scan_);
+          anchor_pending_ = false;
+        }
+        return matcher_->correct(estimate, scan);
+      };
+    }
   }
   sense();
 }

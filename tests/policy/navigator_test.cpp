@@ -929,8 +929,10 @@ TEST(Vslam, LocalizationKeepsTheEstimateNearTheTruth) {
     for (const bool localize : {true, false}) {
       VslamOptions o;
       o.localize = localize;
+      SimConfig cfg;
+      cfg.localize = localize;  // not the world's own scan matcher either
       const auto make = [o](const GroundTruth&) { return std::make_unique<VslamNavigator>(o); };
-      const auto w = run(make, VslamNavigator::kNeedsMap, 0, SimConfig{}, static_cast<std::uint64_t>(seed));
+      const auto w = run(make, VslamNavigator::kNeedsMap, 0, cfg, static_cast<std::uint64_t>(seed));
       const double e = std::abs(angle_diff(w->estimated_pose().phi, w->true_pose().phi));
       (localize ? err_matched : err_dead) += e / 10.0;
     }

@@ -163,6 +163,63 @@ TEST(DecisionExecutor, AHeadingPastABoxKeepsItsSubgoalBeyondItWhereTheWayRoundIs
   EXPECT_EQ(wall.spec.cell_of(walled.subgoal).ix, 8);
 }
 
+/// Walks decision steps toward absolute heading `goal` on noise-free kinematics from est; fails
+/// the test if the robot stands on an occupied cell of m. Returns the final estimate.
+Pose2 walk_heading(DecisionExecutor& ex, const HandMap& m, Pose2 est, double goal, int decisions) {
+  const auto run = [&](Action a) {
+    if (a == Action::kLeft) est.phi = wrap_angle(est.phi + deg2rad(10.0));
+    if (a == Action::kRight) est.phi = wrap_angle(est.phi - deg2rad(10.0));
+    if (a == Action::kForward) est = Pose2{est.x + 0.25 * std::cos(est.phi), est.y + 0.25 * std::sin(est.phi), est.phi};
+    const GridIndex c = m.spec.cell_of(est.position());
+    EXPECT_EQ(m.data[static_cast<std::size_t>(c.iy * m.spec.width + c.ix)], 0.0f) << "on a wall at " << c.ix << ", " << c.iy;
+    return PrimitiveFeedback{est, false, false};
+  };
+  const MapView v = m.view();
+  for (int k = 0; k < decisions; ++k) ex.execute(est, &v, angle_diff(goal, est.phi), run);
+  return est;
+}
+
+TEST(DecisionExecutor, ALineAlongAWallOrThroughATwoCellDoorIsWalkedWithoutTheInflation) {
+  SimConfig off = test::noiseless();
+  off.subgoal_lax_retry = false;
+  const SimConfig on = test::noiseless();
+  ASSERT_TRUE(on.subgoal_lax_retry);  // the default
+  // A wall along row iy = 9 (y in [2.25, 2.5)); the robot in the next row (its inflation),
+  // heading east along it: every cell of the line is inflated.
+  HandMap along;
+  for (int ix = 0; ix < along.spec.width; ++ix) along.occupy(ix, 9);
+  const Pose2 beside{1.125, 2.625, 0.0};
+  EXPECT_TRUE(DecisionExecutor(off).choose_subgoal(beside, along.view(), 0.0).blocked);
+  DecisionExecutor lax(on);
+  const SubgoalChoice c = lax.choose_subgoal(beside, along.view(), 0.0);
+  EXPECT_FALSE(c.blocked);
+  EXPECT_TRUE(c.lax);
+  EXPECT_NEAR(c.distance, 1.0, 1e-12);
+  const Pose2 end = walk_heading(lax, along, beside, 0.0, 3);
+  EXPECT_GT(end.x, beside.x + 2.0);
+  // The wall column ix = 10 with a door two cells wide (iy 10-11, y in [2.5, 3)): both door cells
+  // are inflated. From the cell before it, heading east through the door.
+  WallMap door;
+  door.data[static_cast<std::size_t>(10 * door.spec.width + 10)] = 0.0f;
+  door.data[static_cast<std::size_t>(11 * door.spec.width + 10)] = 0.0f;
+  const Pose2 before{2.375, 2.70, 0.0};
+  EXPECT_TRUE(DecisionExecutor(off).choose_subgoal(before, door.view(), 0.0).blocked);
+  DecisionExecutor through(on);
+  EXPECT_TRUE(through.choose_subgoal(before, door.view(), 0.0).lax);
+  EXPECT_GT(walk_heading(through, door, before, 0.0, 2).x, 3.0);  // past the wall (x 2.75)
+  // Straight into the wall the retry does not help: its line ends at the wall, so the heading
+  // stays blocked (the robot is not brought up against it).
+  const Pose2 facing{2.375, 1.125, 0.0};  // cell (9, 4), the wall's inflation
+  const SubgoalChoice into = DecisionExecutor(on).choose_subgoal(facing, door.view(), 0.0);
+  EXPECT_TRUE(into.blocked);
+  EXPECT_FALSE(into.lax);
+  // Nor where the line runs onto cells the map has not seen.
+  HandMap unseen;
+  for (int ix = 0; ix < unseen.spec.width; ++ix) unseen.occupy(ix, 9);
+  for (int ix = 8; ix < unseen.spec.width; ++ix) unseen.data[unseen.spec.size() + static_cast<std::size_t>(10 * unseen.spec.width + ix)] = 0.0f;
+  EXPECT_TRUE(DecisionExecutor(on).choose_subgoal(beside, unseen.view(), 0.0).blocked);
+}
+
 TEST(DecisionExecutor, AForwardThatBumpedIsNotRepeatedFromTheSameSpot) {
   // The robot's map is free everywhere, but every forward bumps (what the robot hits is not where
   // its drifting estimate puts it: a learned policy pushed into a door jamb 892 times so, map R).

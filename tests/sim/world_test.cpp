@@ -61,11 +61,62 @@ TEST(Localizer, ReplacesTheEstimateUntilReset) {
   EXPECT_NEAR(w.estimated_pose().x, start.x + 0.2, 1e-9);
   EXPECT_NEAR(w.estimated_pose().y, start.y + 0.25, 1e-9);
   EXPECT_NEAR(w.true_pose().x, start.x, 1e-9);  // the truth does not move with the belief
-  // A new episode starts without it: dead reckoning again.
+  // A new episode starts without it: the world's own scan matcher again (SimConfig::localize),
+  // which leaves the exact noise-free estimate where it is.
   w.reset(test::make_task(plan, field));
   w.step(Action::kForward);
   EXPECT_EQ(calls, 2);
   EXPECT_NEAR(w.estimated_pose().x, start.x, 1e-9);
+}
+
+/// The estimate at the end of a scripted walk in the scene tests' room: turns on the spot (each
+/// adds heading noise twice, actuation and odometry) and forwards. Returns (true, estimate).
+std::pair<Pose2, Pose2> scripted_walk(SimConfig cfg, std::uint64_t seed, bool own_identity_localizer = false) {
+  static const auto plan = test::room_plan();
+  static const auto field = test::make_field(*plan, [](const Vec2& p) { return test::los_channel(p, Vec2(3.4, 2.4)); });
+  cfg.mapping = true;
+  World w(cfg);
+  w.reset(test::make_task(plan, field, 0, seed));
+  if (own_identity_localizer) w.set_localizer([](const Pose2& estimate, const DepthScan&) { return estimate; });
+  const char* script = "LLLLLLFFRRRRRRRRRFFLLLLLLLLLLLLFRRRRRRRRRRRRFFLLLLLLLLLRRRRRRRRRLLLLLLLLL";
+  for (int rep = 0; rep < 2; ++rep)
+    for (const char* c = script; *c != 0 && !w.done(); ++c)
+      w.step(*c == 'F' ? Action::kForward : (*c == 'L' ? Action::kLeft : Action::kRight));
+  return {w.true_pose(), w.estimated_pose()};
+}
+
+TEST(Localizer, TheWorldsScanMatcherKeepsTheHeadingNearerTheTruthThanDeadReckoning) {
+  // The same noise in both runs (the streams are the task's): the truth is identical, only the
+  // estimate differs. Over 12 seeds of ~150 actions, mostly turns on the spot.
+  SimConfig localized;  // the default: SimConfig::localize
+  ASSERT_TRUE(localized.localize);
+  SimConfig dead = localized;
+  dead.localize = false;
+  double err_localized = 0.0, err_dead = 0.0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const auto [truth_l, est_l] = scripted_walk(localized, seed);
+    const auto [truth_d, est_d] = scripted_walk(dead, seed);
+    EXPECT_EQ(truth_l.x, truth_d.x);
+    EXPECT_EQ(truth_l.phi, truth_d.phi);
+    err_localized += std::abs(angle_diff(est_l.phi, truth_l.phi)) / 12.0;
+    err_dead += std::abs(angle_diff(est_d.phi, truth_d.phi)) / 12.0;
+  }
+  EXPECT_GT(err_dead, deg2rad(8.0));  // dead reckoning drifts (~2 deg per action, random walk)
+  EXPECT_LT(err_localized, 0.5 * err_dead);
+}
+
+TEST(Localizer, ANavigatorsOwnReplacesTheWorlds) {
+  // A localizer installed after reset() replaces the world's scan matcher: one that keeps the
+  // odometry estimate gives exactly the dead-reckoning run.
+  SimConfig dead;
+  dead.localize = false;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const Pose2 own = scripted_walk(SimConfig{}, seed, /*own_identity_localizer=*/true).second;
+    const Pose2 reckoned = scripted_walk(dead, seed).second;
+    EXPECT_EQ(own.x, reckoned.x);
+    EXPECT_EQ(own.y, reckoned.y);
+    EXPECT_EQ(own.phi, reckoned.phi);
+  }
 }
 
 TEST_F(OpenFloor, ActuationNoiseStatistics) {

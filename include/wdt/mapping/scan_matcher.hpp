@@ -67,7 +67,15 @@ class ScanMatcher {
   Pose2 last_;  ///< the last pose returned by correct()
   bool have_last_ = false;
   std::vector<Vec2> local_;       ///< scratch: hit points in the robot frame
+  std::vector<std::int64_t> base_;///< scratch: a candidate heading's hit cells
+  std::vector<double> sums_;      ///< scratch: the field sum of each position shift
+  std::vector<std::int64_t> offsets_;  ///< scratch: each shift's offset in the field
+  /// cos and sin of the fan's beam angles (the same every step), recomputed when they change.
+  std::vector<double> beam_angles_, beam_cos_, beam_sin_;
   void splat(const Vec2& point);  ///< max-splats the kernel around a point
+  /// Hit points of the fan in the robot frame, into local_.
+  void hit_points(const DepthScan& scan);
+  void cache_beam_trig(const DepthScan& scan);
 };
 
 }  // namespace wdt

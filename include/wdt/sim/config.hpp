@@ -56,6 +56,11 @@ struct SimConfig {
   /// alike): the decision step plans on it and never drives into what it holds as occupied.
   bool mapping = true;
   OccupancyMapOptions map;         ///< map options (M, d, voxel size)
+  /// The pose estimate comes from a SLAM module, as the paper's navigators get theirs (mapping
+  /// on): each depth fan is scan-matched against the fans before it (ScanMatcher, default options)
+  /// before it enters the map. Off: dead reckoning, whose heading error grows by ~2 deg per
+  /// action and smears the map. A navigator's own localizer (World::set_localizer) replaces it.
+  bool localize = true;
   double success_radius = 0.5;     ///< m, true position to target
   int horizon = 1000;              ///< primitive actions per episode
   double subgoal_distance = 1.0;   ///< m, decision step: subgoal distance along the heading
@@ -65,6 +70,13 @@ struct SimConfig {
   /// planner's path there is at most this many times subgoal_distance (the walk goes round the
   /// obstacle); otherwise, or with 0, it is shortened to the obstacle (docs/simulator.md).
   double subgoal_detour_ratio = 2.0;
+  /// Decision step, a heading the planner's usual inflation blocks: the subgoal is chosen again on
+  /// the map without the inflated cells (the planner's inflation 0.1 m, less than half a cell) and,
+  /// if that line passes (its full length, or round an obstacle) rather than ending at an
+  /// obstacle, walked so, never onto an obstacle cell. A line along a wall in the next row of
+  /// cells, or through a door the map shows two cells wide, is then walked instead of blocked;
+  /// a heading into a wall stays blocked (docs/simulator.md).
+  bool subgoal_lax_retry = true;
   /// Throws Error naming the field if a value is out of range (negative sigma, no beams, ...).
   void validate() const;
 };

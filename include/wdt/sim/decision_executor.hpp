@@ -25,6 +25,7 @@ struct SubgoalChoice {
   bool blocked = false;     ///< less than steps.forward of free line along the heading
   bool around = false;      ///< the subgoal lies beyond an obstacle on the line (subgoal_detour_ratio):
                             ///< the planner's walk goes round it
+  bool lax = false;         ///< chosen (and walked) without the inflation (subgoal_lax_retry)
 };
 
 /// What the robot reports after one primitive action.
@@ -61,6 +62,8 @@ class DecisionExecutor {
   /// SimConfig::subgoal_detour_ratio r > 0, a line ended by an obstacle keeps its subgoal at the
   /// farthest free point beyond it (at most subgoal_distance) when the planner's path there is at
   /// most r * subgoal_distance: the heading is walked round the obstacle instead of stopping at it.
+  /// With SimConfig::subgoal_lax_retry, a heading blocked so is chosen again by the planner
+  /// without the inflation (SubgoalChoice::lax).
   SubgoalChoice choose_subgoal(const Pose2& estimate, const MapView& map, double relative_heading);
 
   /// One decision step from `estimate`. map: the robot's map, updated in place by `primitive`
@@ -73,7 +76,12 @@ class DecisionExecutor {
 
   const LocalPlanner& planner() const { return planner_; }
 
+  /// The inflation of the lax retry's planner (m): below half a cell, so it inflates no cell.
+  static constexpr double kLaxInflation = 0.1;
+
  private:
+  SubgoalChoice choose_on(LocalPlanner& planner, const Pose2& estimate, const MapView& map,
+                          double relative_heading);
   void walk_straight(Pose2 estimate, const MapView* map, DecisionOutcome& out, const PrimitiveFn& primitive,
                      bool& done);
   bool forward_free(const Pose2& estimate, const MapView& map) const;
@@ -86,6 +94,8 @@ class DecisionExecutor {
   double detour_ratio_;
   int max_primitives_;
   LocalPlanner planner_;
+  bool lax_retry_;
+  LocalPlanner lax_planner_;  ///< planner_'s options without the inflation (subgoal_lax_retry)
   /// Forwards that bumped, by estimated pose: a forward from the same spot within 30 deg of one is
   /// not taken again. The overlay cell the planner marks can miss what the robot hit (the odometry
   /// estimate drifts by tens of cm; a corner the line only clips), and a policy that keeps its

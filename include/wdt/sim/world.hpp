@@ -12,6 +12,7 @@
 #include "wdt/core/rng.hpp"
 #include "wdt/mapping/depth_scan.hpp"
 #include "wdt/mapping/occupancy_map.hpp"
+#include "wdt/mapping/scan_matcher.hpp"
 #include "wdt/planning/actions.hpp"
 #include "wdt/sim/config.hpp"
 #include "wdt/sim/decision_executor.hpp"
@@ -41,6 +42,9 @@ class World {
  public:
   /// Validates the config (throws Error).
   explicit World(const SimConfig& config = {});
+  // Not copyable or movable: the built-in localizer refers to this world.
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
 
   /// Starts an episode: pose at the plan's start, streams seeded from the task, map emptied,
   /// wireless observed. geometry may be null (computed here, once per call). Throws Error on a
@@ -104,7 +108,8 @@ class World {
   const DepthScan& depth_scan() const { return scan_; }
   /// Localization (the robot's own, e.g. scan matching): called with the odometry estimate and
   /// the new depth fan after every primitive action (mapping on), before the fan enters the map;
-  /// its result replaces the estimate. None by default (dead reckoning); reset() removes it.
+  /// its result replaces the estimate. reset() installs the world's own scan matcher
+  /// (SimConfig::localize) or none (dead reckoning); this replaces it until the next reset().
   using Localizer = std::function<Pose2(const Pose2& estimate, const DepthScan& scan)>;
   void set_localizer(Localizer localizer) { localizer_ = std::move(localizer); }
 
@@ -142,6 +147,12 @@ class World {
   DecisionExecutor executor_;
   std::function<void(const World&)> observer_;
   Localizer localizer_;
+  /// SimConfig::localize: the built-in localizer's matcher. It is anchored on the first fan of the
+  /// episode when first used, so a navigator that installs its own pays nothing for it.
+  std::unique_ptr<ScanMatcher> matcher_;
+  DepthScan anchor_scan_;
+  Pose2 anchor_pose_;
+  bool anchor_pending_ = false;
 };
 
 }  // namespace wdt

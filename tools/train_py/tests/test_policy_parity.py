@@ -29,7 +29,7 @@ pytestmark = pytest.mark.skipif(not BENCH.exists(), reason=f"{BENCH} not built (
 def _policy(use_map: bool, bearings: bool = False) -> GruActorCritic:
     """A seeded random policy with clear argmax margins (a large actor head), so float32
     rounding differences between PyTorch and Eigen cannot flip a greedy decision."""
-    torch.manual_seed(7)
+    torch.manual_seed(8)
     net = GruActorCritic(groups=policy_groups(use_map, bearings))
     with torch.no_grad():
         net.actor.weight.normal_(0.0, 2.0)

@@ -44,7 +44,11 @@ def test_shapes_dtypes_and_views(room):
 
 def test_reward_ingredients_match_true_poses(room):
     plan, field = room
-    env = wdt.VecEnv([wdt.Task(plan, field, 0)], 1, noiseless(), seed=1)
+    cfg = noiseless()
+    # Dead reckoning: the scan matcher may move an exact estimate by a quantum of its search
+    # (0.75 deg), and this checks the pose column against the true motion.
+    cfg.localize = False
+    env = wdt.VecEnv([wdt.Task(plan, field, 0)], 1, cfg, seed=1)
     tid, tx, ty, _ = plan.targets[0]
     col = {n: i for i, n in enumerate(wdt.REWARD_COLUMNS)}
     for action in [0, 0, 2, 0, 1]:

@@ -26,12 +26,17 @@ import numpy as np
 STRAIGHT_DEG = 7.5
 
 
+#: SimConfig.localize for every env this tool builds (--dead-reckoning sets it False).
+LOCALIZE = True
+
+
 def _env(ref, cache: str, horizon: int, detour_ratio: float | None = None):
     from wdt_train import envs
 
     cfg = envs.sim_config(horizon)
     if detour_ratio is not None:
         cfg.subgoal_detour_ratio = float(detour_ratio)
+    cfg.localize = LOCALIZE
     return envs.TaskEnv([ref], 1, seed=0, field_cache=cache, config=cfg)
 
 
@@ -110,7 +115,11 @@ def main(argv: list[str] | None = None) -> int:
         q.add_argument("--maps-dir", default="maps")
         q.add_argument("--field-cache", default=".cache/wdt/fields")
         q.add_argument("--seed", type=int, default=0, help="evaluation seed (the benchmark's world seed)")
+        q.add_argument("--dead-reckoning", action="store_true",
+                       help="pose estimate from odometry alone (SimConfig.localize off)")
     a = ap.parse_args(argv)
+    global LOCALIZE
+    LOCALIZE = not a.dead_reckoning
     refs = parse_tasks(a.tasks, Path(a.maps_dir))
     if a.cmd == "policy":
         from wdt_train.interpret import load_policy
