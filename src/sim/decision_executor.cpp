@@ -36,13 +36,13 @@ bool DecisionExecutor::forward_allowed(const Pose2& estimate) {
 }
 
 SubgoalChoice DecisionExecutor::choose_subgoal(const Pose2& estimate, const MapView& map, double relative_heading) {
-  SubgoalChoice out = choose_on(planner_, estimate, map, relative_heading);
+  SubgoalChoice out = choose_on(planner_, estimate, map, relative_heading, detour_ratio_);
   if (out.blocked && lax_retry_) {
-    SubgoalChoice lax = choose_on(lax_planner_, estimate, map, relative_heading);
     // Only a line that passes straight, its full length on cells seen free: one that ends at an
     // obstacle would only bring the robot into its inflation, up against a wall, and a way round
-    // on the lax map hugs the obstacle.
-    if (!lax.blocked && !lax.shortened && !lax.around) {
+    // on the lax map hugs the obstacle (so none is searched).
+    SubgoalChoice lax = choose_on(lax_planner_, estimate, map, relative_heading, /*detour_ratio=*/0.0);
+    if (!lax.blocked && !lax.shortened) {
       lax.lax = true;
       out = lax;
     }
@@ -51,7 +51,7 @@ SubgoalChoice DecisionExecutor::choose_subgoal(const Pose2& estimate, const MapV
 }
 
 SubgoalChoice DecisionExecutor::choose_on(LocalPlanner& planner, const Pose2& estimate, const MapView& map,
-                                          double relative_heading) {
+                                          double relative_heading, double detour_ratio) {
   planner.bind(map);
   const GridSpec& spec = map.spec;
   const Vec2 pos = estimate.position();
@@ -87,7 +87,7 @@ SubgoalChoice DecisionExecutor::choose_on(LocalPlanner& planner, const Pose2& es
   out.distance = out.blocked ? 0.0 : free;
   out.shortened = out.distance < subgoal_distance_ - 1e-9;
   out.subgoal = pos + out.distance * dir;
-  if (detour_ratio_ > 0.0 && stopped_at > 0) {
+  if (detour_ratio > 0.0 && stopped_at > 0) {
     // Beyond the obstacle: the farthest sample that lies on the map and is free for the planner.
     for (int i = n; i > stopped_at; --i) {
       const double t = std::min(subgoal_distance_, i * step);
@@ -95,7 +95,7 @@ SubgoalChoice DecisionExecutor::choose_on(LocalPlanner& planner, const Pose2& es
       const GridIndex c = spec.cell_of(p);
       if (!spec.contains(c) || planner.blocked_cell(map, c)) continue;
       // Round the obstacle only where that is a short walk (not through the next door).
-      const double bound = detour_ratio_ * subgoal_distance_;
+      const double bound = detour_ratio * subgoal_distance_;
       if (planner.path_length(map, pos, p, bound) <= bound) {
         out.subgoal = p;
         out.distance = t;

@@ -80,8 +80,9 @@ class DecisionExecutor {
   static constexpr double kLaxInflation = 0.1;
 
  private:
+  /// choose_subgoal's line on one planner's map, with the way round up to detour_ratio (0: none).
   SubgoalChoice choose_on(LocalPlanner& planner, const Pose2& estimate, const MapView& map,
-                          double relative_heading);
+                          double relative_heading, double detour_ratio);
   void walk_straight(Pose2 estimate, const MapView* map, DecisionOutcome& out, const PrimitiveFn& primitive,
                      bool& done);
   bool forward_free(const Pose2& estimate, const MapView& map) const;
