@@ -93,6 +93,27 @@ def test_same_seed_same_trajectory_any_threads(room):
     assert np.array_equal(outs[0], outs[1])
 
 
+def test_localize_moves_only_the_estimate(room):
+    # The world's scan matcher is on by default (SimConfig.localize); it corrects the pose the
+    # policy reads, never the truth: the same noise draws give the same true poses either way.
+    plan, field = room
+    assert wdt.SimConfig().localize and wdt.SimConfig().subgoal_lax_retry
+    runs = []
+    for localize in (True, False):
+        cfg = wdt.SimConfig()
+        cfg.localize = localize
+        env = wdt.VecEnv([wdt.Task(plan, field, 0)], 1, cfg, seed=11)
+        poses, truths = [], []
+        for a in [1] * 18 + [0, 0] + [2] * 18:  # turns on the spot pile up heading noise
+            env.step(np.array([a], dtype=np.int32))
+            poses.append(env.pose[0].copy())
+            truths.append(env.true_pose(0))
+        runs.append((np.array(poses), np.array(truths)))
+    (est_on, true_on), (est_off, true_off) = runs
+    assert np.array_equal(true_on, true_off)
+    assert not np.array_equal(est_on, est_off)
+
+
 def test_errors_are_wdt_errors(room, tmp_path):
     plan, field = room
     with pytest.raises(wdt.WdtError):
