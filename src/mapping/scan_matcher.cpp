@@ -26,6 +26,18 @@ void ScanMatcher::reset(const GridSpec& area) {
   have_last_ = false;
 }
 
+namespace {
+// A point of the robot frame in the map frame, the robot at `pose` (c, s: cos and sin of its heading).
+Vec2 to_map(const Pose2& pose, double c, double s, const Vec2& q) {
+  return Vec2(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y());
+}
+
+// Beam i's hit in the robot frame (the const members' path, without the cached trig).
+Vec2 beam_point(const DepthScan& scan, std::size_t i) {
+  return Vec2(scan.ranges[i] * std::cos(scan.angles[i]), scan.ranges[i] * std::sin(scan.angles[i]));
+}
+}  // namespace
+
 void ScanMatcher::cache_beam_trig(const DepthScan& scan) {
   // The fan's beams keep their angles from step to step: their cos and sin once, not per call.
   if (beam_angles_ == scan.angles) return;
@@ -62,8 +74,7 @@ void ScanMatcher::add(const Pose2& pose, const DepthScan& scan) {
   cache_beam_trig(scan);
   const double c = std::cos(pose.phi), s = std::sin(pose.phi);
   const auto world = [&](std::size_t i) {
-    const Vec2 q(scan.ranges[i] * beam_cos_[i], scan.ranges[i] * beam_sin_[i]);
-    return Vec2(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y());
+    return to_map(pose, c, s, Vec2(scan.ranges[i] * beam_cos_[i], scan.ranges[i] * beam_sin_[i]));
   };
   GridIndex last{-1, -1};
   bool have_last = false;
@@ -90,12 +101,11 @@ void ScanMatcher::add(const Pose2& pose, const DepthScan& scan) {
 double ScanMatcher::score(const Pose2& pose, const DepthScan& scan) const {
   std::vector<Vec2> local;
   for (std::size_t i = 0; i < scan.size(); ++i)
-    if (scan.hit[i] != 0)
-      local.emplace_back(scan.ranges[i] * std::cos(scan.angles[i]), scan.ranges[i] * std::sin(scan.angles[i]));
+    if (scan.hit[i] != 0) local.push_back(beam_point(scan, i));
   const double c = std::cos(pose.phi), s = std::sin(pose.phi);
   double sum = 0.0;
   for (const Vec2& q : local) {
-    const GridIndex g = spec_.cell_of(Vec2(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y()));
+    const GridIndex g = spec_.cell_of(to_map(pose, c, s, q));
     if (spec_.contains(g)) sum += field_[spec_.linear(g)];
   }
   return sum;
@@ -107,10 +117,7 @@ Eigen::Matrix3d ScanMatcher::constraint(const Pose2& pose, const DepthScan& scan
   // metres at 1 m so the three axes compare.
   Eigen::Matrix3d info = Eigen::Matrix3d::Zero();
   const double c = std::cos(pose.phi), s = std::sin(pose.phi);
-  const auto world = [&](std::size_t i) {
-    const Vec2 q(scan.ranges[i] * std::cos(scan.angles[i]), scan.ranges[i] * std::sin(scan.angles[i]));
-    return Vec2(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y());
-  };
+  const auto world = [&](std::size_t i) { return to_map(pose, c, s, beam_point(scan, i)); };
   const double gap = options_.join_gap > 0.0 ? options_.join_gap : 0.25;
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (scan.hit[i] == 0) continue;
@@ -148,8 +155,7 @@ Pose2 ScanMatcher::correct(const Pose2& estimate, const DepthScan& scan) {
       const double c = std::cos(phi), s = std::sin(phi);
       for (std::size_t i = 0; i < local_.size(); ++i) {
         const Vec2& q = local_[i];
-        const GridIndex g =
-            spec_.cell_of(Vec2(estimate.x + c * q.x() - s * q.y(), estimate.y + s * q.x() + c * q.y()));
+        const GridIndex g = spec_.cell_of(to_map(estimate, c, s, q));
         base[i] = (g.ix >= r && g.iy >= r && g.ix < spec_.width - r && g.iy < spec_.height - r)
                       ? static_cast<std::int64_t>(spec_.linear(g))
                       : -1;
