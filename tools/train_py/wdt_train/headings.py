@@ -26,22 +26,18 @@ import numpy as np
 STRAIGHT_DEG = 7.5
 
 
-#: SimConfig.localize for every env this tool builds (--dead-reckoning sets it False).
-LOCALIZE = True
-
-
-def _env(ref, cache: str, horizon: int, detour_ratio: float | None = None):
+def _env(ref, cache: str, horizon: int, detour_ratio: float | None = None, localize: bool = True):
     from wdt_train import envs
 
     cfg = envs.sim_config(horizon)
     if detour_ratio is not None:
         cfg.subgoal_detour_ratio = float(detour_ratio)
-    cfg.localize = LOCALIZE
+    cfg.localize = bool(localize)
     return envs.TaskEnv([ref], 1, seed=0, field_cache=cache, config=cfg)
 
 
 def policy_headings(net, refs, cache: str, decisions: int = 60, seed: int = 0, horizon: int = 1000,
-                    detour_ratio: float | None = None):
+                    detour_ratio: float | None = None, localize: bool = True):
     """Greedy decisions of `net` from each task's start: (all headings, headings where |AoA| < 7.5
     deg), in whole degrees, as Counters."""
     import torch
@@ -53,7 +49,7 @@ def policy_headings(net, refs, cache: str, decisions: int = 60, seed: int = 0, h
 
     every, straight = collections.Counter(), collections.Counter()
     for ref in refs:
-        env = _env(ref, cache, horizon, detour_ratio)
+        env = _env(ref, cache, horizon, detour_ratio, localize)
         env.reset_env(0, 0, wdt.world_seed(ref.map_name, ref.target_id, seed))
         actor = Actor(net, 1, torch.device("cpu"))
         obs = env.obs(net.groups)
@@ -72,14 +68,14 @@ def policy_headings(net, refs, cache: str, decisions: int = 60, seed: int = 0, h
 
 
 def follow_aoa(ref, cache: str, decisions: int = 5, detour_ratio: float | None = None, seed: int = 0,
-               horizon: int = 1000) -> list[tuple[int, float, bool]]:
+               horizon: int = 1000, localize: bool = True) -> list[tuple[int, float, bool]]:
     """(primitives, geodesic progress m, blocked) of each decision whose heading is the AoA of path 1
     (straight on where no path is detected)."""
     import wdt
 
     from wdt_train import contract
 
-    env = _env(ref, cache, horizon, detour_ratio)
+    env = _env(ref, cache, horizon, detour_ratio, localize)
     env.reset_env(0, 0, wdt.world_seed(ref.map_name, ref.target_id, seed))
     out = []
     for _ in range(decisions):
@@ -118,20 +114,19 @@ def main(argv: list[str] | None = None) -> int:
         q.add_argument("--dead-reckoning", action="store_true",
                        help="pose estimate from odometry alone (SimConfig.localize off)")
     a = ap.parse_args(argv)
-    global LOCALIZE
-    LOCALIZE = not a.dead_reckoning
     refs = parse_tasks(a.tasks, Path(a.maps_dir))
     if a.cmd == "policy":
         from wdt_train.interpret import load_policy
 
         net, _ = load_policy(a.model)
-        every, straight = policy_headings(net, refs, a.field_cache, a.decisions, a.seed, detour_ratio=a.detour_ratio)
+        every, straight = policy_headings(net, refs, a.field_cache, a.decisions, a.seed, detour_ratio=a.detour_ratio,
+                                        localize=not a.dead_reckoning)
         print(f"{len(refs)} tasks, {sum(every.values())} decisions")
         print("chosen headings:", _fmt(every))
         print(f"where |AoA| < {STRAIGHT_DEG} deg ({sum(straight.values())}):", _fmt(straight))
         return 0
     for ref in refs:
-        rows = follow_aoa(ref, a.field_cache, a.decisions, a.detour_ratio, a.seed)
+        rows = follow_aoa(ref, a.field_cache, a.decisions, a.detour_ratio, a.seed, localize=not a.dead_reckoning)
         steps = " ".join(f"{k}{'B' if b else ''}:{d:+.2f}" for k, d, b in rows)
         print(f"{ref.map_name}:{ref.target_id}  primitives {sum(r[0] for r in rows):3d}  progress "
               f"{sum(r[1] for r in rows):+.2f} m  blocked {sum(r[2] for r in rows)}  [{steps}]")
