@@ -20,6 +20,7 @@
 #include "wdt/sim/local_map.hpp"
 #include "wdt/sim/observation.hpp"
 #include "wdt/sim/sensors.hpp"
+#include "wdt/sim/task.hpp"
 #include "wdt/sim/vec_env.hpp"
 
 namespace py = pybind11;
@@ -85,7 +86,20 @@ WDT_PY_PART(sim) {
         for (int iy = 0; iy < gs.height; ++iy)
           for (int ix = 0; ix < gs.width; ++ix) r(iy, ix) = p.grid.free(GridIndex{ix, iy}) ? 1 : 0;
         return a;
-      }, "uint8 [H, W] copy: 1 where the floor grid is free (row iy, column ix)");
+      }, "uint8 [H, W] copy: 1 where the floor grid is free (row iy, column ix)")
+      .def("geodesic", [](const FloorPlan& p, int target_index) {
+        if (target_index < 0 || static_cast<std::size_t>(target_index) >= p.spec.targets.size())
+          throw Error(p.spec.file.string(), "target_index", "out of range");
+        const auto geo = wdt::make_task_geometry(p, target_index);
+        const GridSpec& gs = p.grid.spec();
+        py::array_t<float> a({gs.height, gs.width});
+        auto r = a.mutable_unchecked<2>();
+        for (int iy = 0; iy < gs.height; ++iy)
+          for (int ix = 0; ix < gs.width; ++ix) r(iy, ix) = geo->geodesic.at(ix, iy);
+        return a;
+      }, py::arg("target_index"),
+         "float32 [H, W]: the reward's geodesic distance (m) from each cell centre to the target's (0-based "
+         "index) cell over free cells, 8-connected (wdt/sim/task.hpp); inf where unreachable or not free");
 
   m.def("load_map_spec", [](const std::filesystem::path& file) {
     const wdt::MapSpec spec = wdt::load_map_spec(file);
