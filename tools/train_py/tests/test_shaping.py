@@ -106,3 +106,23 @@ def test_the_plans_geodesic_is_the_rewards_distance_over_the_floor(room):
     assert np.median(geo[ys, xs] / np.maximum(euclid, cell)) < 1.1  # an open room: close to it
     with pytest.raises(Exception, match="target_index"):
         plan.geodesic(len(plan.targets))
+
+
+def test_link_rises_sums_the_increases_only():
+    assert shaping.link_rises([2, 2, 1, 0, 0]) == 0
+    assert shaping.link_rises([0, 1, 0, 1, 2, 1]) == 3  # 0->1, 0->1, 1->2
+    assert shaping.link_rises([]) == 0
+
+
+def test_the_shortest_path_from_the_start_walks_the_geodesic_down_to_the_target(room):
+    plan, field = room
+    states = shaping.shortest_path_link_states(plan, field, 0)
+    geo = plan.geodesic(0)
+    ox, oy, cell, _, _ = field.grid
+    sx, sy, _ = plan.start
+    g0 = geo[int((sy - oy) / cell), int((sx - ox) / cell)]
+    steps = len(states) - 1
+    # Each step is one cell straight (cell m) or diagonal (cell sqrt 2 m) down the geodesic.
+    assert g0 / (cell * math.sqrt(2)) - 1e-6 <= steps <= g0 / cell + 1e-6
+    assert set(states) <= {0, 1, 2}
+    assert states[-1] == 0  # the target's own cell sees the Tx

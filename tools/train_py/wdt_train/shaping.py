@@ -17,7 +17,9 @@ angle to:
 - `straight_line`: the straight line to the target (a Euclidean distance cost's direction).
 
 A direction that follows the shortest path has mean cosine 1 and mean angle 0; one drawn at
-random has 0 and 90 deg. Link states are the twin's true ones; outage cells are left out.
+random has 0 and 90 deg. Last, per target category, C_LS summed along the shortest path from the
+map's start (the sum of its link-state increases): the paper's principle behind C_LS is that it
+is 0 there. Link states are the twin's true ones; outage cells are left out.
 """
 from __future__ import annotations
 
@@ -111,6 +113,31 @@ def task_alignment(plan, field, target_index: int, stride: int = 2, min_distance
     return out
 
 
+def shortest_path_link_states(plan, field, target_index: int) -> list[int]:
+    """True link states (outage counted as 2+-NLOS, as the reward's masks do) of the cells on the
+    shortest path from the plan's start to the target, following the geodesic descent cell by
+    cell; empty if the start cannot reach the target."""
+    geo = plan.geodesic(target_index)
+    ref = descent_direction(geo)
+    ls = np.minimum(field.link_state(), 2)
+    ox, oy, cell, w, h = field.grid
+    sx, sy, _ = plan.start
+    ix, iy = int((sx - ox) / cell), int((sy - oy) / cell)
+    if not (0 <= ix < w and 0 <= iy < h) or not np.isfinite(geo[iy, ix]):
+        return []
+    states = [int(ls[iy, ix])]
+    while geo[iy, ix] > 0:
+        a = ref[iy, ix]
+        ix, iy = ix + int(round(math.cos(a))), iy + int(round(math.sin(a)))
+        states.append(int(ls[iy, ix]))
+    return states
+
+
+def link_rises(states: list[int]) -> int:
+    """C_LS summed along a path: the total of its link-state increases."""
+    return sum(max(0, b - a) for a, b in zip(states, states[1:]))
+
+
 def summarize(per_task: list[dict]) -> list[tuple[str, str, int, float, float]]:
     """(direction, link state, cells, mean cosine, mean angle in deg) rows, over every task.
 
@@ -144,12 +171,16 @@ def main(argv: list[str] | None = None) -> int:
         ap.error("--smooth-m: every scale must be > 0")
     refs = parse_tasks(a.tasks, Path(a.maps_dir))
     per_task = []
+    rises = {}  # category -> C_LS along the shortest path from the start, per task
     t0 = time.monotonic()
     for k, ref in enumerate(refs, 1):
         plan = envs.load_plan(str(ref.map_file))
         field = envs.load_field(str(ref.map_file), ref.target_id, a.field_cache)
-        per_task.append(task_alignment(plan, field, envs.target_index(plan, ref.target_id), a.stride,
-                                       a.min_distance, smooth))
+        ti = envs.target_index(plan, ref.target_id)
+        per_task.append(task_alignment(plan, field, ti, a.stride, a.min_distance, smooth))
+        path = shortest_path_link_states(plan, field, ti)
+        if path:
+            rises.setdefault(plan.targets[ti][3], []).append(link_rises(path))
         dt = time.monotonic() - t0
         print(f"\r[shaping] {k}/{len(refs)} tasks, {k / dt:.2f} tasks/s, ETA {(len(refs) - k) * dt / k:.0f} s",
               end="", flush=True)
@@ -158,6 +189,10 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'direction':18s} {'link state':10s} {'cells':>7s} {'mean cos':>9s} {'angle deg':>9s}")
     for name, state, n, mean, angle in summarize(per_task):
         print(f"{name:18s} {state:10s} {n:7d} {mean:+9.2f} {angle:9.0f}")
+    print("C_LS along the shortest path from the start (the paper: the link state never rises on it):")
+    for cat, r in sorted(rises.items()):
+        print(f"  {cat:10s} {len(r):4d} tasks: never rises on {sum(x == 0 for x in r)}, mean C_LS {np.mean(r):.2f}, "
+              f"max {max(r)}")
     return 0
 
 
