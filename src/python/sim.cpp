@@ -149,6 +149,13 @@ WDT_PY_PART(sim) {
           }
         return a;
       }, "float32 [H, W] copy: the SNR steepest-ascent direction nu_t (world azimuth, rad); NaN where none or not traced")
+      .def("with_blurred_ascent", [](const WirelessField& f, double sigma_m) {
+        auto copy = std::make_shared<WirelessField>(f);
+        wdt::compute_blurred_snr_ascent(*copy, sigma_m);
+        return copy;
+      }, py::arg("sigma_m"),
+         "A copy whose SNR ascent nu_t (snr_ascent, and so the reward's ascent_error) is the gradient of the "
+         "total SNR blurred at sigma_m m (wdt/rf/field_builder.hpp compute_blurred_snr_ascent)")
       .def("channel", [](const WirelessField& f, int ix, int iy) {
         const GridIndex g{ix, iy};
         if (!f.has(g)) throw Error("", "cell", "(" + std::to_string(ix) + ", " + std::to_string(iy) + ") is not traced");

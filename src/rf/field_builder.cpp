@@ -1,5 +1,6 @@
 #include "wdt/rf/field_builder.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -85,6 +86,58 @@ void compute_snr_ascent(WirelessField& field) {
         field.ascent()[spec.linear(g)] = static_cast<float>(std::atan2(kDy[best_k], kDx[best_k]));
     }
   }
+}
+
+void compute_blurred_snr_ascent(WirelessField& field, double sigma_m) {
+  const GridSpec& spec = field.spec();
+  require(std::isfinite(sigma_m) && sigma_m > 0, "", "snr_ascent_blur_m",
+          "must be > 0 and finite, got " + std::to_string(sigma_m));
+  const double sigma = sigma_m / spec.cell;  // in cells
+  const int r = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));
+  std::vector<double> kernel(static_cast<std::size_t>(2 * r + 1));
+  for (int k = -r; k <= r; ++k) kernel[static_cast<std::size_t>(k + r)] = std::exp(-0.5 * (k / sigma) * (k / sigma));
+  const int w = spec.width, h = spec.height;
+  const auto at = [w](int ix, int iy) { return static_cast<std::size_t>(iy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(ix); };
+  std::vector<double> snr(spec.size(), 0.0), mask(spec.size(), 0.0);
+  for (int iy = 0; iy < h; ++iy)
+    for (int ix = 0; ix < w; ++ix) {
+      const GridIndex g{ix, iy};
+      if (field.has(g) && !field.at(g).outage) {
+        snr[at(ix, iy)] = field.at(g).total_snr_db;
+        mask[at(ix, iy)] = 1.0;
+      }
+    }
+  // Separable: along each column (iy) first, then along each row (ix).
+  const auto blur = [&](const std::vector<double>& in) {
+    std::vector<double> tmp(in.size(), 0.0), out(in.size(), 0.0);
+    for (int iy = 0; iy < h; ++iy)
+      for (int ix = 0; ix < w; ++ix) {
+        double s = 0.0;
+        for (int k = -r; k <= r; ++k)
+          if (iy + k >= 0 && iy + k < h) s += kernel[static_cast<std::size_t>(k + r)] * in[at(ix, iy + k)];
+        tmp[at(ix, iy)] = s;
+      }
+    for (int iy = 0; iy < h; ++iy)
+      for (int ix = 0; ix < w; ++ix) {
+        double s = 0.0;
+        for (int k = -r; k <= r; ++k)
+          if (ix + k >= 0 && ix + k < w) s += kernel[static_cast<std::size_t>(k + r)] * tmp[at(ix + k, iy)];
+        out[at(ix, iy)] = s;
+      }
+    return out;
+  };
+  const std::vector<double> num = blur(snr), den = blur(mask);
+  const auto valid = [&](int ix, int iy) { return ix >= 0 && ix < w && iy >= 0 && iy < h && mask[at(ix, iy)] > 0; };
+  const auto smooth = [&](int ix, int iy) { return num[at(ix, iy)] / den[at(ix, iy)]; };
+  field.ascent().assign(spec.size(), std::numeric_limits<float>::quiet_NaN());
+  for (int iy = 0; iy < h; ++iy)
+    for (int ix = 0; ix < w; ++ix) {
+      if (!valid(ix, iy) || !valid(ix - 1, iy) || !valid(ix + 1, iy) || !valid(ix, iy - 1) || !valid(ix, iy + 1))
+        continue;
+      const double gx = smooth(ix + 1, iy) - smooth(ix - 1, iy);
+      const double gy = smooth(ix, iy + 1) - smooth(ix, iy - 1);
+      if (gx != 0.0 || gy != 0.0) field.ascent()[at(ix, iy)] = static_cast<float>(std::atan2(gy, gx));
+    }
 }
 
 FieldStats field_stats(const WirelessField& field) {

@@ -38,6 +38,15 @@ WirelessField trace_field(const Tracer& tracer, const FloorGrid& grid, const Vec
 /// no neighbour is stronger. Ties keep the first in the order E, NE, N, NW, W, SW, S, SE.
 void compute_snr_ascent(WirelessField& field);
 
+/// Fills field.ascent() at a coarser scale than compute_snr_ascent: per traced cell, the world
+/// azimuth (rad) of the central-difference gradient of the total SNR (dB) after a normalised
+/// Gaussian blur of standard deviation sigma_m over the traced non-outage cells (kernel radius
+/// ceil(3 sigma) cells, at least 1). NaN at outage cells, where a 4-neighbour of the difference
+/// is not such a cell, or where the gradient is zero. Throws Error unless sigma_m > 0 and finite.
+/// Why: at one cell the 8-neighbour ascent follows the field's small-scale structure
+/// (docs/results.md "The paper's claims, tested").
+void compute_blurred_snr_ascent(WirelessField& field, double sigma_m);
+
 /// Summary statistics of a field.
 struct FieldStats {
   std::size_t cells = 0;                ///< traced cells

@@ -126,3 +126,21 @@ def test_the_shortest_path_from_the_start_walks_the_geodesic_down_to_the_target(
     assert g0 / (cell * math.sqrt(2)) - 1e-6 <= steps <= g0 / cell + 1e-6
     assert set(states) <= {0, 1, 2}
     assert states[-1] == 0  # the target's own cell sees the Tx
+
+
+@pytest.mark.parametrize("sigma_m", [0.3, 1.0])
+def test_the_native_blurred_ascent_is_the_probes(room, sigma_m):
+    plan, field = room
+    snr, _, valid = shaping.field_arrays(field)
+    ox, oy, cell, _, _ = field.grid
+    want = shaping.blurred_ascent(snr, valid, sigma_m / cell)
+    got = field.with_blurred_ascent(sigma_m).snr_ascent()
+    assert (np.isnan(got) == np.isnan(want)).all()
+    ok = ~np.isnan(want)
+    assert ok.sum() > 50
+    d = np.angle(np.exp(1j * (got[ok] - want[ok])))
+    assert np.abs(d).max() < 1e-4
+    # The field itself keeps its 8-neighbour ascent (a copy was blurred), and the blur changes it.
+    assert np.nanmax(np.abs(np.angle(np.exp(1j * (field.snr_ascent() - got))))) > 0.1
+    with pytest.raises(Exception, match="snr_ascent_blur_m"):
+        field.with_blurred_ascent(0.0)

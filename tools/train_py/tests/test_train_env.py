@@ -165,3 +165,48 @@ def test_random_starts_train_and_are_recorded(tmp_path, cache):
     cfg = _cfg(tmp_path, cache, random_starts=2.0, max_updates_total=2)
     train(cfg, log=lambda m: None)
     assert json.loads(paths_for(cfg.out)["config"].read_text())["config"]["random_starts"] == 2.0
+
+
+def test_a_blurred_snr_ascent_is_the_target_of_the_ascent_error(cache):
+    import math
+
+    import numpy as np
+
+    from wdt_train import envs as envs_mod
+    from wdt_train.curriculum import parse_tasks
+    from wdt_train.rewards import ASCENT_ERROR, ASCENT_MASK, AOA_ERROR
+
+    task = parse_tasks("A3", MAPS)[0]  # both ascents are defined at its start cell
+    field = envs_mod.load_field(str(task.map_file), task.target_id, cache)
+    ox, oy, cell, _, _ = field.grid
+
+    def first_step(blur):
+        env = envs_mod.TaskEnv([task], 1, seed=3, field_cache=cache, snr_ascent_blur_m=blur)
+        x, y, phi = env.true_pose(0)
+        ing, _, _ = env.step(np.zeros(1, np.float32))  # relative heading 0: Omega_hat = phi
+        return ing[0], phi, (int((y - oy) / cell), int((x - ox) / cell))
+
+    for blur, nu_grid in ((0.0, field.snr_ascent()), (2.0, field.with_blurred_ascent(2.0).snr_ascent())):
+        ing, phi, (iy, ix) = first_step(blur)
+        nu = float(nu_grid[iy, ix])
+        assert not math.isnan(nu) and ing[ASCENT_MASK] == 1.0
+        e = math.remainder(phi - nu, 2 * math.pi)
+        assert ing[ASCENT_ERROR] == pytest.approx(e * e, abs=1e-5)
+    plain, _, _ = first_step(0.0)
+    blurred, _, _ = first_step(2.0)
+    assert plain[AOA_ERROR] == blurred[AOA_ERROR]  # only nu_t changes
+    assert plain[ASCENT_ERROR] != blurred[ASCENT_ERROR]
+
+
+def test_the_snr_ascent_blur_is_recorded_and_checked_on_resume(tmp_path, cache):
+    import json
+
+    from wdt_train.train import paths_for, train
+
+    cfg = _cfg(tmp_path, cache, snr_ascent_blur_m=2.0, max_updates_total=2, regime="multitask", updates=4,
+               stage_updates=2)
+    train(cfg, log=lambda m: None)
+    assert json.loads(paths_for(cfg.out)["config"].read_text())["config"]["snr_ascent_blur_m"] == 2.0
+    with pytest.raises(ValueError, match="snr_ascent_blur_m"):
+        train(_cfg(tmp_path, cache, snr_ascent_blur_m=1.0, max_updates_total=4, regime="multitask", updates=4,
+                   stage_updates=2), log=lambda m: None, resume=True)

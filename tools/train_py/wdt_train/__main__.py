@@ -63,6 +63,9 @@ def main(argv=None) -> int:
     t.add_argument("--random-starts", type=float, default=0.0, metavar="M",
                    help="start each episode at a free cell >= M m (geodesic) from the target, random heading "
                         "(0, the default: the map's start, as the benchmark's episodes)")
+    t.add_argument("--snr-ascent-blur", type=float, default=0.0, metavar="M",
+                   help="C_SNR's target nu_t: the gradient of the total SNR blurred at M m (0, the default: the "
+                        "field's 8-neighbour ascent; python -m wdt_train.shaping --smooth-m compares them)")
     t.add_argument("--no-map", action="store_true", help="the pre-map contract: no local_map input, no CNN")
     t.add_argument("--bearings", action="store_true",
                    help="also feed the bearings group: (cos, sin) of every angle (AoA, AoD, phi, last heading)")
@@ -142,7 +145,8 @@ def main(argv=None) -> int:
                           field_cache=a.field_cache, ppo=ppo, max_updates_total=a.max_updates,
                           horizon=a.horizon, regime=a.regime, updates=a.updates, stage_updates=a.stage_updates,
                           max_minutes=a.max_minutes, use_map=not a.no_map, overlap_update=a.overlap_update,
-                          random_starts=a.random_starts, map_features=a.map_features, bearings=a.bearings)
+                          random_starts=a.random_starts, map_features=a.map_features, bearings=a.bearings,
+                          snr_ascent_blur_m=a.snr_ascent_blur)
         if a.ray:
             if a.resume:
                 raise ValueError("--resume: not with --ray")
@@ -150,6 +154,8 @@ def main(argv=None) -> int:
                 raise ValueError("--overlap-update: not with --ray")
             if a.random_starts:
                 raise ValueError("--random-starts: not with --ray")
+            if a.snr_ascent_blur:
+                raise ValueError("--snr-ascent-blur: not with --ray")
             from wdt_train.ray_train import train_ray
 
             train_ray(cfg, a.ray, a.workers)

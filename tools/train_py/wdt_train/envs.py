@@ -72,10 +72,15 @@ def sim_config(horizon: int = 0):
     return cfg
 
 
-def make_task(ref: TaskRef, field_cache: str):
+def make_task(ref: TaskRef, field_cache: str, snr_ascent_blur_m: float = 0.0):
+    """The native Task of a reference. snr_ascent_blur_m > 0: the field's SNR ascent nu_t (the
+    reward's C_SNR target) is recomputed at that blur (WirelessField.with_blurred_ascent)."""
     n = native()
     plan = load_plan(str(ref.map_file))
-    return n.Task(plan, load_field(str(ref.map_file), ref.target_id, field_cache), target_index(plan, ref.target_id))
+    field = load_field(str(ref.map_file), ref.target_id, field_cache)
+    if snr_ascent_blur_m:
+        field = field.with_blurred_ascent(float(snr_ascent_blur_m))
+    return n.Task(plan, field, target_index(plan, ref.target_id))
 
 
 class TaskEnv:
@@ -84,13 +89,14 @@ class TaskEnv:
     (reward ingredients [N, len(wdt.ING)], done [N] bool, success of the finished episode [N] bool)."""
 
     def __init__(self, tasks: Sequence[TaskRef], num_envs: int, seed: int, threads: int = 1,
-                 field_cache: str = "build/field_cache", config=None, random_starts: float = 0.0):
+                 field_cache: str = "build/field_cache", config=None, random_starts: float = 0.0,
+                 snr_ascent_blur_m: float = 0.0):
         n = native()
         self.refs = list(tasks)
         self.num_envs = int(num_envs)
         Path(field_cache).mkdir(parents=True, exist_ok=True)
         cfg = config if config is not None else n.SimConfig()
-        self.env = n.VecEnv([make_task(r, field_cache) for r in self.refs], self.num_envs, cfg,
+        self.env = n.VecEnv([make_task(r, field_cache, snr_ascent_blur_m) for r in self.refs], self.num_envs, cfg,
                             int(seed) & 0xFFFFFFFFFFFFFFFF, int(threads))
         if random_starts:  # (a bad value is the native check's error)
             # Every episode after the constructor's first ones: restart them so that they draw too.

@@ -56,8 +56,9 @@ def descent_direction(geodesic: np.ndarray) -> np.ndarray:
 
 def blurred_ascent(snr_db: np.ndarray, valid: np.ndarray, sigma_cells: float) -> np.ndarray:
     """World azimuth (rad) of the central-difference gradient of the SNR [H, W] after a normalised
-    Gaussian blur (std sigma_cells) over the valid cells; NaN where a neighbour is invalid or the
-    gradient is zero."""
+    Gaussian blur (std sigma_cells) over the valid cells; NaN where the cell or a 4-neighbour is
+    invalid or the gradient is zero. The same as the C++ WirelessField.with_blurred_ascent
+    (tests/test_shaping.py checks the two against each other)."""
     r = max(1, int(math.ceil(3 * sigma_cells)))
     k = np.exp(-0.5 * (np.arange(-r, r + 1) / sigma_cells) ** 2)
 
@@ -74,8 +75,23 @@ def blurred_ascent(snr_db: np.ndarray, valid: np.ndarray, sigma_cells: float) ->
     gy = np.full_like(s, np.nan)
     gx[:, 1:-1] = s[:, 2:] - s[:, :-2]
     gy[1:-1, :] = s[2:, :] - s[:-2, :]
-    ok = np.isfinite(gx) & np.isfinite(gy) & ((gx != 0) | (gy != 0))
+    ok = valid & np.isfinite(gx) & np.isfinite(gy) & ((gx != 0) | (gy != 0))
     return np.where(ok, np.arctan2(gy, gx), np.nan)
+
+
+def field_arrays(field) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(total SNR dB, AoA of path 1 rad, valid) [H, W] of a field; valid: traced and not in outage
+    (SNR 0 and AoA NaN elsewhere)."""
+    ls = field.link_state()
+    snr = np.zeros(ls.shape)
+    aoa = np.full(ls.shape, np.nan)
+    valid = (ls >= 0) & (ls <= 2)
+    for iy, ix in zip(*np.nonzero(valid)):
+        ch = field.channel(int(ix), int(iy))
+        snr[iy, ix] = ch["total_snr_db"]
+        if ch["paths"]:
+            aoa[iy, ix] = ch["paths"][0]["aoa"]
+    return snr, aoa, valid
 
 
 def task_alignment(plan, field, target_index: int, stride: int = 2, min_distance: float = 1.0,
@@ -87,14 +103,7 @@ def task_alignment(plan, field, target_index: int, stride: int = 2, min_distance
     ox, oy, cell, _, _ = field.grid
     _, tx, ty, _ = plan.targets[target_index]
     h, w = ls.shape
-    snr = np.zeros((h, w))
-    aoa = np.full((h, w), np.nan)
-    valid = (ls >= 0) & (ls <= 2)
-    for iy, ix in zip(*np.nonzero(valid)):
-        ch = field.channel(int(ix), int(iy))
-        snr[iy, ix] = ch["total_snr_db"]
-        if ch["paths"]:
-            aoa[iy, ix] = ch["paths"][0]["aoa"]
+    snr, aoa, valid = field_arrays(field)
     ys, xs = np.mgrid[0:h, 0:w]
     directions = {
         "aoa": aoa,

@@ -95,6 +95,8 @@ class TrainConfig:
     bearings: bool = False        # the bearings group: (cos, sin) of every angle beside the angles
     random_starts: float = 0.0    # > 0: episodes start at free cells >= this geodesic distance (m) from the
                                   # target, random turn-step heading (VecEnv.set_random_starts); 0: the map's start
+    snr_ascent_blur_m: float = 0.0  # > 0: C_SNR's target nu_t is the SNR gradient blurred at this scale (m)
+                                    # (WirelessField.with_blurred_ascent); 0: the field's 8-neighbour ascent
 
 REGIMES = ("curriculum", "multitask")
 
@@ -235,7 +237,8 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
         ck = torch.load(p["ckpt"], map_location=device, weights_only=False)
         old = ck["config"]
         for k in ("policy", "tasks", "seed", "envs", "hidden", "mlp", "horizon", "max_episodes_per_task", "use_map",
-                  "regime", "updates", "stage_updates", "random_starts", "map_features", "bearings"):
+                  "regime", "updates", "stage_updates", "random_starts", "map_features", "bearings",
+                  "snr_ascent_blur_m"):
             if old.get(k, TrainConfig.__dataclass_fields__[k].default) != asdict(cfg).get(k):
                 raise ValueError(f"{p['ckpt']}: config.{k}: checkpoint has {old.get(k)!r}, run asks {asdict(cfg).get(k)!r}")
         net.load_state_dict(ck["net"])
@@ -257,7 +260,8 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
             t0 = time.perf_counter()
             env = envs_mod.TaskEnv(stage.tasks, cfg.envs, seed=derive_seed(cfg.seed, pos, stage.name, "env"),
                                    threads=cfg.threads, field_cache=cfg.field_cache,
-                                   config=envs_mod.sim_config(cfg.horizon), random_starts=cfg.random_starts)
+                                   config=envs_mod.sim_config(cfg.horizon), random_starts=cfg.random_starts,
+                                   snr_ascent_blur_m=cfg.snr_ascent_blur_m)
             gen = torch.Generator().manual_seed(derive_seed(cfg.seed, pos, stage.name, "torch"))
             # In line the update shares the acting generator (the draws of the published runs);
             # in the background it must not: the two threads would interleave their draws.
