@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "rf/rf_scenes.hpp"
+#include "wdt/core/error.hpp"
 #include "wdt/core/file_io.hpp"
 #include "wdt/core/thread_pool.hpp"
 #include "wdt/rf/field_builder.hpp"
@@ -282,6 +283,31 @@ TEST(Field, SnrAscent) {
   f.traced()[f.spec().linear({0, 2})] = 0;
   compute_snr_ascent(f);
   EXPECT_NEAR(f.snr_ascent({1, 1}), 0.0, 1e-6);
+}
+
+TEST(Field, BlurredSnrAscentOfARampPointsUpItAndSkipsOutageAndEdges) {
+  // A plane rising 2 dB per cell towards +y and 1 dB towards -x: any symmetric blur of a plane is
+  // the plane, so away from the edges the gradient is exact: atan2(2, -1).
+  WirelessField f = hand_field(24, 20);
+  for (int iy = 0; iy < 20; ++iy)
+    for (int ix = 0; ix < 24; ++ix) set(f, ix, iy, static_cast<float>(2.0 * iy - 1.0 * ix), LinkState::kNlos2);
+  compute_blurred_snr_ascent(f, 0.375);  // 1.5 cells: kernel radius 5 cells
+  for (int iy = 6; iy < 14; ++iy)
+    for (int ix = 6; ix < 18; ++ix) EXPECT_NEAR(f.snr_ascent({ix, iy}), std::atan2(2.0, -1.0), 1e-6);
+  EXPECT_TRUE(std::isnan(f.snr_ascent({0, 5})));   // no west neighbour for the difference
+  EXPECT_TRUE(std::isnan(f.snr_ascent({7, 19})));  // no north one
+  // An outage cell has no ascent, and its 4-neighbours have no central difference through it.
+  f.channels()[f.spec().linear({10, 10})].outage = true;
+  f.channels()[f.spec().linear({10, 10})].total_snr_db = -100.0f;  // must not leak into the blur
+  compute_blurred_snr_ascent(f, 0.375);
+  EXPECT_TRUE(std::isnan(f.snr_ascent({10, 10})));
+  EXPECT_TRUE(std::isnan(f.snr_ascent({11, 10})));
+  EXPECT_TRUE(std::isnan(f.snr_ascent({10, 9})));
+  // Its SNR is left out of the blur, not taken as 0 dB: a cell two away still reads the plane
+  // (to the kernel's truncation: the weights near the hole no longer mirror each other).
+  EXPECT_NEAR(f.snr_ascent({12, 10}), std::atan2(2.0, -1.0), 0.05);
+  EXPECT_THROW(compute_blurred_snr_ascent(f, 0.0), Error);
+  EXPECT_THROW(compute_blurred_snr_ascent(f, std::nan("")), Error);
 }
 
 TEST(Field, Statistics) {
