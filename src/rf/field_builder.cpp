@@ -97,7 +97,7 @@ void compute_blurred_snr_ascent(WirelessField& field, double sigma_m) {
   std::vector<double> kernel(static_cast<std::size_t>(2 * r + 1));
   for (int k = -r; k <= r; ++k) kernel[static_cast<std::size_t>(k + r)] = std::exp(-0.5 * (k / sigma) * (k / sigma));
   const int w = spec.width, h = spec.height;
-  const auto at = [w](int ix, int iy) { return static_cast<std::size_t>(iy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(ix); };
+  const auto at = [&spec](int ix, int iy) { return spec.linear(GridIndex{ix, iy}); };
   std::vector<double> snr(spec.size(), 0.0), mask(spec.size(), 0.0);
   for (int iy = 0; iy < h; ++iy)
     for (int ix = 0; ix < w; ++ix) {
