@@ -2,7 +2,8 @@
 # Trains the shipped learned models with their one recipe (docs/results.md "Training"):
 # PIRL and NPRL seeds 1, 2 and 3 (WDT_TRAIN_SEEDS), the SNR and link-state ablations seed 1; multitask regime, 5000 PPO
 # updates in stages of 50, the semi-MDP discount (gamma 0.997 per primitive), the bearings input,
-# the reward weights of models/reward_weights.json. Two runs at a time (one per core); each is resumable: run the
+# the reward weights of models/reward_weights.json, and for the policies with C_SNR (PIRL, the
+# link-state ablation) its target nu_t blurred at 2 m (--snr-ascent-blur 2; docs/results.md). Two runs at a time (one per core); each is resumable: run the
 # script again and it continues every unfinished model from its last stage's checkpoint.
 #
 #   tools/train_shipped.sh [OUT_DIR]     # default models_new/; then move OUT_DIR/<policy>/ to models/
@@ -29,10 +30,13 @@ train_one() {  # policy seed
   if finished "$stem.json"; then echo "[train] $stem: done"; return 0; fi
   local resume=()
   [[ -f "$stem.ckpt.pt" ]] && resume=(--resume)
+  # NPRL and the SNR ablation have no C_SNR term: the blur would not change their training.
+  local blur=()
+  [[ "$1" == pirl || "$1" == pirl_no_ls ]] && blur=(--snr-ascent-blur 2)
   echo "[train] $stem: training (log $stem.log)"
   "$PYTHON" -m wdt_train train --policy "$1" --seed "$2" --out "$stem.wdtm" \
     --field-cache .cache/wdt/fields --regime multitask --updates "$UPDATES" --stage-updates 50 \
-    --discount primitive --gamma 0.997 --bearings --max-minutes "$MINUTES" "${resume[@]}" 2>>"$stem.log"
+    --discount primitive --gamma 0.997 --bearings "${blur[@]}" --max-minutes "$MINUTES" "${resume[@]}" 2>>"$stem.log"
   finished "$stem.json" || echo "[train] $stem: stopped at the time cap; run again to continue"
 }
 
