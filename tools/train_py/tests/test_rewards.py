@@ -112,3 +112,16 @@ def test_unknown_policy_and_bad_shapes_are_refused():
         R.compose(EPISODE, "pirl2", W)
     with pytest.raises(ValueError, match="ingredients"):
         R.compose(EPISODE[:, :5], "pirl", W)
+
+
+def test_the_euclidean_distance_cost_reads_the_euclidean_column_everywhere():
+    # Step 3 of EPISODE is the one with a Euclidean decrease (9.0 m) unlike its geodesic one (0.75).
+    geo = R.compose(EPISODE, "nprl", W)
+    euc = R.compose(EPISODE, "nprl", W, "euclid")
+    np.testing.assert_allclose(euc - geo, [2.0 * (0 - 1.0), 2.0 * (0 + 0.5), 2.0 * (9.0 - 0.75), 2.0 * (0 - 0.25)],
+                               rtol=0, atol=1e-6)
+    # The SNR ablation's 2+-NLOS distance term follows the same metric (steps 3 and 4 are 2+-NLOS).
+    d2 = R.compose(EPISODE, "pirl_no_snr", W, "euclid") - R.compose(EPISODE, "pirl_no_snr", W)
+    np.testing.assert_allclose(d2 - (euc - geo), [0, 0, 4.0 * (9.0 - 0.75), 4.0 * (0 - 0.25)], rtol=0, atol=1e-6)
+    with pytest.raises(ValueError, match="distance cost"):
+        R.compose(EPISODE, "nprl", W, "manhattan")

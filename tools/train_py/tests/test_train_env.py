@@ -198,15 +198,19 @@ def test_a_blurred_snr_ascent_is_the_target_of_the_ascent_error(cache):
     assert plain[ASCENT_ERROR] != blurred[ASCENT_ERROR]
 
 
-def test_the_snr_ascent_blur_is_recorded_and_checked_on_resume(tmp_path, cache):
+def test_the_snr_ascent_blur_and_distance_cost_are_recorded_and_checked_on_resume(tmp_path, cache):
     import json
 
     from wdt_train.train import paths_for, train
 
-    cfg = _cfg(tmp_path, cache, snr_ascent_blur_m=2.0, max_updates_total=2, regime="multitask", updates=4,
-               stage_updates=2)
+    cfg = _cfg(tmp_path, cache, snr_ascent_blur_m=2.0, distance_cost="euclid", max_updates_total=2,
+               regime="multitask", updates=4, stage_updates=2)
     train(cfg, log=lambda m: None)
-    assert json.loads(paths_for(cfg.out)["config"].read_text())["config"]["snr_ascent_blur_m"] == 2.0
+    recorded = json.loads(paths_for(cfg.out)["config"].read_text())["config"]
+    assert recorded["snr_ascent_blur_m"] == 2.0 and recorded["distance_cost"] == "euclid"
     with pytest.raises(ValueError, match="snr_ascent_blur_m"):
-        train(_cfg(tmp_path, cache, snr_ascent_blur_m=1.0, max_updates_total=4, regime="multitask", updates=4,
+        train(_cfg(tmp_path, cache, snr_ascent_blur_m=1.0, distance_cost="euclid", max_updates_total=4,
+                   regime="multitask", updates=4, stage_updates=2), log=lambda m: None, resume=True)
+    with pytest.raises(ValueError, match="distance_cost"):
+        train(_cfg(tmp_path, cache, snr_ascent_blur_m=2.0, max_updates_total=4, regime="multitask", updates=4,
                    stage_updates=2), log=lambda m: None, resume=True)

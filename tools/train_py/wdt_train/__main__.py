@@ -66,6 +66,9 @@ def main(argv=None) -> int:
     t.add_argument("--snr-ascent-blur", type=float, default=0.0, metavar="M",
                    help="C_SNR's target nu_t: the gradient of the total SNR blurred at M m (0, the default: the "
                         "field's 8-neighbour ascent; python -m wdt_train.shaping --smooth-m compares them)")
+    t.add_argument("--distance-cost", choices=("geodesic", "euclid"), default="geodesic",
+                   help="the distance cost's metric (default geodesic: the decrease of the distance over the floor; "
+                        "euclid: of the straight-line distance, the paper's eq. (1) first reading)")
     t.add_argument("--no-map", action="store_true", help="the pre-map contract: no local_map input, no CNN")
     t.add_argument("--bearings", action="store_true",
                    help="also feed the bearings group: (cos, sin) of every angle (AoA, AoD, phi, last heading)")
@@ -146,7 +149,7 @@ def main(argv=None) -> int:
                           horizon=a.horizon, regime=a.regime, updates=a.updates, stage_updates=a.stage_updates,
                           max_minutes=a.max_minutes, use_map=not a.no_map, overlap_update=a.overlap_update,
                           random_starts=a.random_starts, map_features=a.map_features, bearings=a.bearings,
-                          snr_ascent_blur_m=a.snr_ascent_blur)
+                          snr_ascent_blur_m=a.snr_ascent_blur, distance_cost=a.distance_cost)
         if a.ray:
             if a.resume:
                 raise ValueError("--resume: not with --ray")
@@ -156,6 +159,8 @@ def main(argv=None) -> int:
                 raise ValueError("--random-starts: not with --ray")
             if a.snr_ascent_blur:
                 raise ValueError("--snr-ascent-blur: not with --ray")
+            if a.distance_cost != "geodesic":
+                raise ValueError("--distance-cost: not with --ray")
             from wdt_train.ray_train import train_ray
 
             train_ray(cfg, a.ray, a.workers)

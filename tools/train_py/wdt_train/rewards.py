@@ -44,12 +44,17 @@ import numpy as np
 from wdt_train.contract import ING
 
 # Columns of include/wdt/sim/observation.hpp (RewardColumn), by name through the bindings.
+DIST_EUCLID = ING["dist_euclid"]
 DIST_GEODESIC, LINK_INCREASE, AOA_ERROR, AOA_MASK, ASCENT_ERROR, ASCENT_MASK, SUCCESS, PRIMITIVES = (
     ING[n] for n in ("dist_geodesic", "link_increase", "aoa_error", "aoa_mask", "ascent_error", "ascent_mask",
                      "success", "primitives"))
 REWARD_COLUMNS = len(ING)
 
 POLICIES = ("nprl", "pirl", "pirl_no_snr", "pirl_no_ls")
+# The distance cost's metric (eq. (1): "the Euclidean distance (or any distance metric, e.g.,
+# geodesic distance)"). Geodesic is the default; Euclidean is the paper's first reading, under
+# which walking round a wall costs reward and the shaping terms have something to add.
+DISTANCES = ("geodesic", "euclid")
 
 
 @dataclass
@@ -90,16 +95,20 @@ def load_weights(path: str | Path | None) -> RewardWeights:
     return w
 
 
-def terms(ing: np.ndarray) -> dict[str, np.ndarray]:
+def terms(ing: np.ndarray, distance: str = "geodesic") -> dict[str, np.ndarray]:
     """Unweighted per-step terms from ingredient rows [N, 11] (float): the distance decrease
-    (m), success, primitives, and the three costs (>= 0) with their masks applied."""
+    (m, geodesic or euclid), success, primitives, and the three costs (>= 0) with their masks
+    applied."""
+    if distance not in DISTANCES:
+        raise ValueError(f"distance cost {distance!r}: expected one of {DISTANCES}")
     ing = np.asarray(ing, dtype=np.float64)
     if ing.ndim != 2 or ing.shape[1] < REWARD_COLUMNS:
         raise ValueError(f"reward ingredients: expected [N, {REWARD_COLUMNS}], got {ing.shape}")
     aoa_mask = ing[:, AOA_MASK]
     nlos2 = 1.0 - aoa_mask
+    dist = ing[:, DIST_GEODESIC if distance == "geodesic" else DIST_EUCLID]
     return {
-        "dist": ing[:, DIST_GEODESIC],
+        "dist": dist,
         "success": ing[:, SUCCESS],
         "primitives": ing[:, PRIMITIVES],
         "c_ls": ing[:, LINK_INCREASE],
@@ -107,15 +116,16 @@ def terms(ing: np.ndarray) -> dict[str, np.ndarray]:
         # this right for hand-made rows too.
         "c_aoa": ing[:, AOA_ERROR] * aoa_mask,
         "c_snr": ing[:, ASCENT_ERROR] * ing[:, ASCENT_MASK] * nlos2,
-        "dist_nlos2": ing[:, DIST_GEODESIC] * nlos2,
+        "dist_nlos2": dist * nlos2,
     }
 
 
-def compose(ing: np.ndarray, policy: str, w: RewardWeights) -> np.ndarray:
-    """Per-step reward [N] of a policy (see the module docstring)."""
+def compose(ing: np.ndarray, policy: str, w: RewardWeights, distance: str = "geodesic") -> np.ndarray:
+    """Per-step reward [N] of a policy (see the module docstring); distance: the distance cost's
+    metric (DISTANCES)."""
     if policy not in POLICIES:
         raise ValueError(f"policy {policy!r}: expected one of {POLICIES}")
-    t = terms(ing)
+    t = terms(ing, distance)
     r = w.w_dist * t["dist"] + w.w_success * t["success"] - w.w_time * t["primitives"]
     if policy == "nprl":
         return r

@@ -46,7 +46,7 @@ from wdt_train.contract import ING
 from wdt_train.curriculum import SuccessWindow, TaskRef, parse_tasks
 from wdt_train.policy import GruActorCritic, export_policy, heading_of_bin, obs_to_torch, policy_groups
 from wdt_train.ppo import DISCOUNTS, Actor, PpoConfig, Rollout, make_optimizer
-from wdt_train.rewards import POLICIES, RewardWeights, compose, load_weights
+from wdt_train.rewards import DISTANCES, POLICIES, RewardWeights, compose, load_weights
 from wdt_train.update_runner import UpdateRunner
 
 TASK_FIELDS = ["task_pos", "task", "map", "target", "category", "episodes", "successes", "solved", "decisions",
@@ -95,6 +95,7 @@ class TrainConfig:
     bearings: bool = False        # the bearings group: (cos, sin) of every angle beside the angles
     random_starts: float = 0.0    # > 0: episodes start at free cells >= this geodesic distance (m) from the
                                   # target, random turn-step heading (VecEnv.set_random_starts); 0: the map's start
+    distance_cost: str = "geodesic"  # the distance cost's metric: geodesic | euclid (rewards.DISTANCES)
     snr_ascent_blur_m: float = 0.0  # > 0: C_SNR's target nu_t is the SNR gradient blurred at this scale (m)
                                     # (WirelessField.with_blurred_ascent); 0: the field's 8-neighbour ascent
 
@@ -181,7 +182,7 @@ def collect_rollout(env, actor: Actor, obs: dict, net: GruActorCritic, cfg: Trai
         a, lp, v = actor.act(obs_to_torch(obs, device, net.groups), gen)
         start = actor.start.copy()
         ing, done, success = env.step(heading_of_bin(a))
-        r = compose(ing, cfg.policy, weights)
+        r = compose(ing, cfg.policy, weights, cfg.distance_cost)
         ro.add(obs, start, a, lp, v, r, done, primitives=ing[:, ING["primitives"]])
         actor.episode_done(done)
         counts.decisions += cfg.envs
@@ -212,6 +213,8 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
         raise ValueError(f"--policy {cfg.policy!r}: expected one of {POLICIES}")
     if cfg.regime not in REGIMES:
         raise ValueError(f"--regime {cfg.regime!r}: expected one of {REGIMES}")
+    if cfg.distance_cost not in DISTANCES:
+        raise ValueError(f"--distance-cost {cfg.distance_cost!r}: expected one of {DISTANCES}")
     torch.set_num_threads(max(1, cfg.torch_threads))
     torch.manual_seed(cfg.seed)
     device = _device(cfg.device)
@@ -238,7 +241,7 @@ def train(cfg: TrainConfig, resume: bool = False, log=None) -> dict:
         old = ck["config"]
         for k in ("policy", "tasks", "seed", "envs", "hidden", "mlp", "horizon", "max_episodes_per_task", "use_map",
                   "regime", "updates", "stage_updates", "random_starts", "map_features", "bearings",
-                  "snr_ascent_blur_m"):
+                  "snr_ascent_blur_m", "distance_cost"):
             if old.get(k, TrainConfig.__dataclass_fields__[k].default) != asdict(cfg).get(k):
                 raise ValueError(f"{p['ckpt']}: config.{k}: checkpoint has {old.get(k)!r}, run asks {asdict(cfg).get(k)!r}")
         net.load_state_dict(ck["net"])
