@@ -6,7 +6,8 @@ Base (every policy), the paper's distance cost c_t as a per-step reward (eq. (1)
 where d_geo = geodesic(t) - geodesic(t+1) in m (> 0 when the robot got closer). The geodesic
 distance (over free floor cells) is used instead of the Euclidean one so that walking around a
 wall is not punished; the success bonus and the small per-primitive time penalty make reaching
-the target quickly the optimum. NPRL is r_base alone.
+the target quickly the optimum. NPRL is r_base alone. `distance="euclid"` (train --distance-cost)
+uses the straight-line decrease instead (the dist_euclid column), the paper's first reading.
 
 PIRL, eq. (2), costs entering with a negative sign:
     r = r_base - lambda_LS * C_LS - lambda_AoA * C_AoA - lambda_SNR * C_SNR
