@@ -3,8 +3,9 @@
 # PIRL and NPRL seeds 1, 2 and 3 (WDT_TRAIN_SEEDS), the SNR and link-state ablations seed 1; multitask regime, 5000 PPO
 # updates in stages of 50, the semi-MDP discount (gamma 0.997 per primitive), the bearings input,
 # the reward weights of models/reward_weights.json, and for the policies with C_SNR (PIRL, the
-# link-state ablation) its target nu_t blurred at 2 m (--snr-ascent-blur 2; docs/results.md). Two runs at a time (one per core); each is resumable: run the
-# script again and it continues every unfinished model from its last stage's checkpoint.
+# link-state ablation) its target nu_t blurred at 2 m (--snr-ascent-blur 2; docs/results.md).
+# Two runs at a time (one per core); each is resumable: run the script again and it continues
+# every unfinished model from its last stage's checkpoint.
 #
 #   tools/train_shipped.sh [OUT_DIR]     # default models_new/; then move OUT_DIR/<policy>/ to models/
 #

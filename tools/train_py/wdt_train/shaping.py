@@ -95,9 +95,10 @@ def field_arrays(field) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def task_alignment(plan, field, target_index: int, stride: int = 2, min_distance: float = 1.0,
-                   smooth_m: tuple[float, ...] = ()) -> dict[tuple[str, str], np.ndarray]:
-    """Cosines against the geodesic descent, keyed (direction, link state), for one task."""
-    geo = plan.geodesic(target_index)
+                   smooth_m: tuple[float, ...] = (), geo: np.ndarray | None = None) -> dict[tuple[str, str], np.ndarray]:
+    """Cosines against the geodesic descent, keyed (direction, link state), for one task (geo: the
+    task's plan.geodesic, when the caller already has it)."""
+    geo = plan.geodesic(target_index) if geo is None else geo
     ref = descent_direction(geo)
     ls = field.link_state()
     ox, oy, cell, _, _ = field.grid
@@ -122,11 +123,11 @@ def task_alignment(plan, field, target_index: int, stride: int = 2, min_distance
     return out
 
 
-def shortest_path_link_states(plan, field, target_index: int) -> list[int]:
+def shortest_path_link_states(plan, field, target_index: int, geo: np.ndarray | None = None) -> list[int]:
     """True link states (outage counted as 2+-NLOS, as the reward's masks do) of the cells on the
     shortest path from the plan's start to the target, following the geodesic descent cell by
-    cell; empty if the start cannot reach the target."""
-    geo = plan.geodesic(target_index)
+    cell; empty if the start cannot reach the target (geo as in task_alignment)."""
+    geo = plan.geodesic(target_index) if geo is None else geo
     ref = descent_direction(geo)
     ls = np.minimum(field.link_state(), 2)
     ox, oy, cell, w, h = field.grid
@@ -186,8 +187,9 @@ def main(argv: list[str] | None = None) -> int:
         plan = envs.load_plan(str(ref.map_file))
         field = envs.load_field(str(ref.map_file), ref.target_id, a.field_cache)
         ti = envs.target_index(plan, ref.target_id)
-        per_task.append(task_alignment(plan, field, ti, a.stride, a.min_distance, smooth))
-        path = shortest_path_link_states(plan, field, ti)
+        geo = plan.geodesic(ti)  # one Dijkstra per task for both measures
+        per_task.append(task_alignment(plan, field, ti, a.stride, a.min_distance, smooth, geo))
+        path = shortest_path_link_states(plan, field, ti, geo)
         if path:
             rises.setdefault(plan.targets[ti][3], []).append(link_rises(path))
         dt = time.monotonic() - t0
